@@ -1,0 +1,29 @@
+// Run directories: trace.csv, summary.json and events.csv, written whole or not at all.
+#ifndef HRIBENCH_BENCH_OUTPUTS_H_
+#define HRIBENCH_BENCH_OUTPUTS_H_
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "hribench/bench/runner.h"
+
+namespace hribench::bench {
+
+/// summary.json of a run: the contract's keys first, in the contract's order.
+nlohmann::ordered_json summary_json(const RunOutput& run);
+
+/// events.csv: one row per actuator command change (t_s, actuator, command).
+std::string events_csv(const RunOutput& run);
+
+/// Writes `text` to `path` through a temporary file and a rename, so a reader (or a
+/// killed process) never leaves or sees a torn file.
+void write_file_atomic(const std::filesystem::path& path, const std::string& text);
+
+/// Writes DIR/trace.csv (when traced), DIR/summary.json and DIR/events.csv, creating DIR.
+void write_run_dir(const std::filesystem::path& dir, const RunOutput& run);
+
+}  // namespace hribench::bench
+
+#endif  // HRIBENCH_BENCH_OUTPUTS_H_

@@ -1,0 +1,63 @@
+#include "command_support.h"
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "hribench/bench/scenario_yaml.h"
+#include "hribench/controller/algorithms.h"
+
+namespace hribench::cli {
+
+void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides) {
+  std::string names;
+  for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
+    const auto id = static_cast<controller::AlgorithmId>(i);
+    names += fmt::format("\n  {:<11} {}", controller::algorithm_name(id),
+                         controller::algorithm_description(id));
+  }
+  cmd.add_option("--algorithm", overrides.algorithm,
+                 "Algorithm to run instead of the scenario's:" + names);
+  cmd.add_option("--seed", overrides.seed,
+                 "Seed of the run's random stream (default: the scenario's)");
+}
+
+bench::Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides) {
+  bench::Scenario scenario;
+  try {
+    scenario = bench::load_scenario_file(path);
+  } catch (const bench::ScenarioError& e) {
+    throw CommandError(kBadInput, e.what());
+  }
+  if (!overrides.algorithm.empty()) {
+    controller::AlgorithmId id;
+    if (!controller::find_algorithm(overrides.algorithm.c_str(), &id)) {
+      std::string known;
+      for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
+        known += fmt::format("{}{}", i ? ", " : "",
+                             controller::algorithm_name(static_cast<controller::AlgorithmId>(i)));
+      }
+      throw CommandError(kBadInput, fmt::format("--algorithm: unknown algorithm '{}' (known: {})",
+                                                overrides.algorithm, known));
+    }
+    scenario.robot.algorithm = id;
+  }
+  if (overrides.seed) scenario.seed = *overrides.seed;
+  return scenario;
+}
+
+std::filesystem::path default_run_dir(const bench::Scenario& scenario) {
+  return std::filesystem::path("out") /
+         fmt::format("{}-{}", scenario.name, controller::algorithm_name(scenario.robot.algorithm));
+}
+
+void print_run_line(const std::filesystem::path& dir, const bench::RunOutput& run) {
+  const bench::Summary& s = run.summary;
+  fmt::print(
+      "{}: {} {} seed {}: min clearance {:.3f} m, {} contact(s), {} arm reaction(s), "
+      "{} base move(s), mean latency {}\n",
+      dir.string(), run.scenario, run.algorithm, run.seed, s.min_clearance_m, s.contacts,
+      s.arm_reactions, s.base_moves,
+      s.reaction_latency_s ? fmt::format("{:.3f} s", *s.reaction_latency_s) : "n/a");
+}
+
+}  // namespace hribench::cli

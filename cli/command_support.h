@@ -1,0 +1,39 @@
+// Pieces the subcommands share: loading a scenario with command-line overrides, the
+// default output directory, the one-line report of a run.
+#ifndef HRIBENCH_CLI_COMMAND_SUPPORT_H_
+#define HRIBENCH_CLI_COMMAND_SUPPORT_H_
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "hribench/bench/runner.h"
+#include "hribench/bench/scenario.h"
+
+namespace hribench::cli {
+
+/// --algorithm and --seed, which replace the scenario's own choice.
+struct ScenarioOverrides {
+  std::string algorithm;         ///< Empty: the scenario's.
+  std::optional<uint64_t> seed;  ///< Unset: the scenario's.
+};
+
+/// Adds --algorithm NAME and --seed N to a subcommand.
+void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides);
+
+/// Loads and validates a scenario and applies the overrides; a bad file or a bad override
+/// becomes CommandError(kBadInput) before anything is written.
+bench::Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides);
+
+/// out/<scenario-name>-<algorithm>.
+std::filesystem::path default_run_dir(const bench::Scenario& scenario);
+
+/// Prints "DIR: N contacts, min clearance X m, ..." for a finished run.
+void print_run_line(const std::filesystem::path& dir, const bench::RunOutput& run);
+
+}  // namespace hribench::cli
+
+#endif  // HRIBENCH_CLI_COMMAND_SUPPORT_H_

@@ -1,0 +1,39 @@
+// hribench: a test bench for safe human-robot interaction on a low-cost mobile robot.
+#include <cstdio>
+#include <exception>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "hribench/bench/version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "hribench: simulate the paper's omnidirectional robot with its arm and six HC-SR04\n"
+      "sensors, run safety algorithms against people walking at it, and score the runs."};
+  app.set_version_flag("--version", hribench::bench::kVersion);
+  app.require_subcommand(1);
+  hribench::cli::add_run_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return hribench::cli::kBadInput;
+  } catch (const hribench::cli::CommandError& e) {
+    std::fflush(stdout);
+    fmt::print(stderr, "hribench: {}\n", e.what());
+    return e.status();
+  } catch (const std::exception& e) {
+    std::fflush(stdout);
+    fmt::print(stderr, "hribench: error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,44 @@
+// hribench run SCENARIO.yaml [--algorithm NAME] [--seed N] [--out DIR]
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "command_support.h"
+#include "commands.h"
+#include "hribench/bench/outputs.h"
+#include "hribench/bench/runner.h"
+
+namespace hribench::cli {
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  ScenarioOverrides overrides;
+  std::string out;
+};
+
+void run(const RunArgs& args) {
+  const bench::Scenario scenario = load_scenario(args.scenario, args.overrides);
+  const std::filesystem::path dir =
+      args.out.empty() ? default_run_dir(scenario) : std::filesystem::path(args.out);
+  const bench::RunOutput result = bench::run_native(scenario);
+  bench::write_run_dir(dir, result);
+  print_run_line(dir, result);
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run one scenario natively; write DIR/trace.csv, DIR/summary.json, DIR/events.csv");
+  cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
+  add_override_options(*cmd, args->overrides);
+  cmd->add_option("--out", args->out, "Output directory (default: out/<scenario>-<algorithm>)");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace hribench::cli

@@ -1,0 +1,77 @@
+// The mutable state of a simulated world and the functions that advance and sense it.
+#ifndef HRIBENCH_SIM_WORLD_H_
+#define HRIBENCH_SIM_WORLD_H_
+
+#include <array>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "hribench/controller/platform.h"
+#include "hribench/sim/geometry.h"
+#include "hribench/sim/kinematics.h"
+#include "hribench/sim/sonar.h"
+#include "hribench/sim/world_model.h"
+
+namespace hribench::sim {
+
+/// Everything that changes during a run. Made by make_state, advanced by step.
+struct WorldState {
+  int64_t t_us = 0;                                           ///< Simulated time since start, us.
+  Vec2 position{0.0, 0.0};                                    ///< Robot centre, world frame, m.
+  double heading_rad = 0.0;                                   ///< Robot heading, rad CCW from +x.
+  std::array<int8_t, controller::kNumWheels> drive{0, 0, 0};  ///< Commands in [-100, 100].
+  WheelSpeeds wheel_mps{0.0, 0.0, 0.0};                       ///< Actual wheel speeds, m/s.
+  double servo1_deg = 90.0, servo2_deg = 90.0;                ///< Actual servo angles.
+  double servo1_cmd_deg = 90.0, servo2_cmd_deg = 90.0;        ///< Commanded angles.
+  std::vector<Vec2> humans;                                   ///< People's positions at t_us.
+  std::vector<size_t> human_hint;  ///< Segment cache for HumanTrack::position_at.
+  bool blocked = false;            ///< The last step was stopped by an obstacle.
+  double travel_m = 0.0;           ///< Path length of the robot so far.
+  std::mt19937_64 rng;             ///< The run's one random stream (sensor noise, dropout).
+};
+
+/// A fresh state at t = 0 for `model`, with the run's random stream seeded by `seed`.
+WorldState make_state(const WorldModel& model, uint64_t seed);
+
+/// One physics step of dt_us: motors, base pose, servos, then people at the new time.
+void step(const WorldModel& model, WorldState& state, int64_t dt_us);
+
+/// Advances the world by dt_us, in steps of at most model.max_step_s.
+void advance(const WorldModel& model, WorldState& state, int64_t dt_us);
+
+/// Arm tip position, world frame, m.
+Vec2 arm_tip(const WorldModel& model, const WorldState& state);
+
+/// Tilt of the arm from vertical for servo angles, rad.
+double arm_tilt_rad(double servo1_deg, double servo2_deg);
+
+/// The beam of sensor k (0-based) in the current state.
+Beam sensor_beam(const WorldModel& model, const WorldState& state, int k);
+
+/// Result of one ping.
+struct Ping {
+  std::optional<double> true_range_m;   ///< Nearest target in the cone, before imperfections.
+  std::optional<double> human_range_m;  ///< Nearest person in the cone, before imperfections.
+  std::optional<double> range_m;        ///< What the module reports (quantised, noisy).
+  int64_t echo_us = 0;                  ///< Echo high time the board measures.
+  int64_t duration_us = 0;              ///< Trigger to echo fall: the time the ping blocks.
+};
+
+/// Senses with sensor k at the current instant. Draws three numbers from state.rng on
+/// every ping, whether or not noise or dropout is on, so changing one of them does not
+/// shift the other's stream (paired comparisons).
+Ping ping(const WorldModel& model, WorldState& state, int k);
+
+/// Rim-to-body clearance of the nearest person (DESIGN.md section 4), m; +inf with nobody.
+double clearance_m(const WorldModel& model, const WorldState& state);
+
+/// Arm-tip-to-body clearance of the nearest person, m; +inf with nobody.
+double arm_clearance_m(const WorldModel& model, const WorldState& state);
+
+/// Whether the robot disc touches any obstacle.
+bool touches_obstacle(const WorldModel& model, const Vec2& position);
+
+}  // namespace hribench::sim
+
+#endif  // HRIBENCH_SIM_WORLD_H_

@@ -1,0 +1,94 @@
+// The const description of a simulated world: platform constants, sensors, people and
+// obstacles. One WorldModel serves any number of runs (each has its own WorldState).
+#ifndef HRIBENCH_SIM_WORLD_MODEL_H_
+#define HRIBENCH_SIM_WORLD_MODEL_H_
+
+#include <vector>
+
+#include "hribench/sim/geometry.h"
+
+namespace hribench::sim {
+
+/// Platform constants; defaults and their sources are in DESIGN.md section 3 and
+/// docs/platform.md.
+struct PlatformSpec {
+  double base_radius_m = 0.25;   ///< Rim radius: the 50 cm ABS plate.
+  double wheel_radius_m = 0.20;  ///< Centre to wheel contact (assumption, not in the paper).
+  double top_speed_mps =
+      0.2045;                    ///< Base speed on a Table I primitive, least squares on Table III.
+  double spin_up_tau_s = 0.079;  ///< First-order motor lag when speeding up (Table III intercept).
+  double spin_down_tau_s =
+      0.0;                     ///< Lag when slowing down or stopping; 0: the L293D brakes at once.
+  double arm_length_m = 0.21;  ///< Servo 2 to arm tip.
+  double footprint_radius_m = 0.15;  ///< The tip must stay over this radius (30 cm diameter).
+  double servo_speed_dps = 300.0;    ///< MG995 at 4.8 V: 0.20 s per 60 deg.
+
+  /// Largest tilt from vertical that keeps the tip over the footprint, rad:
+  /// asin(footprint / arm length) = 45.6 deg by default.
+  double max_tilt_rad() const;
+};
+
+/// HC-SR04 ring: geometry, physics and imperfections.
+struct SonarSpec {
+  double ring_radius_m = 0.25;  ///< Sensors sit on the rim.
+  double cone_deg = 30.0;       ///< Full beam angle.
+  double min_range_m = 0.02;    ///< Closer targets read as this.
+  double max_range_m = 4.00;    ///< Farther targets give no echo (paper's "2400 cm" is a typo).
+  double resolution_m = 0.003;  ///< Readings are multiples of this.
+  double temperature_c = 20.0;  ///< Air temperature: c = 331.3 sqrt(1 + T/273.15) m/s.
+  double noise_sd_m = 0.0;      ///< Gaussian range noise, m.
+  double dropout_prob = 0.0;    ///< Chance that a ping hears nothing, in [0, 1].
+  double no_echo_s = 0.038;     ///< Echo pulse the module gives when it hears nothing.
+  double trigger_s = 10e-6;     ///< Trigger pulse width.
+  double burst_s = 200e-6;      ///< From trigger end to echo rise: 8 cycles at 40 kHz.
+};
+
+/// One leg of a scripted path: walk to `target` at `speed_mps`, or stand for `wait_s`.
+struct Leg {
+  bool is_wait = false;    ///< True: a wait leg.
+  Vec2 target{0.0, 0.0};   ///< go: [x, y], m.
+  double speed_mps = 0.0;  ///< speed_mps: > 0 for a go leg.
+  double wait_s = 0.0;     ///< wait_s: >= 0 for a wait leg.
+};
+
+/// A person: a vertical cylinder on a scripted path. After the last leg the person stands.
+struct HumanSpec {
+  Vec2 start{0.0, 0.0};   ///< start: [x, y], m.
+  double radius_m = 0.2;  ///< radius_m: > 0.
+  std::vector<Leg> path;  ///< path: legs in order; may be empty (standing person).
+};
+
+/// A scripted path turned into timed straight segments, for lookup by time.
+class HumanTrack {
+ public:
+  explicit HumanTrack(const HumanSpec& spec);
+  /// Position at time t_s >= 0. `hint` caches the segment index for monotonic queries.
+  Vec2 position_at(double t_s, size_t* hint) const;
+  /// Body radius, m.
+  double radius_m() const { return radius_m_; }
+
+ private:
+  struct Segment {
+    double t0_s, t1_s;
+    Vec2 p0, p1;
+  };
+  std::vector<Segment> segments_;
+  Vec2 rest_;
+  double radius_m_;
+};
+
+/// Everything fixed during a run.
+struct WorldModel {
+  PlatformSpec platform;
+  SonarSpec sonar;
+  std::vector<HumanTrack> humans;
+  std::vector<Box> obstacles;
+  Vec2 robot_start{0.0, 0.0};
+  double robot_heading_rad = 0.0;
+  /// Largest physics step, s. 1 ms keeps a 2 m/s closing speed to 2 mm per step.
+  double max_step_s = 0.001;
+};
+
+}  // namespace hribench::sim
+
+#endif  // HRIBENCH_SIM_WORLD_MODEL_H_

@@ -1,0 +1,39 @@
+#include <algorithm>
+
+#include "hribench/sim/world_model.h"
+
+namespace hribench::sim {
+
+HumanTrack::HumanTrack(const HumanSpec& spec) : rest_(spec.start), radius_m_(spec.radius_m) {
+  double t_s = 0.0;
+  Vec2 at = spec.start;
+  for (const Leg& leg : spec.path) {
+    if (leg.is_wait) {
+      if (leg.wait_s > 0.0) segments_.push_back({t_s, t_s + leg.wait_s, at, at});
+      t_s += leg.wait_s;
+      continue;
+    }
+    const double length_m = (leg.target - at).norm();
+    if (length_m == 0.0) continue;
+    const double dt_s = length_m / leg.speed_mps;
+    segments_.push_back({t_s, t_s + dt_s, at, leg.target});
+    t_s += dt_s;
+    at = leg.target;
+  }
+  rest_ = at;
+}
+
+Vec2 HumanTrack::position_at(double t_s, size_t* hint) const {
+  size_t i = *hint < segments_.size() ? *hint : 0;
+  // walk forward from the hint (queries are nearly always monotonic); restart when earlier
+  if (i < segments_.size() && t_s < segments_[i].t0_s) i = 0;
+  while (i < segments_.size() && t_s >= segments_[i].t1_s) ++i;
+  *hint = i;
+  if (i == segments_.size()) return rest_;
+  const Segment& s = segments_[i];
+  if (t_s <= s.t0_s) return s.p0;
+  const double f = (t_s - s.t0_s) / (s.t1_s - s.t0_s);
+  return s.p0 + f * (s.p1 - s.p0);
+}
+
+}  // namespace hribench::sim

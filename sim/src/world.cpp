@@ -1,0 +1,192 @@
+#include "hribench/sim/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace hribench::sim {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// One uniform double in [0, 1) from the run's stream. Written out rather than
+// std::uniform_real_distribution, whose output the standard leaves to the library:
+// runs must give the same bytes on every standard library.
+double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+
+double slew(double at, double target, double max_step) {
+  return at + std::clamp(target - at, -max_step, max_step);
+}
+
+// First-order lag of one wheel toward its commanded speed: spin-up lag when the wheel
+// must speed up in the commanded sense, spin-down lag otherwise (slowing, stopping,
+// reversing through zero). Updates v and returns its exact mean over the step, so the
+// pose integral of a pure primitive is exact whatever the step.
+double lag(double& v, double target, double dt_s, const PlatformSpec& p) {
+  const bool speeding_up =
+      (target > 0.0 && v >= 0.0 && target > v) || (target < 0.0 && v <= 0.0 && target < v);
+  const double tau_s = speeding_up ? p.spin_up_tau_s : p.spin_down_tau_s;
+  if (tau_s <= 0.0) {
+    v = target;
+    return target;
+  }
+  const double decay = std::exp(-dt_s / tau_s);
+  const double mean = target + (v - target) * tau_s * (1.0 - decay) / dt_s;
+  v = target + (v - target) * decay;
+  // snap once within a nanometre per second, so an idle wheel costs no exp()
+  if (std::abs(v - target) < 1e-9) v = target;
+  return mean;
+}
+
+}  // namespace
+
+void step(const WorldModel& model, WorldState& s, int64_t dt_us) {
+  const double dt_s = static_cast<double>(dt_us) * 1e-6;
+  const PlatformSpec& p = model.platform;
+
+  // motors
+  const double full_mps = wheel_speed_for_top_speed(p.top_speed_mps);
+  WheelSpeeds mean_mps = s.wheel_mps;
+  for (int i = 0; i < controller::kNumWheels; ++i) {
+    const double target = full_mps * s.drive[i] / controller::kFullDrive;
+    if (s.wheel_mps[i] != target) mean_mps[i] = lag(s.wheel_mps[i], target, dt_s, p);
+  }
+
+  // base pose: midpoint heading, so a turning base follows its arc to second order
+  if (!mean_mps.isZero()) {
+    const Twist twist = body_twist(mean_mps, p.wheel_radius_m);
+    const double mid_heading = s.heading_rad + 0.5 * twist[2] * dt_s;
+    const Vec2 next = s.position + rotate({twist[0], twist[1]}, mid_heading) * dt_s;
+    s.blocked = touches_obstacle(model, next);
+    if (!s.blocked) {
+      // obstacles stop the base where it is; it never enters one
+      s.travel_m += (next - s.position).norm();
+      s.position = next;
+    }
+    s.heading_rad = std::remainder(s.heading_rad + twist[2] * dt_s, 2.0 * std::numbers::pi);
+  } else {
+    s.blocked = false;
+  }
+
+  // servos
+  const double servo_step_deg = p.servo_speed_dps * dt_s;
+  s.servo1_deg = slew(s.servo1_deg, s.servo1_cmd_deg, servo_step_deg);
+  s.servo2_deg = slew(s.servo2_deg, s.servo2_cmd_deg, servo_step_deg);
+
+  // people
+  s.t_us += dt_us;
+  const double t_s = static_cast<double>(s.t_us) * 1e-6;
+  for (size_t h = 0; h < model.humans.size(); ++h) {
+    s.humans[h] = model.humans[h].position_at(t_s, &s.human_hint[h]);
+  }
+}
+
+WorldState make_state(const WorldModel& model, uint64_t seed) {
+  WorldState s;
+  s.position = model.robot_start;
+  s.heading_rad = model.robot_heading_rad;
+  s.rng.seed(seed);
+  s.human_hint.assign(model.humans.size(), 0);
+  for (size_t h = 0; h < model.humans.size(); ++h) {
+    s.humans.push_back(model.humans[h].position_at(0.0, &s.human_hint[h]));
+  }
+  return s;
+}
+
+void advance(const WorldModel& model, WorldState& state, int64_t dt_us) {
+  const int64_t max_us = std::max<int64_t>(1, std::llround(model.max_step_s * 1e6));
+  while (dt_us > 0) {
+    const int64_t h = std::min(dt_us, max_us);
+    step(model, state, h);
+    dt_us -= h;
+  }
+}
+
+double arm_tilt_rad(double servo1_deg, double servo2_deg) {
+  const double a = (90.0 - servo1_deg) * kDegToRad, b = (90.0 - servo2_deg) * kDegToRad;
+  // the tip is L (sin b, cos b sin a, cos b cos a); its angle from vertical is acos(z / L)
+  return std::acos(std::clamp(std::cos(b) * std::cos(a), -1.0, 1.0));
+}
+
+Vec2 arm_tip(const WorldModel& model, const WorldState& state) {
+  double a = (90.0 - state.servo1_deg) * kDegToRad, b = (90.0 - state.servo2_deg) * kDegToRad;
+  // the arm cannot tip past the footprint: scale both servo offsets back to the limit
+  const double tilt = arm_tilt_rad(state.servo1_deg, state.servo2_deg);
+  const double limit = model.platform.max_tilt_rad();
+  if (tilt > limit) {
+    const double f = limit / tilt;
+    a *= f;
+    b *= f;
+  }
+  const double l = model.platform.arm_length_m;
+  const Vec2 tip_body(l * std::sin(b), l * std::cos(b) * std::sin(a));
+  return state.position + rotate(tip_body, state.heading_rad);
+}
+
+Beam sensor_beam(const WorldModel& model, const WorldState& state, int k) {
+  const double bearing = controller::kSensorBearingDeg[k] * kDegToRad + state.heading_rad;
+  return {state.position + model.sonar.ring_radius_m * unit(bearing), bearing,
+          0.5 * model.sonar.cone_deg * kDegToRad};
+}
+
+Ping ping(const WorldModel& model, WorldState& state, int k) {
+  const SonarSpec& sp = model.sonar;
+  const Beam beam = sensor_beam(model, state, k);
+  Ping out;
+  for (size_t h = 0; h < model.humans.size(); ++h) {
+    const auto r = range_to_disc(beam, state.humans[h], model.humans[h].radius_m());
+    if (r && (!out.human_range_m || *r < *out.human_range_m)) out.human_range_m = r;
+  }
+  out.true_range_m = out.human_range_m;
+  for (const Box& box : model.obstacles) {
+    const auto r = range_to_box(beam, box);
+    if (r && (!out.true_range_m || *r < *out.true_range_m)) out.true_range_m = r;
+  }
+
+  // imperfections: always three draws, see the header
+  const double u_drop = uniform01(state.rng);
+  const double u1 = uniform01(state.rng), u2 = uniform01(state.rng);
+  const double gauss = std::sqrt(-2.0 * std::log1p(-u1)) * std::cos(2.0 * std::numbers::pi * u2);
+
+  if (out.true_range_m && *out.true_range_m <= sp.max_range_m && u_drop >= sp.dropout_prob) {
+    double r = std::max(*out.true_range_m, sp.min_range_m) + sp.noise_sd_m * gauss;
+    r = std::clamp(r, sp.min_range_m, sp.max_range_m);
+    r = std::round(r / sp.resolution_m) * sp.resolution_m;
+    out.range_m = r;
+    out.echo_us = std::llround(2.0 * r / speed_of_sound_mps(sp.temperature_c) * 1e6);
+  } else {
+    out.echo_us = std::llround(sp.no_echo_s * 1e6);
+  }
+  out.duration_us = std::llround((sp.trigger_s + sp.burst_s) * 1e6) + out.echo_us;
+  return out;
+}
+
+double clearance_m(const WorldModel& model, const WorldState& state) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t h = 0; h < model.humans.size(); ++h) {
+    best = std::min(best, (state.humans[h] - state.position).norm() - model.platform.base_radius_m -
+                              model.humans[h].radius_m());
+  }
+  return best;
+}
+
+double arm_clearance_m(const WorldModel& model, const WorldState& state) {
+  const Vec2 tip = arm_tip(model, state);
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t h = 0; h < model.humans.size(); ++h) {
+    best = std::min(best, (state.humans[h] - tip).norm() - model.humans[h].radius_m());
+  }
+  return best;
+}
+
+bool touches_obstacle(const WorldModel& model, const Vec2& position) {
+  for (const Box& box : model.obstacles) {
+    if (distance_to_box(box, position) < model.platform.base_radius_m) return true;
+  }
+  return false;
+}
+
+}  // namespace hribench::sim

@@ -1,0 +1,15 @@
+include(GoogleTest)
+function(hribench_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hribench_bench GTest::gtest_main GTest::gmock)
+  target_compile_options(${name} PRIVATE ${HRIBENCH_WARNINGS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30
+    PROPERTIES ENVIRONMENT "HRIBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+hribench_test(kinematics_test sim/kinematics_test.cpp)
+hribench_test(motor_test sim/motor_test.cpp)
+hribench_test(arm_test sim/arm_test.cpp)
+hribench_test(sonar_test sim/sonar_test.cpp)
+hribench_test(algorithm_test controller/algorithm_test.cpp)
+hribench_test(scenario_run_test bench/scenario_run_test.cpp)

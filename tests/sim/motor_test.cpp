@@ -1,0 +1,92 @@
+// Motor spin-up lag against the paper's Table III, and drift-free primitives.
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "hribench/controller/platform.h"
+#include "hribench/sim/world.h"
+
+namespace hribench::sim {
+namespace {
+
+// Drives primitive p at full drive for dt_ms from rest, then stops; returns the state.
+WorldState drive(controller::Primitive p, int dt_ms) {
+  WorldModel model;
+  WorldState s = make_state(model, 1);
+  int8_t d[3];
+  controller::primitive_drive(p, d);
+  for (int i = 0; i < 3; ++i) s.drive[i] = d[i];
+  advance(model, s, int64_t{dt_ms} * 1000);
+  s.drive = {0, 0, 0};
+  advance(model, s, 500'000);  // stop and settle
+  return s;
+}
+
+TEST(Motor, TableThreeRowsWithinOnePointThreeCentimetres) {
+  // Table III of the paper (cm after dt ms at full drive), also in shared/paper/table3.csv
+  const std::vector<std::pair<int, double>> rows = {
+      {2000, 38},   {2000, 38.5}, {2000, 40},   {2500, 50.5},  {2500, 50},  {2500, 50.5},
+      {3000, 59.5}, {3000, 59},   {3000, 59.5}, {5500, 110.5}, {5500, 111}, {5500, 111}};
+  for (const auto& [dt_ms, paper_cm] : rows) {
+    const WorldState s = drive(controller::Primitive::kPlusN, dt_ms);
+    EXPECT_NEAR(s.position.norm() * 100.0, paper_cm, 1.3) << dt_ms << " ms";
+  }
+}
+
+TEST(Motor, DistanceIsTopSpeedTimesTimeLessTheLag) {
+  // first-order lag from rest: d(t) = v (t - tau (1 - exp(-t / tau)))
+  const double v = 0.2045, tau = 0.079, t = 1.0;
+  const WorldState s = drive(controller::Primitive::kMinusM, 1000);
+  EXPECT_NEAR(s.position.norm(), v * (t - tau * (1.0 - std::exp(-t / tau))), 1e-6);
+}
+
+TEST(Motor, PurePrimitivesDoNotRotateAndHoldTheirHeading) {
+  for (int i = 0; i < controller::kNumPrimitives; ++i) {
+    const auto p = static_cast<controller::Primitive>(i);
+    const WorldState s = drive(p, 2000);
+    EXPECT_EQ(s.heading_rad, 0.0) << controller::kPrimitives[i].name;
+    const double heading = std::atan2(s.position.y(), s.position.x()) * 180.0 / std::numbers::pi;
+    EXPECT_NEAR(std::remainder(heading - controller::kPrimitives[i].heading_deg, 360.0), 0.0, 1e-9);
+  }
+}
+
+TEST(Motor, OneWheelAloneTurnsTheBase) {
+  // a single wheel has R w = v_i / 3 of rotation: the base must turn, a check that the
+  // zero rotation above is not a model that cannot rotate
+  WorldModel model;
+  WorldState s = make_state(model, 1);
+  s.drive = {100, 0, 0};
+  advance(model, s, 1'000'000);
+  EXPECT_GT(std::abs(s.heading_rad), 0.1);
+}
+
+}  // namespace
+}  // namespace hribench::sim
+
+namespace hribench::sim {
+namespace {
+
+TEST(Obstacles, BaseDrivenIntoAWallStopsAtItsSurface) {
+  WorldModel model;
+  model.obstacles.push_back({{-2.0, 0.5}, {2.0, 0.6}});  // wall 0.25 m beyond the rim, +y
+  WorldState s = make_state(model, 1);
+  int8_t d[3];
+  controller::primitive_drive(controller::Primitive::kMinusM, d);  // heading 90 deg: +y
+  for (int i = 0; i < 3; ++i) s.drive[i] = d[i];
+  bool blocked = false;
+  for (int i = 0; i < 3000; ++i) {
+    advance(model, s, 1000);
+    EXPECT_GE(distance_to_box(model.obstacles[0], s.position), model.platform.base_radius_m);
+    blocked = blocked || s.blocked;
+  }
+  EXPECT_TRUE(blocked);
+  EXPECT_NEAR(s.position.y(), 0.25, 0.001);  // stopped within one step of the wall
+}
+
+}  // namespace
+}  // namespace hribench::sim
