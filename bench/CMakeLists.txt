@@ -5,7 +5,8 @@ add_library(hribench_bench STATIC
   src/metrics.cpp
   src/runner.cpp
   src/outputs.cpp
-  src/trace.cpp)
+  src/trace.cpp
+  src/gnuplot.cpp)
 target_include_directories(hribench_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(hribench_bench PUBLIC hribench_sim yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)

@@ -45,14 +45,22 @@ struct Range {
 };
 constexpr Range kAnyFinite{};
 /// (0, hi]
-constexpr Range positive_up_to(double hi) { return {0.0, hi, true, false}; }
+constexpr Range positive_up_to(double hi) {
+  return {0.0, hi, true, false};
+}
 /// [lo, hi]
-constexpr Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+constexpr Range closed(double lo, double hi) {
+  return {lo, hi, false, false};
+}
 /// (lo, hi)
-constexpr Range open(double lo, double hi) { return {lo, hi, true, true}; }
+constexpr Range open(double lo, double hi) {
+  return {lo, hi, true, true};
+}
 
 /// Shortest text that reads back as the same double.
-std::string format_number(double v) { return fmt::format("{}", v); }
+std::string format_number(double v) {
+  return fmt::format("{}", v);
+}
 
 /// Optimal-string-alignment edit distance, for "did you mean" hints.
 size_t edit_distance(std::string_view a, std::string_view b) {
@@ -86,10 +94,16 @@ std::string expected_list(std::string_view got, std::span<const std::string_view
     }
   }
   std::string out = fmt::format("(expected: {})", list);
-  if (best_d <= std::max<size_t>(1, std::min(got.size(), best.size()) / 3)) {
+  // close: one edit, or at most half the length of the shorter name
+  if (best_d <= 1 || 2 * best_d <= std::min(got.size(), best.size())) {
     out += fmt::format("; did you mean '{}'?", best);
   }
   return out;
+}
+
+/// Whether a scalar was written as a string: quoted, or tagged !!str.
+bool is_string_scalar(const YAML::Node& n) {
+  return n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str";
 }
 
 /// What a node holds, for "got ..." in messages.
@@ -100,15 +114,11 @@ std::string describe(const YAML::Node& n) {
     case YAML::NodeType::Map:
       return "a map";
     case YAML::NodeType::Scalar:
-      return fmt::format("'{}'", n.Scalar());
+      return is_string_scalar(n) ? fmt::format("the string \"{}\"", n.Scalar())
+                                 : fmt::format("'{}'", n.Scalar());
     default:
       return "nothing";
   }
-}
-
-/// Whether a scalar was written as a string: quoted, or tagged !!str.
-bool is_string_scalar(const YAML::Node& n) {
-  return n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str";
 }
 
 /// A value to read: its node, the key it came under (where a null value is reported) and
@@ -322,7 +332,7 @@ const Section<sim::Leg> kWaitLeg{kLegWhat, kWaitLegFields};
 const Section<sim::HumanSpec> kHuman{"a person", kHumanFields};
 const Section<sim::SonarSpec> kSonar{"sensors", kSonarFields};
 const Section<sim::PlatformSpec> kPlatform{"platform", kPlatformFields};
-const Section<Scenario> kScenario{"the top level", kScenarioFields};
+const Section<Scenario> kScenario{"the scenario", kScenarioFields};
 
 /// Names of the arm mappings, in the order of controller::ArmMapping.
 constexpr std::string_view kArmMappingNames[] = {"geometric", "paper"};
@@ -362,10 +372,14 @@ Entries Reader::entries(const Value& v, const char* what,
                         std::span<const std::string_view> keys) const {
   Entries e{v.where(), {}};
   if (v.node.IsNull()) return e;
-  if (!v.node.IsMap()) fail(v.where(), fmt::format("{} must be a map, got {}", v.name, describe(v.node)));
+  if (!v.node.IsMap()) {
+    fail(v.where(), fmt::format("{} must be a map, got {}", v.name, describe(v.node)));
+  }
   for (auto it = v.node.begin(); it != v.node.end(); ++it) {
     const YAML::Node& key = it->first;
-    if (!key.IsScalar()) fail(key, fmt::format("a key in {} must be a name, got {}", what, describe(key)));
+    if (!key.IsScalar()) {
+      fail(key, fmt::format("a key in {} must be a name, got {}", what, describe(key)));
+    }
     const std::string& name = key.Scalar();
     if (std::find(keys.begin(), keys.end(), name) == keys.end()) {
       fail(key, fmt::format("unknown key '{}' in {} {}", name, what, expected_list(name, keys)));
@@ -406,7 +420,7 @@ const std::string& Reader::scalar(const Value& v, const char* kind) const {
 void Reader::read(const Value& v, const Range& range, double& out) const {
   const std::string& text = scalar(v, "a number");
   if (is_string_scalar(v.node)) {
-    fail(v.node, fmt::format("{} must be a number, got the string \"{}\"", v.name, text));
+    fail(v.node, fmt::format("{} must be a number, got {}", v.name, describe(v.node)));
   }
   // YAML's own spellings of infinity and NaN, then plain decimal or exponent notation
   std::string lower(text);
@@ -425,15 +439,16 @@ void Reader::read(const Value& v, const Range& range, double& out) const {
   if (ec != std::errc() || end != digits.data() + digits.size() || digits[0] == '+') {
     fail(v.node, fmt::format("{} must be a number, got '{}'", v.name, text));
   }
-  if (!std::isfinite(x)) fail(v.node, fmt::format("{} must be a finite number, got {}", v.name, text));
+  if (!std::isfinite(x))
+    fail(v.node, fmt::format("{} must be a finite number, got {}", v.name, text));
   // report the violated end of the range
   if (x < range.lo || (range.lo_open && x == range.lo)) {
-    fail(v.node, fmt::format("{} must be {} {}, got {}", v.name, range.lo_open ? ">" : ">=",
-                             format_number(range.lo), text));
+    fail(v.node, fmt::format("{} must be {} {}, got {}", v.name,
+                             range.lo_open ? ">" : ">=", format_number(range.lo), text));
   }
   if (x > range.hi || (range.hi_open && x == range.hi)) {
-    fail(v.node, fmt::format("{} must be {} {}, got {}", v.name, range.hi_open ? "<" : "<=",
-                             format_number(range.hi), text));
+    fail(v.node, fmt::format("{} must be {} {}, got {}", v.name,
+                             range.hi_open ? "<" : "<=", format_number(range.hi), text));
   }
   out = x;
 }
@@ -446,7 +461,8 @@ void Reader::read(const Value& v, const Range&, uint64_t& out) const {
     return c >= '0' && c <= '9';
   });
   if (is_string_scalar(v.node) || !all_digits) {
-    fail(v.node, fmt::format("{} must be a non-negative integer, got {}", v.name, describe(v.node)));
+    fail(v.node,
+         fmt::format("{} must be a non-negative integer, got {}", v.name, describe(v.node)));
   }
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), out);
   if (ec != std::errc()) {
@@ -461,8 +477,8 @@ void Reader::read(const Value& v, const Range&, std::string& out) const {
 
 void Reader::read(const Value& v, const Range& range, sim::Vec2& out) const {
   if (!v.node.IsSequence() || v.node.size() != 2) {
-    fail(v.where(), fmt::format("{} must be a list of 2 numbers [x, y], got {}", v.name,
-                                describe(v.node)));
+    fail(v.where(),
+         fmt::format("{} must be a list of 2 numbers [x, y], got {}", v.name, describe(v.node)));
   }
   for (int i = 0; i < 2; ++i) {
     const YAML::Node& item = v.node[static_cast<size_t>(i)];
@@ -503,8 +519,9 @@ void Reader::read(const Value& v, const Range&, sim::Leg& out) const {
          "a path leg is either {go, speed_mps} or {wait_s}, not both");
   }
   if (wait == nullptr && go == nullptr) {
-    fail(e.map, speed != nullptr ? "missing required key 'go' in a path leg (speed_mps goes with go)"
-                                 : "a path leg needs either go and speed_mps, or wait_s");
+    fail(e.map, speed != nullptr
+                    ? "missing required key 'go' in a path leg (speed_mps goes with go)"
+                    : "a path leg needs either go and speed_mps, or wait_s");
   }
   out = sim::Leg{};
   out.is_wait = wait != nullptr;
@@ -551,7 +568,8 @@ template <class T>
 void Reader::read(const Value& v, const Range& range, std::vector<T>& out) const {
   out.clear();
   if (v.node.IsNull()) return;
-  if (!v.node.IsSequence()) fail(v.where(), fmt::format("{} must be a list, got {}", v.name, describe(v.node)));
+  if (!v.node.IsSequence())
+    fail(v.where(), fmt::format("{} must be a list, got {}", v.name, describe(v.node)));
   for (size_t i = 0; i < v.node.size(); ++i) {
     const YAML::Node item = v.node[i];
     read({item, item, fmt::format("{}[{}]", v.name, i)}, range, out.emplace_back());
@@ -560,9 +578,15 @@ void Reader::read(const Value& v, const Range& range, std::vector<T>& out) const
 
 // --- writing --------------------------------------------------------------------------
 
-YAML::Node to_node(double v) { return YAML::Node(format_number(v)); }
-YAML::Node to_node(uint64_t v) { return YAML::Node(fmt::format("{}", v)); }
-YAML::Node to_node(const std::string& v) { return YAML::Node(v); }
+YAML::Node to_node(double v) {
+  return YAML::Node(format_number(v));
+}
+YAML::Node to_node(uint64_t v) {
+  return YAML::Node(fmt::format("{}", v));
+}
+YAML::Node to_node(const std::string& v) {
+  return YAML::Node(v);
+}
 YAML::Node to_node(const sim::Vec2& v) {
   YAML::Node n(YAML::NodeType::Sequence);
   n.push_back(to_node(v.x()));
@@ -576,7 +600,9 @@ YAML::Node to_node(controller::AlgorithmId v) {
 YAML::Node to_node(controller::ArmMapping v) {
   return YAML::Node(std::string(kArmMappingNames[static_cast<size_t>(v)]));
 }
-YAML::Node to_node(const sim::Leg& v) { return write_fields(v.is_wait ? kWaitLeg : kGoLeg, v); }
+YAML::Node to_node(const sim::Leg& v) {
+  return write_fields(v.is_wait ? kWaitLeg : kGoLeg, v);
+}
 YAML::Node to_node(const sim::Box& v) {
   YAML::Node corners(YAML::NodeType::Sequence);
   corners.push_back(to_node(v.min));
@@ -586,10 +612,18 @@ YAML::Node to_node(const sim::Box& v) {
   n["box"] = corners;
   return n;
 }
-YAML::Node to_node(const sim::HumanSpec& v) { return write_fields(kHuman, v); }
-YAML::Node to_node(const RobotSpec& v) { return write_fields(kRobot, v); }
-YAML::Node to_node(const sim::SonarSpec& v) { return write_fields(kSonar, v); }
-YAML::Node to_node(const sim::PlatformSpec& v) { return write_fields(kPlatform, v); }
+YAML::Node to_node(const sim::HumanSpec& v) {
+  return write_fields(kHuman, v);
+}
+YAML::Node to_node(const RobotSpec& v) {
+  return write_fields(kRobot, v);
+}
+YAML::Node to_node(const sim::SonarSpec& v) {
+  return write_fields(kSonar, v);
+}
+YAML::Node to_node(const sim::PlatformSpec& v) {
+  return write_fields(kPlatform, v);
+}
 template <class T>
 YAML::Node to_node(const std::vector<T>& v) {
   YAML::Node n(YAML::NodeType::Sequence);
@@ -677,8 +711,8 @@ void check_rules(const Reader& r, const YAML::Node& root, const Scenario& s) {
   const YAML::Node humans = locate(root, "humans");
   for (size_t i = 0; i < s.humans.size(); ++i) {
     const YAML::Node person = humans[i];
-    check_free(r, s, root, find(person, "start").value_or(person),
-               fmt::format("person {}", i + 1), s.humans[i].start, s.humans[i].radius_m);
+    check_free(r, s, root, find(person, "start").value_or(person), fmt::format("person {}", i + 1),
+               s.humans[i].start, s.humans[i].radius_m);
   }
 }
 
@@ -687,7 +721,8 @@ void check_rules(const Reader& r, const YAML::Node& root, const Scenario& s) {
 Scenario parse_scenario(const YAML::Node& root, const std::string& source) {
   const Reader reader(source);
   if (!root.IsDefined() || root.IsNull()) reader.fail(root, "the scenario is empty");
-  if (!root.IsMap()) reader.fail(root, fmt::format("a scenario must be a map, got {}", describe(root)));
+  if (!root.IsMap())
+    reader.fail(root, fmt::format("a scenario must be a map, got {}", describe(root)));
   Scenario s;
   try {
     reader.read_fields({root, root, "the scenario"}, kScenario, s);
@@ -724,7 +759,8 @@ Scenario load_scenario_file(const std::string& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw ScenarioError(path, 0, 0, fmt::format("cannot open the scenario: {}", std::strerror(errno)));
+    throw ScenarioError(path, 0, 0,
+                        fmt::format("cannot open the scenario: {}", std::strerror(errno)));
   }
   std::ostringstream text;
   text << in.rdbuf();
@@ -732,7 +768,9 @@ Scenario load_scenario_file(const std::string& path) {
   return parse_scenario_text(text.str(), path);
 }
 
-YAML::Node scenario_to_yaml(const Scenario& scenario) { return write_fields(kScenario, scenario); }
+YAML::Node scenario_to_yaml(const Scenario& scenario) {
+  return write_fields(kScenario, scenario);
+}
 
 std::string scenario_to_yaml_text(const Scenario& scenario) {
   YAML::Emitter out;

@@ -2,6 +2,8 @@
 // rule (file, line:column and a helpful word in the message) and the YAML round trip.
 #include "hribench/bench/scenario_yaml.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -60,7 +62,8 @@ humans:
 )";
 
 /// `text` with each `from` replaced once by its `to`; a `from` that is not there fails.
-std::string edited(std::string text, const std::vector<std::pair<std::string, std::string>>& edits) {
+std::string edited(std::string text,
+                   const std::vector<std::pair<std::string, std::string>>& edits) {
   for (const auto& [from, to] : edits) {
     const size_t at = text.find(from);
     EXPECT_NE(at, std::string::npos) << "no '" << from << "' to edit";
@@ -234,21 +237,27 @@ TEST(ScenarioYaml, LoadsAFileAndRecordsItsPath) {
 
 struct ErrorCase {
   const char* test_name;
-  std::vector<std::pair<std::string, std::string>> edits;  ///< Applied to kFull.
+  std::vector<std::pair<std::string, std::string>> edits;  ///< Applied to `base`.
   const char* position;                                    ///< "LINE:COLUMN".
   std::vector<const char*> words;                          ///< All in the message.
+  const char* base = kFull;                                ///< The text edited.
 };
+
+void PrintTo(const ErrorCase& c, std::ostream* os) {
+  *os << c.test_name;
+}
 
 class ScenarioYamlError : public ::testing::TestWithParam<ErrorCase> {};
 
 TEST_P(ScenarioYamlError, NamesFileLineColumnAndCause) {
   const ErrorCase& c = GetParam();
-  const std::string text = edited(kFull, c.edits);
+  const std::string text = edited(c.base, c.edits);
   try {
     parse_scenario_text(text, kSource);
     FAIL() << "no error for:\n" << text;
   } catch (const ScenarioError& e) {
     const std::string what = e.what();
+    if (std::getenv("HRIBENCH_PRINT_ERRORS") != nullptr) std::printf("%s\n", e.what());
     EXPECT_THAT(what, HasSubstr(std::string(kSource) + ":" + c.position + ": ")) << what;
     for (const char* word : c.words) EXPECT_THAT(what, HasSubstr(word)) << what;
     EXPECT_EQ(e.file(), kSource);
@@ -258,104 +267,191 @@ TEST_P(ScenarioYamlError, NamesFileLineColumnAndCause) {
 
 const ErrorCase kErrorCases[] = {
     // keys
-    {"UnknownKeyInALeg", {{"speed_mps: 0.5", "sped_mps: 0.5"}}, "18:9",
+    {"UnknownKeyInALeg",
+     {{"speed_mps: 0.5", "sped_mps: 0.5"}},
+     "18:9",
      {"unknown key 'sped_mps' in a path leg", "(expected: go, speed_mps, wait_s)",
       "did you mean 'speed_mps'?"}},
-    {"UnknownTopLevelKey", {{"duration_s: 20", "duration_s: 20\ndurations: 3"}}, "3:1",
+    {"UnknownTopLevelKey",
+     {{"duration_s: 20", "duration_s: 20\ndurations: 3"}},
+     "3:1",
      {"unknown key 'durations'", "did you mean 'duration_s'?"}},
-    {"UnknownKeyInSensors", {{"noise_sd_m: 0.0", "noise_m: 0.0"}}, "23:3",
+    {"UnknownKeyInSensors",
+     {{"noise_sd_m: 0.0", "noise_m: 0.0"}},
+     "23:3",
      {"unknown key 'noise_m' in sensors", "did you mean 'noise_sd_m'?"}},
-    {"MissingRequiredKey", {{"  algorithm: arm-first", "  # algorithm"}}, "6:3",
+    {"MissingRequiredKey",
+     {{"  algorithm: arm-first", "  # algorithm"}},
+     "6:3",
      {"missing required key 'algorithm' in robot"}},
-    {"MissingTopLevelKey", {{"duration_s: 20", "# duration_s"}}, "1:1",
+    {"MissingTopLevelKey",
+     {{"duration_s: 20", "# duration_s"}},
+     "1:1",
      {"missing required key 'duration_s'"}},
-    {"DuplicateKey", {{"seed: 1", "seed: 1\nseed: 2"}}, "4:1",
+    {"DuplicateKey",
+     {{"seed: 1", "seed: 1\nseed: 2"}},
+     "4:1",
      {"duplicate key 'seed'", "first at line 3"}},
     // types
-    {"StringWhereANumberIsExpected", {{"duration_s: 20", "duration_s: twenty"}}, "2:13",
+    {"StringWhereANumberIsExpected",
+     {{"duration_s: 20", "duration_s: twenty"}},
+     "2:13",
      {"duration_s must be a number, got 'twenty'"}},
-    {"QuotedNumberIsAString", {{"duration_s: 20", "duration_s: \"20\""}}, "2:13",
+    {"QuotedNumberIsAString",
+     {{"duration_s: 20", "duration_s: \"20\""}},
+     "2:13",
      {"duration_s must be a number", "string"}},
-    {"ScalarWhereAListIsExpected", {{"start: [0.0, 0.0]", "start: 0.0"}}, "6:10",
+    {"ScalarWhereAListIsExpected",
+     {{"start: [0.0, 0.0]", "start: 0.0"}},
+     "6:10",
      {"start must be a list of 2 numbers [x, y], got '0.0'"}},
-    {"ListOfTheWrongLength", {{"start: [0.0, 0.0]", "start: [0.0, 0.0, 1.0]"}}, "6:10",
+    {"ListOfTheWrongLength",
+     {{"start: [0.0, 0.0]", "start: [0.0, 0.0, 1.0]"}},
+     "6:10",
      {"start must be a list of 2 numbers", "got a list of 3"}},
-    {"StringInAList", {{"start: [0.0, 0.0]", "start: [0.0, north]"}}, "6:16",
+    {"StringInAList",
+     {{"start: [0.0, 0.0]", "start: [0.0, north]"}},
+     "6:16",
      {"start[1] must be a number, got 'north'"}},
-    {"MapWhereAListIsExpected", {{"  - box: [[-3.0, 2.9], [3.0, 3.0]]", "  box: 1"}}, "21:3",
+    {"MapWhereAListIsExpected",
+     {{"  - box: [[-3.0, 2.9], [3.0, 3.0]]", "  box: 1"}},
+     "21:3",
      {"obstacles must be a list, got a map"}},
-    {"NullValue", {{"duration_s: 20", "duration_s:"}}, "2:1",
+    {"NullValue",
+     {{"duration_s: 20", "duration_s:"}},
+     "2:1",
      {"duration_s must be a number, got nothing"}},
-    {"NonIntegerSeed", {{"seed: 1", "seed: 1.5"}}, "3:7",
+    {"NonIntegerSeed",
+     {{"seed: 1", "seed: 1.5"}},
+     "3:7",
      {"seed must be a non-negative integer, got '1.5'"}},
     {"NegativeSeed", {{"seed: 1", "seed: -1"}}, "3:7", {"seed must be a non-negative integer"}},
-    {"InfiniteNumber", {{"duration_s: 20", "duration_s: .inf"}}, "2:13",
+    {"InfiniteNumber",
+     {{"duration_s: 20", "duration_s: .inf"}},
+     "2:13",
      {"duration_s must be a finite number"}},
     {"NotANumber", {{"heading_deg: 0", "heading_deg: .nan"}}, "7:16", {"finite"}},
     // values
-    {"NegativeSpeed", {{"speed_mps: 0.5", "speed_mps: -0.5"}}, "18:20",
+    {"NegativeSpeed",
+     {{"speed_mps: 0.5", "speed_mps: -0.5"}},
+     "18:20",
      {"speed_mps must be > 0, got -0.5"}},
     {"ZeroRadius", {{"radius_m: 0.2", "radius_m: 0"}}, "15:15", {"radius_m must be > 0, got 0"}},
-    {"NegativeRadius", {{"radius_m: 0.2", "radius_m: -0.1"}}, "15:15",
+    {"NegativeRadius",
+     {{"radius_m: 0.2", "radius_m: -0.1"}},
+     "15:15",
      {"radius_m must be > 0, got -0.1"}},
-    {"ZeroBaseRadius", {{"  top_speed_mps: 0.2045", "  base_radius_m: 0"}}, "26:18",
+    {"ZeroBaseRadius",
+     {{"  top_speed_mps: 0.2045", "  base_radius_m: 0"}},
+     "26:18",
      {"base_radius_m must be > 0"}},
-    {"ProbabilityAboveOne", {{"dropout_prob: 0.0", "dropout_prob: 1.5"}}, "24:17",
+    {"ProbabilityAboveOne",
+     {{"dropout_prob: 0.0", "dropout_prob: 1.5"}},
+     "24:17",
      {"dropout_prob must be <= 1, got 1.5"}},
-    {"ProbabilityBelowZero", {{"dropout_prob: 0.0", "dropout_prob: -0.01"}}, "24:17",
+    {"ProbabilityBelowZero",
+     {{"dropout_prob: 0.0", "dropout_prob: -0.01"}},
+     "24:17",
      {"dropout_prob must be >= 0, got -0.01"}},
-    {"NegativeNoise", {{"noise_sd_m: 0.0", "noise_sd_m: -1"}}, "23:15",
+    {"NegativeNoise",
+     {{"noise_sd_m: 0.0", "noise_sd_m: -1"}},
+     "23:15",
      {"noise_sd_m must be >= 0"}},
     {"ZeroDuration", {{"duration_s: 20", "duration_s: 0"}}, "2:13", {"duration_s must be > 0"}},
-    {"DurationOverAnHour", {{"duration_s: 20", "duration_s: 3601"}}, "2:13",
+    {"DurationOverAnHour",
+     {{"duration_s: 20", "duration_s: 3601"}},
+     "2:13",
      {"duration_s must be <= 3600"}},
-    {"NegativeWait", {{"wait_s: 2", "wait_s: -2"}}, "19:15", {"wait_s must be >= 0"}},
-    {"SafeDistanceBeyondRange", {{"safe_distance_m: 0.5", "safe_distance_m: 4.5"}}, "9:20",
+    {"NegativeWait", {{"wait_s: 2", "wait_s: -2"}}, "19:17", {"wait_s must be >= 0"}},
+    {"SafeDistanceBeyondRange",
+     {{"safe_distance_m: 0.5", "safe_distance_m: 4.5"}},
+     "9:20",
      {"safe_distance_m must be <= 4"}},
-    {"ConeOfHalfTheCircle", {{"noise_sd_m: 0.0", "cone_deg: 180"}}, "23:13",
+    {"ConeOfHalfTheCircle",
+     {{"noise_sd_m: 0.0", "cone_deg: 180"}},
+     "23:13",
      {"cone_deg must be < 180"}},
-    {"BelowAbsoluteZero", {{"noise_sd_m: 0.0", "temperature_c: -300"}}, "23:18",
+    {"BelowAbsoluteZero",
+     {{"noise_sd_m: 0.0", "temperature_c: -300"}},
+     "23:18",
      {"temperature_c must be > -273.15"}},
-    {"MinRangeNotBelowMaxRange", {{"noise_sd_m: 0.0", "min_range_m: 2\n  max_range_m: 1"}},
-     "24:16", {"min_range_m (2) must be less than max_range_m (1)"}},
-    {"FootprintWiderThanArm", {{"top_speed_mps: 0.2045", "footprint_radius_m: 0.3"}}, "26:23",
+    {"MinRangeNotBelowMaxRange",
+     {{"noise_sd_m: 0.0", "min_range_m: 2\n  max_range_m: 1"}},
+     "24:16",
+     {"min_range_m (2) must be less than max_range_m (1)"}},
+    {"FootprintWiderThanArm",
+     {{"top_speed_mps: 0.2045", "footprint_radius_m: 0.3"}},
+     "26:23",
      {"footprint_radius_m (0.3) must not exceed arm_length_m (0.21)"}},
-    {"UnknownAlgorithm", {{"algorithm: arm-first", "algorithm: arm-frist"}}, "8:14",
+    {"UnknownAlgorithm",
+     {{"algorithm: arm-first", "algorithm: arm-frist"}},
+     "8:14",
      {"unknown algorithm 'arm-frist'", "arm-first, base-first", "did you mean 'arm-first'?"}},
-    {"UnknownArmMapping", {{"arm_mapping: geometric", "arm_mapping: table"}}, "10:16",
+    {"UnknownArmMapping",
+     {{"arm_mapping: geometric", "arm_mapping: table"}},
+     "10:16",
      {"unknown arm_mapping 'table'", "(expected: geometric, paper)"}},
-    {"NameWithASpace", {{"name: head-on", "name: head on"}}, "1:7",
+    {"NameWithASpace",
+     {{"name: head-on", "name: head on"}},
+     "1:7",
      {"name must be", "A-Z a-z 0-9 . _ -", "got 'head on'"}},
     {"NameLeavingTheDirectory", {{"name: head-on", "name: .."}}, "1:7", {"name must be"}},
-    {"NoPerson", {{"  - start: [2.0, 0.0]", "  []\n  - start: [2.0, 0.0]"}}, "14:3",
-     {"humans must be a list, got"}},
     {"EmptyHumans",
-     {{"humans:                  # 13", "humans: []               # 13"},
-      {"  - start: [2.0, 0.0]    # 14", "people:"}},
-     "13:10", {"humans must list at least one person"}},
+     {{"humans:\n  - start: [1, 0]", "humans: []"}},
+     "6:9",
+     {"humans must list at least one person"},
+     kMinimal},
+    {"NoHumans",
+     {{"humans:\n  - start: [1, 0]", "humans:"}},
+     "6:1",
+     {"humans must list at least one person"},
+     kMinimal},
+    {"HumansNotAList",
+     {{"  - start: [1, 0]", "  start: [1, 0]"}},
+     "7:3",
+     {"humans must be a list, got a map"},
+     kMinimal},
     // legs
-    {"GoWithoutSpeed", {{"        speed_mps: 0.5", "        # no speed"}}, "17:9",
+    {"GoWithoutSpeed",
+     {{"        speed_mps: 0.5", "        # no speed"}},
+     "17:9",
      {"missing required key 'speed_mps' in a path leg"}},
-    {"SpeedWithoutGo", {{"- go: [0.6, 0.0]", "- speed_mps: 1"}, {"        speed_mps: 0.5", ""}},
-     "17:9", {"missing required key 'go'"}},
-    {"GoAndWait", {{"speed_mps: 0.5", "speed_mps: 0.5\n        wait_s: 1"}}, "17:9",
+    {"SpeedWithoutGo",
+     {{"- go: [0.6, 0.0]", "- speed_mps: 1"}, {"        speed_mps: 0.5", ""}},
+     "17:9",
+     {"missing required key 'go'"}},
+    {"GoAndWait",
+     {{"speed_mps: 0.5", "speed_mps: 0.5\n        wait_s: 1"}},
+     "17:9",
      {"either {go, speed_mps} or {wait_s}, not both"}},
     {"EmptyLeg", {{"- wait_s: 2", "- {}"}}, "19:9", {"a path leg needs either"}},
     // obstacles
-    {"BoxCornersSwapped", {{"[[-3.0, 2.9], [3.0, 3.0]]", "[[3.0, 2.9], [-3.0, 3.0]]"}}, "21:10",
+    {"BoxCornersSwapped",
+     {{"[[-3.0, 2.9], [3.0, 3.0]]", "[[3.0, 2.9], [-3.0, 3.0]]"}},
+     "21:10",
      {"box needs xmin < xmax, got xmin 3 and xmax -3"}},
-    {"BoxWithOneCorner", {{"[[-3.0, 2.9], [3.0, 3.0]]", "[[-3.0, 2.9]]"}}, "21:10",
+    {"BoxWithOneCorner",
+     {{"[[-3.0, 2.9], [3.0, 3.0]]", "[[-3.0, 2.9]]"}},
+     "21:10",
      {"box must be a list of 2 corners"}},
-    {"RobotStartsInsideAnObstacle", {{"[[-3.0, 2.9], [3.0, 3.0]]", "[[0.2, -1], [1, 1]]"}},
-     "6:10", {"the robot starts inside obstacle 1 (line 21)", "radius 0.25 m"}},
+    {"RobotStartsInsideAnObstacle",
+     {{"[[-3.0, 2.9], [3.0, 3.0]]", "[[0.2, -1], [1, 1]]"}},
+     "6:10",
+     {"the robot starts inside obstacle 1 (line 21)", "radius 0.25 m"}},
     {"RobotDiscIsThePlatformBase",
      {{"[[-3.0, 2.9], [3.0, 3.0]]", "[[0.4, -1], [1, 1]]"},
       {"top_speed_mps: 0.2045", "base_radius_m: 0.45"}},
-     "6:10", {"the robot starts inside obstacle 1", "radius 0.45 m"}},
-    {"PersonStartsInsideAnObstacle", {{"[[-3.0, 2.9], [3.0, 3.0]]", "[[1.5, -1], [1.9, 1]]"}},
-     "14:12", {"person 1 starts inside obstacle 1", "radius 0.2 m at [2, 0]"}},
+     "6:10",
+     {"the robot starts inside obstacle 1", "radius 0.45 m"}},
+    {"PersonStartsInsideAnObstacle",
+     {{"[[-3.0, 2.9], [3.0, 3.0]]", "[[1.5, -1], [1.9, 1]]"}},
+     "14:12",
+     {"person 1 starts inside obstacle 1", "radius 0.2 m at [2, 0]"}},
     // documents
-    {"SyntaxError", {{"start: [0.0, 0.0]", "start: [0.0, 0.0"}}, "7:14", {"YAML syntax error"}},
+    {"SyntaxError",
+     {{"start: [0.0, 0.0]", "start: [0.0, 0.0"}},
+     "7:3",
+     {"YAML syntax error", "end of sequence flow not found"}},
     {"TwoDocuments", {{"platform:", "---\nplatform:"}}, "26:1", {"one YAML document"}},
 };
 
@@ -364,9 +460,9 @@ INSTANTIATE_TEST_SUITE_P(Rules, ScenarioYamlError, ::testing::ValuesIn(kErrorCas
 
 TEST(ScenarioYaml, AStartClearOfObstaclesIsFine) {
   // the default 0.25 m base next to a box 0.3 m away, a person 0.05 m from another
-  const std::string text = edited(
-      kFull, {{"  - box: [[-3.0, 2.9], [3.0, 3.0]]",
-               "  - box: [[0.3, -1], [1, 1]]\n  - box: [[2.25, -1], [2.5, 1]]"}});
+  const std::string text =
+      edited(kFull, {{"  - box: [[-3.0, 2.9], [3.0, 3.0]]",
+                      "  - box: [[0.3, -1], [1, 1]]\n  - box: [[2.25, -1], [2.5, 1]]"}});
   EXPECT_EQ(parse_scenario_text(text, kSource).obstacles.size(), 2u);
 }
 
@@ -403,6 +499,15 @@ TEST(ScenarioYaml, ErrorWithoutAPositionLeavesItOut) {
   const ScenarioError e("built-in", 0, 0, "bad");
   EXPECT_STREQ(e.what(), "built-in: bad");
   EXPECT_STREQ(ScenarioError("f.yaml", 3, 4, "bad").what(), "f.yaml:3:4: bad");
+  // a document built in code has no positions
+  YAML::Node built = scenario_to_yaml(rich_scenario());
+  built["duration_s"] = "-1";
+  try {
+    parse_scenario(built, "built-in");
+    FAIL() << "no error for a negative duration";
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "built-in: duration_s must be > 0, got -1");
+  }
 }
 
 // --- writing --------------------------------------------------------------------------
@@ -442,10 +547,9 @@ TEST(ScenarioYaml, WritesEveryKeyInSchemaOrder) {
   EXPECT_EQ(keys(y["humans"][0]["path"][0]), (V{"go", "speed_mps"}));
   EXPECT_EQ(keys(y["humans"][0]["path"][1]), (V{"wait_s"}));
   EXPECT_EQ(keys(y["obstacles"][0]), (V{"box"}));
-  EXPECT_EQ(keys(y["sensors"]),
-            (V{"ring_radius_m", "cone_deg", "min_range_m", "max_range_m", "resolution_m",
-               "temperature_c", "noise_sd_m", "dropout_prob", "no_echo_s", "trigger_s",
-               "burst_s"}));
+  EXPECT_EQ(keys(y["sensors"]), (V{"ring_radius_m", "cone_deg", "min_range_m", "max_range_m",
+                                   "resolution_m", "temperature_c", "noise_sd_m", "dropout_prob",
+                                   "no_echo_s", "trigger_s", "burst_s"}));
   EXPECT_EQ(keys(y["platform"]),
             (V{"base_radius_m", "wheel_radius_m", "top_speed_mps", "spin_up_tau_s",
                "spin_down_tau_s", "arm_length_m", "footprint_radius_m", "servo_speed_dps"}));

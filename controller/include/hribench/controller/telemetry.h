@@ -1,0 +1,153 @@
+// The serial protocol between the robot's firmware and a host: telemetry frames from the
+// robot, the start-up configuration command to it. Both sides use this one encoder and
+// decoder, so they agree by construction (docs/telemetry.md).
+//
+// Frame: SYNC (0xA5), LEN (payload bytes, 0..kMaxPayload), TYPE, PAYLOAD, CRC.
+// CRC is CRC-8 (polynomial 0x07, initial 0x00) over LEN, TYPE and PAYLOAD.
+// Multi-byte fields are little-endian. Times are the firmware's now_us().
+#ifndef HRIBENCH_CONTROLLER_TELEMETRY_H_
+#define HRIBENCH_CONTROLLER_TELEMETRY_H_
+
+#include <stdint.h>
+
+#include "hribench/controller/algorithm.h"
+#include "hribench/controller/algorithms.h"
+#include "hribench/controller/board.h"
+#include "hribench/controller/platform.h"
+
+namespace hribench {
+namespace controller {
+namespace telemetry {
+
+/// Protocol version carried in the Hello frame; bump on any incompatible change.
+constexpr uint8_t kProtocolVersion = 1;
+/// First byte of every frame.
+constexpr uint8_t kSync = 0xA5;
+/// Largest payload of any frame type, bytes.
+constexpr uint8_t kMaxPayload = 16;
+/// SYNC + LEN + TYPE + CRC.
+constexpr uint8_t kOverhead = 4;
+/// Largest frame on the wire, bytes.
+constexpr uint8_t kMaxFrame = kMaxPayload + kOverhead;
+/// Serial line speed of UART0, baud (8N1).
+constexpr uint32_t kBaud = 115200;
+/// How long the firmware waits at start-up for a Config frame before using the defaults, ms.
+constexpr uint16_t kConfigTimeoutMs = 1000;
+/// Echo value in a Ping frame meaning "no echo" (the line never rose, or it stayed high
+/// for at least kNoEchoThresholdUs).
+constexpr uint16_t kEchoNone = 0xFFFF;
+
+/// Frame types. Robot-to-host types are below 0x80, host-to-robot ones above.
+enum class Type : uint8_t {
+  kHello = 0x01,      ///< Boot: protocol version, algorithm count, config timeout.
+  kConfigAck = 0x02,  ///< The configuration in force and where it came from.
+  kStart = 0x03,      ///< The algorithm's begin() is called now.
+  kPing = 0x04,       ///< One ping: sensor and echo time.
+  kWheels = 0x05,     ///< A set_wheels call.
+  kArm = 0x06,        ///< A set_arm call.
+  kState = 0x07,      ///< A report_state call.
+  kDropped = 0x08,    ///< Frames dropped since the last one because the TX buffer was full.
+  kConfig = 0x81,     ///< Host to robot: the start-up configuration.
+};
+
+/// The start-up configuration: which algorithm, with which parameters.
+struct Config {
+  AlgorithmId algorithm = AlgorithmId::kArmFirst;  ///< Default: Algorithm 1.
+  Params params;                                   ///< Defaults of Params.
+};
+
+/// One decoded frame. Only the fields of `type` are meaningful.
+struct Frame {
+  Type type = Type::kHello;
+  uint32_t t_us = 0;  ///< kStart, kPing, kWheels, kArm, kState.
+  // kHello
+  uint8_t protocol_version = 0;
+  uint8_t num_algorithms = 0;
+  uint16_t config_timeout_ms = 0;
+  // kConfig, kConfigAck
+  Config config;
+  bool config_from_host = false;  ///< kConfigAck: true when a Config frame was applied.
+  // kPing, kState
+  uint8_t sensor = 0;            ///< 0-based; kState: kNumSensors when none.
+  uint16_t echo_us = kEchoNone;  ///< kPing: echo high time, or kEchoNone.
+  // kWheels
+  int8_t drive[kNumWheels] = {0, 0, 0};
+  // kArm
+  ArmPose arm = kArmUpright;
+  // kState
+  Phase phase = Phase::kIdle;
+  // kDropped
+  uint16_t dropped = 0;
+};
+
+/// Echo time as carried in a Ping frame: kEchoNone for 0 or >= kNoEchoThresholdUs.
+inline uint16_t echo_field(uint32_t echo_us) {
+  return (echo_us == 0 || echo_us >= kNoEchoThresholdUs) ? kEchoNone
+                                                         : static_cast<uint16_t>(echo_us);
+}
+
+/// CRC-8, polynomial 0x07, over `n` bytes, continuing from `crc`.
+uint8_t crc8(const uint8_t* data, uint8_t n, uint8_t crc = 0);
+
+/// Encodes `frame` into `out` (at least kMaxFrame bytes). Returns the frame length, or 0
+/// when the frame holds an invalid value (e.g. an unknown type).
+uint8_t encode(const Frame& frame, uint8_t* out);
+
+/// Validates a configuration: a known algorithm and mapping, a safe distance in
+/// 1..4000 mm. Both ends call it; the firmware falls back to the defaults when it fails.
+bool valid_config(const Config& config);
+
+/// Byte-at-a-time frame decoder with resynchronisation. Feed it bytes; it returns a frame
+/// each time one completes with a good checksum and a well-formed payload. A bad length,
+/// checksum or payload drops the frame and resumes the search for SYNC at the byte after
+/// the bad frame's SYNC, so a SYNC value inside a corrupted frame is not lost.
+class Decoder {
+ public:
+  /// Consumes one byte; true when `out` now holds a complete, valid frame.
+  bool feed(uint8_t byte, Frame* out);
+  /// Forgets a partial frame.
+  void reset() { n_ = 0; }
+
+  /// Frames decoded so far.
+  uint32_t frames() const { return frames_; }
+  /// Frames rejected so far (bad length, checksum, type or payload).
+  uint32_t rejected() const { return rejected_; }
+  /// Bytes skipped while looking for SYNC.
+  uint32_t skipped() const { return skipped_; }
+
+ private:
+  /// Runs the state machine over buf_[0..n_); returns true with a frame in `out`.
+  bool scan(Frame* out);
+
+  uint8_t buf_[kMaxFrame];
+  uint8_t n_ = 0;
+  uint32_t frames_ = 0, rejected_ = 0, skipped_ = 0;
+};
+
+/// Parses a payload of type `type` (as found between TYPE and CRC) into `out`. False when
+/// the length or a value is wrong for the type. Exposed for tests and for recorders.
+bool parse_payload(Type type, const uint8_t* payload, uint8_t len, Frame* out);
+
+}  // namespace telemetry
+
+/// Servo pulse width for an angle, in 0.5 us timer ticks: 500 us at 0 deg to 2500 us at
+/// 180 deg (1500 us upright), the MG995's range. The firmware programs these; firmware-in-
+/// the-loop inverts them with servo_deg_from_pulse_us.
+inline uint16_t servo_pulse_ticks(uint8_t deg) {
+  if (deg > 180) deg = 180;
+  return static_cast<uint16_t>(1000U + (static_cast<uint16_t>(deg) * 200U + 4U) / 9U);
+}
+
+/// Angle commanded by a pulse of `pulse_ns` nanoseconds, rounded to a whole degree and
+/// clamped to [0, 180]. Inverse of servo_pulse_ticks for every whole degree.
+inline uint8_t servo_deg_from_pulse_ns(uint32_t pulse_ns) {
+  if (pulse_ns <= 500000UL) return 0;
+  // (pulse - 500 us) * 180 / 2000 us, rounded
+  const uint32_t deg = ((pulse_ns - 500000UL) * 9UL + 50000UL) / 100000UL;
+  return deg > 180 ? 180 : static_cast<uint8_t>(deg);
+}
+
+}  // namespace controller
+}  // namespace hribench
+
+#endif  // HRIBENCH_CONTROLLER_TELEMETRY_H_
