@@ -47,6 +47,10 @@ void Metrics::observe(const sim::WorldState& state, int64_t dt_us) {
   const bool unsafe = clearance_m_ < safe_m_;
   if (unsafe) {
     s_.time_unsafe_s += dt_s;
+    const bool at_rest = drive_[0] == 0 && drive_[1] == 0 && drive_[2] == 0 &&
+                         arm_.servo1_deg == controller::kServoUprightDeg &&
+                         arm_.servo2_deg == controller::kServoUprightDeg;
+    if (at_rest) s_.time_unsafe_at_rest_s += dt_s;
     if (!in_unsafe_) {
       ++s_.intrusions;
       unsafe_since_us_ = state.t_us;

@@ -56,6 +56,7 @@ nlohmann::ordered_json summary_json(const RunOutput& run) {
   // beyond the contract
   j["safe_distance_m"] = run.safe_distance_m;
   j["intrusions"] = s.intrusions;
+  j["time_unsafe_at_rest_s"] = s.time_unsafe_at_rest_s;
   j["loops"] = s.loops;
   j["mean_loop_s"] = s.mean_loop_s;
   return j;

@@ -214,7 +214,7 @@ YAML::Node to_node(const sim::PlatformSpec& v);
 template <class T>
 YAML::Node to_node(const std::vector<T>& v);
 
-/// Class and type of a pointer to member.
+/// The class of a pointer to member.
 template <class M>
 struct MemberOf;
 template <class C, class T>
@@ -376,7 +376,7 @@ Entries Reader::entries(const Value& v, const char* what,
     fail(v.where(), fmt::format("{} must be a map, got {}", v.name, describe(v.node)));
   }
   for (auto it = v.node.begin(); it != v.node.end(); ++it) {
-    const YAML::Node& key = it->first;
+    const YAML::Node key = it->first;  // a copy: `it->` returns a temporary proxy
     if (!key.IsScalar()) {
       fail(key, fmt::format("a key in {} must be a name, got {}", what, describe(key)));
     }

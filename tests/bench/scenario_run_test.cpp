@@ -133,6 +133,23 @@ TEST(ScenarioRun, SlowWalkerAtOneDecimetrePerSecondNeverReachesTheRobot) {
   }
 }
 
+TEST(ScenarioRun, PersonStandingInTheBlindGapBehindIsNeverAnswered) {
+  // straight behind (180 deg) lies between the cones of sensors 3 and 4; a body 0.75 m
+  // from the centre there reaches into neither, though it is 0.3 m from the rim
+  for (auto algorithm : {kArmFirst, kBaseFirst}) {
+    Scenario s = base_scenario(algorithm, 10.0);
+    sim::HumanSpec h = walker(-2.0, 0.5);
+    h.path[0].target = {-0.75, 0.0};  // arrives at t = 2.5 s
+    s.humans.push_back(h);
+    const RunOutput r = run_native(s, false);
+    EXPECT_EQ(r.summary.arm_reactions + r.summary.base_moves, 0);
+    EXPECT_EQ(r.summary.unanswered_intrusions, 1);
+    EXPECT_NEAR(r.summary.time_unsafe_s, 10.0 - (2.0 - 0.95) / 0.5, 0.01);
+    EXPECT_EQ(r.summary.time_unsafe_at_rest_s, r.summary.time_unsafe_s);
+    EXPECT_NEAR(r.summary.min_clearance_m, 0.3, 1e-9);
+  }
+}
+
 TEST(ScenarioRun, SameRunTwiceGivesIdenticalBytes) {
   Scenario s = base_scenario(kBaseFirst, 10.0);
   s.humans.push_back(walker(2.5, 0.6));

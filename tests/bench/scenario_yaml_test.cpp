@@ -257,6 +257,7 @@ TEST_P(ScenarioYamlError, NamesFileLineColumnAndCause) {
     FAIL() << "no error for:\n" << text;
   } catch (const ScenarioError& e) {
     const std::string what = e.what();
+    // HRIBENCH_PRINT_ERRORS=1 prints every message, to proofread them together
     if (std::getenv("HRIBENCH_PRINT_ERRORS") != nullptr) std::printf("%s\n", e.what());
     EXPECT_THAT(what, HasSubstr(std::string(kSource) + ":" + c.position + ": ")) << what;
     for (const char* word : c.words) EXPECT_THAT(what, HasSubstr(word)) << what;

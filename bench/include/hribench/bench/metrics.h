@@ -22,6 +22,9 @@ struct Summary {
   double contact_time_s = 0.0;                   ///< Time with clearance <= 0.
   std::optional<double> first_contact_s;         ///< Start of the first contact; null with none.
   double time_unsafe_s = 0.0;                    ///< Time with clearance < the safe distance.
+  /// Part of time_unsafe_s with the robot at rest: wheels stopped and arm upright
+  /// (a person inside the safe distance whom the robot is not answering).
+  double time_unsafe_at_rest_s = 0.0;
   int intrusions = 0;                            ///< Episodes with clearance < the safe distance.
   std::optional<double> reaction_latency_s;      ///< Mean, over answered intrusions.
   std::optional<double> max_reaction_latency_s;  ///< Worst answered intrusion.

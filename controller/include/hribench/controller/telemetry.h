@@ -142,6 +142,7 @@ inline uint16_t servo_pulse_ticks(uint8_t deg) {
 /// clamped to [0, 180]. Inverse of servo_pulse_ticks for every whole degree.
 inline uint8_t servo_deg_from_pulse_ns(uint32_t pulse_ns) {
   if (pulse_ns <= 500000UL) return 0;
+  if (pulse_ns >= 2500000UL) return 180;
   // (pulse - 500 us) * 180 / 2000 us, rounded
   const uint32_t deg = ((pulse_ns - 500000UL) * 9UL + 50000UL) / 100000UL;
   return deg > 180 ? 180 : static_cast<uint8_t>(deg);

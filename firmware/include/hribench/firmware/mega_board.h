@@ -1,0 +1,70 @@
+// controller::Board on the real Arduino Mega 2560: six HC-SR04, two L293D, two MG995 and
+// telemetry on UART0. Every blocking call sleeps the CPU (idle mode) between interrupts,
+// which saves power on the robot and lets the simulator skip idle cycles.
+#ifndef HRIBENCH_FIRMWARE_MEGA_BOARD_H_
+#define HRIBENCH_FIRMWARE_MEGA_BOARD_H_
+
+#include <stdint.h>
+
+#include "hribench/controller/board.h"
+#include "hribench/controller/telemetry.h"
+
+namespace hribench {
+namespace firmware {
+
+/// Microseconds since clock_begin(), from Timer5 (0.5 us ticks) extended by its overflow
+/// interrupt; wraps at 2^32 us. Safe to call with interrupts on or off.
+uint32_t clock_us();
+
+/// Starts the Timer5 clock.
+void clock_begin();
+
+/// Sleeps (idle mode) until the next interrupt. Call with interrupts enabled.
+void idle();
+
+/// Sends telemetry frames on UART0 without ever blocking: a frame that does not fit the
+/// transmit buffer is dropped and counted, and a kDropped frame reports the count later.
+class TelemetryLink {
+ public:
+  /// Encodes and queues a frame (t_us is left as given).
+  void send(const controller::telemetry::Frame& frame);
+
+ private:
+  uint16_t dropped_ = 0;
+};
+
+/// The board layer. begin() claims the pins and timers; then the algorithm drives it.
+class MegaBoard final : public controller::Board {
+ public:
+  explicit MegaBoard(TelemetryLink& link) : link_(link) {}
+
+  /// Configures the pins, Timer1 (servos), Timer4 (motor enables), Timer5 (clock) and the
+  /// echo interrupts. Leaves the wheels braked and the arm upright.
+  void begin();
+
+  uint32_t now_us() override { return clock_us(); }
+  uint32_t ping_echo_us(uint8_t sensor) override;
+  void set_wheels(const int8_t drive[controller::kNumWheels]) override;
+  void set_arm(controller::ArmPose pose) override;
+  void wait_ms(uint16_t ms) override;
+  void report_state(controller::Phase phase, uint8_t sensor) override;
+
+  /// Lights the run LED (pin 13): firmware-in-the-loop starts its world clock here.
+  void signal_run();
+
+ private:
+  TelemetryLink& link_;
+};
+
+/// Echo must rise within this long after the trigger or the ping returns 0, us. A
+/// healthy HC-SR04 raises it about 0.5 ms after the trigger.
+constexpr uint32_t kEchoRiseTimeoutUs = 5000;
+/// Longest echo pulse waited for, us; the module's own no-echo pulse is about 38 ms.
+constexpr uint32_t kEchoFallTimeoutUs = 60000;
+/// Trigger pulse width, us (the HC-SR04 needs at least 10).
+constexpr uint32_t kTriggerUs = 10;
+
+}  // namespace firmware
+}  // namespace hribench
+
+#endif  // HRIBENCH_FIRMWARE_MEGA_BOARD_H_
