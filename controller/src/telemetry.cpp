@@ -54,6 +54,8 @@ uint8_t payload_length(Type type) {
       return 6;
     case Type::kDropped:
       return 2;
+    case Type::kLoop:
+      return 4;
     case Type::kConfig:
       return 8;
   }
@@ -127,6 +129,7 @@ uint8_t encode(const Frame& f, uint8_t* out) {
       write_config(w, f.config);
       break;
     case Type::kStart:
+    case Type::kLoop:
       w.u32(f.t_us);
       break;
     case Type::kPing:
@@ -180,6 +183,7 @@ bool parse_payload(Type type, const uint8_t* payload, uint8_t len, Frame* out) {
       if (!valid_config(f.config)) return false;
       break;
     case Type::kStart:
+    case Type::kLoop:
       f.t_us = r.u32();
       break;
     case Type::kPing:

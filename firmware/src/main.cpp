@@ -73,6 +73,10 @@ void start() {
 
 void step() {
   g_algorithm->loop(g_board);
+  tm::Frame f;
+  f.type = tm::Type::kLoop;
+  f.t_us = clock_us();
+  g_link.send(f);
 }
 
 }  // namespace

@@ -41,6 +41,17 @@ double lag(double& v, double target, double dt_s, const PlatformSpec& p) {
   return mean;
 }
 
+// Rotates a robot-frame vector into the world frame by `heading_rad`, through the memo.
+Vec2 to_world(const WorldState& s, double heading_rad, const Vec2& v) {
+  WorldState::Memo& m = s.memo;
+  if (m.heading_rad != heading_rad) {
+    m.heading_rad = heading_rad;
+    m.cos_heading = std::cos(heading_rad);
+    m.sin_heading = std::sin(heading_rad);
+  }
+  return {m.cos_heading * v.x() - m.sin_heading * v.y(), m.sin_heading * v.x() + m.cos_heading * v.y()};
+}
+
 }  // namespace
 
 void step(const WorldModel& model, WorldState& s, int64_t dt_us) {
@@ -59,7 +70,7 @@ void step(const WorldModel& model, WorldState& s, int64_t dt_us) {
   if (!mean_mps.isZero()) {
     const Twist twist = body_twist(mean_mps, p.wheel_radius_m);
     const double mid_heading = s.heading_rad + 0.5 * twist[2] * dt_s;
-    const Vec2 next = s.position + rotate({twist[0], twist[1]}, mid_heading) * dt_s;
+    const Vec2 next = s.position + to_world(s, mid_heading, {twist[0], twist[1]}) * dt_s;
     s.blocked = touches_obstacle(model, next);
     if (!s.blocked) {
       // obstacles stop the base where it is; it never enters one
@@ -112,18 +123,23 @@ double arm_tilt_rad(double servo1_deg, double servo2_deg) {
 }
 
 Vec2 arm_tip(const WorldModel& model, const WorldState& state) {
-  double a = (90.0 - state.servo1_deg) * kDegToRad, b = (90.0 - state.servo2_deg) * kDegToRad;
-  // the arm cannot tip past the footprint: scale both servo offsets back to the limit
-  const double tilt = arm_tilt_rad(state.servo1_deg, state.servo2_deg);
-  const double limit = model.platform.max_tilt_rad();
-  if (tilt > limit) {
-    const double f = limit / tilt;
-    a *= f;
-    b *= f;
+  WorldState::Memo& m = state.memo;
+  if (m.servo1_deg != state.servo1_deg || m.servo2_deg != state.servo2_deg) {
+    m.servo1_deg = state.servo1_deg;
+    m.servo2_deg = state.servo2_deg;
+    double a = (90.0 - state.servo1_deg) * kDegToRad, b = (90.0 - state.servo2_deg) * kDegToRad;
+    // the arm cannot tip past the footprint: scale both servo offsets back to the limit
+    const double tilt = arm_tilt_rad(state.servo1_deg, state.servo2_deg);
+    const double limit = model.platform.max_tilt_rad();
+    if (tilt > limit) {
+      const double f = limit / tilt;
+      a *= f;
+      b *= f;
+    }
+    const double l = model.platform.arm_length_m;
+    m.tip_body_m = {l * std::sin(b), l * std::cos(b) * std::sin(a)};
   }
-  const double l = model.platform.arm_length_m;
-  const Vec2 tip_body(l * std::sin(b), l * std::cos(b) * std::sin(a));
-  return state.position + rotate(tip_body, state.heading_rad);
+  return state.position + to_world(state, state.heading_rad, m.tip_body_m);
 }
 
 Beam sensor_beam(const WorldModel& model, const WorldState& state, int k) {

@@ -47,6 +47,7 @@ enum class Type : uint8_t {
   kArm = 0x06,        ///< A set_arm call.
   kState = 0x07,      ///< A report_state call.
   kDropped = 0x08,    ///< Frames dropped since the last one because the TX buffer was full.
+  kLoop = 0x09,       ///< A pass of the algorithm's loop() ended.
   kConfig = 0x81,     ///< Host to robot: the start-up configuration.
 };
 
@@ -59,7 +60,7 @@ struct Config {
 /// One decoded frame. Only the fields of `type` are meaningful.
 struct Frame {
   Type type = Type::kHello;
-  uint32_t t_us = 0;  ///< kStart, kPing, kWheels, kArm, kState.
+  uint32_t t_us = 0;  ///< kStart, kPing, kWheels, kArm, kState, kLoop.
   // kHello
   uint8_t protocol_version = 0;
   uint8_t num_algorithms = 0;

@@ -3,6 +3,7 @@
 #define HRIBENCH_SIM_WORLD_H_
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -29,6 +30,16 @@ struct WorldState {
   bool blocked = false;            ///< The last step was stopped by an obstacle.
   double travel_m = 0.0;           ///< Path length of the robot so far.
   std::mt19937_64 rng;             ///< The run's one random stream (sensor noise, dropout).
+
+  /// Memo of trigonometry that only changes when the servos or the heading do (most
+  /// steps): the arm tip in the robot frame and the heading's cosine and sine. Keyed by
+  /// the values it was computed from, so writing the fields above directly stays correct.
+  struct Memo {
+    double servo1_deg = -1.0, servo2_deg = -1.0;
+    Vec2 tip_body_m{0.0, 0.0};
+    double heading_rad = NAN, cos_heading = 1.0, sin_heading = 0.0;
+  };
+  mutable Memo memo;
 };
 
 /// A fresh state at t = 0 for `model`, with the run's random stream seeded by `seed`.

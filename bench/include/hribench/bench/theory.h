@@ -1,0 +1,100 @@
+// Theory beside simulation: a person walking straight at the robot, along a sensor's axis,
+// at constant speed. docs/theory.md derives the model; this file computes it, builds the
+// matching scenarios and compares the two.
+#ifndef HRIBENCH_BENCH_THEORY_H_
+#define HRIBENCH_BENCH_THEORY_H_
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hribench/bench/gnuplot.h"
+#include "hribench/bench/scenario.h"
+
+namespace hribench::bench {
+
+/// The constants of the head-on model, all from a scenario's platform, sensors and robot.
+struct ApproachModel {
+  double safe_distance_m = 0.5;   ///< D: a reading below it is an intrusion.
+  double top_speed_mps = 0.2045;  ///< V: base speed on a primitive.
+  double spin_up_tau_s = 0.079;   ///< tau: first-order motor lag.
+  double ping_s = 0.0;            ///< One ping of the approached sensor with the person at D.
+  double sweep_s = 0.0;           ///< One sweep of all six sensors (only the person in view).
+  double response_delay_s = 0.0;  ///< Detection to base start: 0 base-first; arm hold + ping
+                                  ///< (the re-measure) arm-first.
+  /// Earliest base start after the person crosses D: the ping fired right at the crossing.
+  double base_start_min_s() const { return ping_s + response_delay_s; }
+  /// Latest base start: the ping fired just before the crossing, the next one a sweep later.
+  double base_start_max_s() const { return sweep_s + ping_s + response_delay_s; }
+};
+
+/// The model for `scenario`'s platform, sensors, safe distance, holds and algorithm.
+ApproachModel approach_model(const Scenario& scenario);
+
+/// Distance the base has moved u_s after its wheels started from rest, m:
+/// V (u - tau (1 - exp(-u / tau))), 0 for u <= 0.
+double base_escape_m(const ApproachModel& m, double u_s);
+
+/// Clearance s_s after the person crossed D walking at v_mps, with the base starting
+/// base_start_s after the crossing: D - v s + base_escape(s - base_start).
+double approach_clearance_m(const ApproachModel& m, double v_mps, double base_start_s, double s_s);
+
+/// What the model predicts for one walking speed, for the earliest and latest base start.
+struct ApproachPrediction {
+  double v_mps = 0.0;
+  /// Smallest clearance of an intrusion (best: earliest start, worst: latest); nullopt when
+  /// v >= V, where the clearance falls until contact however early the base starts.
+  std::optional<double> min_clearance_best_m, min_clearance_worst_m;
+  /// Time from the crossing to contact; nullopt when the base keeps a clearance > 0.
+  std::optional<double> contact_best_s, contact_worst_s;
+};
+
+/// Smallest clearance for a base start L: at the instant the base matches the person's
+/// speed, s* = tau ln(V / (V - v)) after it started: D - v (L + tau) + (V - v) s*.
+double min_clearance_m(const ApproachModel& m, double v_mps, double base_start_s);
+
+/// Time from the crossing to contact for a base start L, or nullopt (bisection on the
+/// clearance, which falls monotonically until its minimum).
+std::optional<double> contact_after_s(const ApproachModel& m, double v_mps, double base_start_s);
+
+/// Both bounds of the model at speed v_mps.
+ApproachPrediction predict_head_on(const ApproachModel& m, double v_mps);
+
+/// A head-on scenario: robot at the origin facing +x, one person of radius 0.2 m on sensor
+/// 1's axis (30 deg) at rim clearance `start_clearance_m`, walking at `v_mps` through the
+/// robot's centre and on; `duration_s` of simulated time.
+Scenario head_on_scenario(controller::AlgorithmId algorithm, double v_mps,
+                          double start_clearance_m, double duration_s);
+
+/// One simulated head-on run beside its prediction.
+struct TheoryRow {
+  double v_mps = 0.0;
+  controller::AlgorithmId algorithm = controller::AlgorithmId::kArmFirst;
+  int phase = 0;                   ///< Which start offset (shifts the sweep phase at the crossing).
+  double start_clearance_m = 0.0;  ///< Where the person started.
+  double cross_s = 0.0;            ///< When they crossed D: (start - D) / v.
+  double sim_min_clearance_m = 0.0;            ///< Run's minimum clearance.
+  std::optional<double> sim_contact_after_s;   ///< First contact minus cross_s.
+  ApproachPrediction theory;
+  bool agrees = false;  ///< The simulated value lies inside the predicted band (+-5 mm, +-20 ms).
+};
+
+/// Runs every speed in `speeds_mps` under both algorithms with `phases` start offsets
+/// spread over one sweep, and predicts each. `base` supplies platform, sensors and robot
+/// settings (a default Scenario gives the paper's robot).
+std::vector<TheoryRow> compare_head_on(const Scenario& base, const std::vector<double>& speeds_mps,
+                                       int phases);
+
+/// theory.csv: one row per run.
+std::string theory_csv(const std::vector<TheoryRow>& rows);
+
+/// Writes STEM-curve.csv (the model over a fine grid of speeds) and draws STEM: minimum
+/// clearance for v < V and time to contact for v >= V, bands of theory and points of
+/// simulation for both algorithms. Reads `rows_file` (theory.csv, relative to STEM's folder).
+FigureFiles draw_theory_figure(const std::filesystem::path& stem, const std::string& rows_file,
+                               const Scenario& base, double max_speed_mps);
+
+}  // namespace hribench::bench
+
+#endif  // HRIBENCH_BENCH_THEORY_H_

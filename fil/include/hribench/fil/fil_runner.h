@@ -1,0 +1,59 @@
+// Firmware-in-the-loop: the robot's firmware ELF run cycle by cycle on simavr (ATmega2560
+// at 16 MHz) against the simulated world.
+//
+// Simulated parts sit at the firmware's pins (firmware/include/hribench/firmware/pins.h):
+// six HC-SR04 (the echo line rises after the burst and falls after the round trip computed
+// by sim::ping at the trigger), three L293D channels (direction inputs and enables become
+// wheel commands), two servos (pulse widths become servo targets) and UART0 (telemetry in,
+// the start-up configuration out). The world is driven through bench::WorldDriver, so the
+// trace, summary and events are scored exactly as a native run's (docs/fil.md).
+#ifndef HRIBENCH_FIL_FIL_RUNNER_H_
+#define HRIBENCH_FIL_FIL_RUNNER_H_
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "hribench/bench/runner.h"
+#include "hribench/bench/scenario.h"
+
+namespace hribench::fil {
+
+/// A firmware that cannot be loaded or does not behave (never starts, crashes).
+class FilError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// What the harness saw besides the run's outputs.
+struct FilStats {
+  uint64_t cycles = 0;              ///< AVR cycles simulated, boot included.
+  double boot_s = 0.0;              ///< AVR time from reset to the run LED, s.
+  bool config_acked = false;        ///< The firmware acknowledged the configuration sent.
+  uint32_t frames = 0;              ///< Telemetry frames decoded.
+  uint32_t rejected_frames = 0;     ///< Malformed telemetry frames.
+  uint32_t dropped_frames = 0;      ///< Frames the firmware reported dropping (TX full).
+  uint32_t pings = 0;               ///< Triggers answered by the simulated HC-SR04s.
+  uint32_t ping_mismatches = 0;     ///< Firmware-measured echoes more than 2 us off the model.
+  uint32_t bad_triggers = 0;        ///< Trigger pulses shorter than 10 us, or while busy.
+  uint32_t bad_servo_pulses = 0;    ///< Servo pulses outside 400..2600 us (ignored).
+};
+
+/// A finished firmware-in-the-loop run.
+struct FilOutput {
+  bench::RunOutput run;  ///< Same content as run_native's.
+  FilStats stats;
+};
+
+/// Runs `scenario` with the firmware at `elf_path`: sends the scenario's algorithm and
+/// parameters as the start-up configuration, starts the world's clock when the firmware
+/// lights its run LED, and stops after scenario.duration_s. Throws FilError.
+FilOutput run_fil(const bench::Scenario& scenario, const std::string& elf_path,
+                  bool trace = true);
+
+/// AVR clock of the Mega 2560, Hz.
+constexpr uint64_t kAvrHz = 16'000'000;
+
+}  // namespace hribench::fil
+
+#endif  // HRIBENCH_FIL_FIL_RUNNER_H_
