@@ -73,57 +73,10 @@ std::string edited(std::string text,
 }
 
 /// Every field of two scenarios, exactly (source aside).
-void expect_same(const Scenario& a, const Scenario& b) {
-  EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.duration_s, b.duration_s);
-  EXPECT_EQ(a.seed, b.seed);
-  EXPECT_EQ(a.log_period_s, b.log_period_s);
-  EXPECT_EQ(a.robot.start, b.robot.start);
-  EXPECT_EQ(a.robot.heading_deg, b.robot.heading_deg);
-  EXPECT_EQ(a.robot.algorithm, b.robot.algorithm);
-  EXPECT_EQ(a.robot.safe_distance_m, b.robot.safe_distance_m);
-  EXPECT_EQ(a.robot.arm_mapping, b.robot.arm_mapping);
-  EXPECT_EQ(a.robot.arm_hold_s, b.robot.arm_hold_s);
-  EXPECT_EQ(a.robot.base_hold_s, b.robot.base_hold_s);
-  ASSERT_EQ(a.humans.size(), b.humans.size());
-  for (size_t i = 0; i < a.humans.size(); ++i) {
-    EXPECT_EQ(a.humans[i].start, b.humans[i].start);
-    EXPECT_EQ(a.humans[i].radius_m, b.humans[i].radius_m);
-    ASSERT_EQ(a.humans[i].path.size(), b.humans[i].path.size());
-    for (size_t j = 0; j < a.humans[i].path.size(); ++j) {
-      const sim::Leg &p = a.humans[i].path[j], &q = b.humans[i].path[j];
-      EXPECT_EQ(p.is_wait, q.is_wait);
-      EXPECT_EQ(p.target, q.target);
-      EXPECT_EQ(p.speed_mps, q.speed_mps);
-      EXPECT_EQ(p.wait_s, q.wait_s);
-    }
-  }
-  ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
-  for (size_t i = 0; i < a.obstacles.size(); ++i) {
-    EXPECT_EQ(a.obstacles[i].min, b.obstacles[i].min);
-    EXPECT_EQ(a.obstacles[i].max, b.obstacles[i].max);
-  }
-  const sim::SonarSpec &s = a.sensors, &t = b.sensors;
-  EXPECT_EQ(s.ring_radius_m, t.ring_radius_m);
-  EXPECT_EQ(s.cone_deg, t.cone_deg);
-  EXPECT_EQ(s.min_range_m, t.min_range_m);
-  EXPECT_EQ(s.max_range_m, t.max_range_m);
-  EXPECT_EQ(s.resolution_m, t.resolution_m);
-  EXPECT_EQ(s.temperature_c, t.temperature_c);
-  EXPECT_EQ(s.noise_sd_m, t.noise_sd_m);
-  EXPECT_EQ(s.dropout_prob, t.dropout_prob);
-  EXPECT_EQ(s.no_echo_s, t.no_echo_s);
-  EXPECT_EQ(s.trigger_s, t.trigger_s);
-  EXPECT_EQ(s.burst_s, t.burst_s);
-  const sim::PlatformSpec &p = a.platform, &q = b.platform;
-  EXPECT_EQ(p.base_radius_m, q.base_radius_m);
-  EXPECT_EQ(p.wheel_radius_m, q.wheel_radius_m);
-  EXPECT_EQ(p.top_speed_mps, q.top_speed_mps);
-  EXPECT_EQ(p.spin_up_tau_s, q.spin_up_tau_s);
-  EXPECT_EQ(p.spin_down_tau_s, q.spin_down_tau_s);
-  EXPECT_EQ(p.arm_length_m, q.arm_length_m);
-  EXPECT_EQ(p.footprint_radius_m, q.footprint_radius_m);
-  EXPECT_EQ(p.servo_speed_dps, q.servo_speed_dps);
+void expect_same(Scenario a, Scenario b) {
+  // where a scenario came from is not part of what it says
+  a.source = b.source = "";
+  EXPECT_TRUE(a == b) << scenario_to_yaml_text(a) << "\n---\n" << scenario_to_yaml_text(b);
 }
 
 /// A scenario with every field away from its default, values that print long.

@@ -21,6 +21,9 @@ struct RobotSpec {
   controller::ArmMapping arm_mapping = controller::ArmMapping::kGeometric;  ///< arm_mapping.
   double arm_hold_s = 0.2;   ///< arm_hold_s: wait after a new arm pose (Params::arm_hold_ms).
   double base_hold_s = 0.5;  ///< base_hold_s: base drive before re-measure (base_hold_ms).
+
+  /// Field-by-field equality.
+  bool operator==(const RobotSpec&) const = default;
 };
 
 /// A parsed scenario. Validated: every value is in range and the start is free.
@@ -40,6 +43,9 @@ struct Scenario {
   controller::Params params() const;
   /// The const world the simulator runs on.
   sim::WorldModel world_model() const;
+
+  /// Field-by-field equality.
+  bool operator==(const Scenario&) const = default;
 };
 
 }  // namespace hribench::bench

@@ -15,6 +15,9 @@ using Vec2 = Eigen::Vector2d;
 struct Box {
   Vec2 min{0.0, 0.0};  ///< Lower-left corner.
   Vec2 max{0.0, 0.0};  ///< Upper-right corner.
+
+  /// Field-by-field equality.
+  bool operator==(const Box&) const = default;
 };
 
 /// Distance from point p to the box, 0 inside.

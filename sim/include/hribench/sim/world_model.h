@@ -26,6 +26,9 @@ struct PlatformSpec {
   /// Largest tilt from vertical that keeps the tip over the footprint, rad:
   /// asin(footprint / arm length) = 45.6 deg by default.
   double max_tilt_rad() const;
+
+  /// Field-by-field equality.
+  bool operator==(const PlatformSpec&) const = default;
 };
 
 /// HC-SR04 ring: geometry, physics and imperfections.
@@ -41,6 +44,9 @@ struct SonarSpec {
   double no_echo_s = 0.038;     ///< Echo pulse the module gives when it hears nothing.
   double trigger_s = 10e-6;     ///< Trigger pulse width.
   double burst_s = 200e-6;      ///< From trigger end to echo rise: 8 cycles at 40 kHz.
+
+  /// Field-by-field equality.
+  bool operator==(const SonarSpec&) const = default;
 };
 
 /// One leg of a scripted path: walk to `target` at `speed_mps`, or stand for `wait_s`.
@@ -49,6 +55,9 @@ struct Leg {
   Vec2 target{0.0, 0.0};   ///< go: [x, y], m.
   double speed_mps = 0.0;  ///< speed_mps: > 0 for a go leg.
   double wait_s = 0.0;     ///< wait_s: >= 0 for a wait leg.
+
+  /// Field-by-field equality.
+  bool operator==(const Leg&) const = default;
 };
 
 /// A person: a vertical cylinder on a scripted path. After the last leg the person stands.
@@ -56,6 +65,9 @@ struct HumanSpec {
   Vec2 start{0.0, 0.0};   ///< start: [x, y], m.
   double radius_m = 0.2;  ///< radius_m: > 0.
   std::vector<Leg> path;  ///< path: legs in order; may be empty (standing person).
+
+  /// Field-by-field equality.
+  bool operator==(const HumanSpec&) const = default;
 };
 
 /// A scripted path turned into timed straight segments, for lookup by time.
