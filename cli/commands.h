@@ -1,10 +1,12 @@
-// The `hribench` subcommands. Each add_* registers one subcommand on the app; the command
-// runs from its callback and reports failure by throwing CommandError.
+// The `hribench` subcommands. Each *_command.cpp defines one static CommandRegistration;
+// main() adds every registered command to the app in `order`. A command runs from its
+// callback and reports failure by throwing CommandError.
 #ifndef HRIBENCH_CLI_COMMANDS_H_
 #define HRIBENCH_CLI_COMMANDS_H_
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -24,7 +26,23 @@ class CommandError : public std::runtime_error {
 /// Exit status for bad input (scenario errors, bad arguments).
 constexpr int kBadInput = 2;
 
-void add_run_command(CLI::App& app);
+/// Adds one subcommand (its options and callback) to the app.
+using AddCommand = void (*)(CLI::App& app);
+
+/// One entry of the command table.
+struct CommandEntry {
+  int order;       ///< Position in `hribench --help`: smaller first.
+  AddCommand add;  ///< Registers the subcommand.
+};
+
+/// Registers a command at static-initialisation time. A file-local object per command keeps
+/// each command in its own file: adding one touches no shared list.
+struct CommandRegistration {
+  CommandRegistration(int order, AddCommand add);
+};
+
+/// Every registered command, sorted by order.
+const std::vector<CommandEntry>& registered_commands();
 
 }  // namespace hribench::cli
 

@@ -14,7 +14,9 @@ int main(int argc, char** argv) {
       "sensors, run safety algorithms against people walking at it, and score the runs."};
   app.set_version_flag("--version", hribench::bench::kVersion);
   app.require_subcommand(1);
-  hribench::cli::add_run_command(app);
+  for (const hribench::cli::CommandEntry& entry : hribench::cli::registered_commands()) {
+    entry.add(app);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -29,8 +29,6 @@ void run(const RunArgs& args) {
   print_run_line(dir, result);
 }
 
-}  // namespace
-
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand(
@@ -41,4 +39,7 @@ void add_run_command(CLI::App& app) {
   cmd->callback([args] { run(*args); });
 }
 
+const CommandRegistration kRegistration{10, add_run_command};
+
+}  // namespace
 }  // namespace hribench::cli

@@ -1,0 +1,1 @@
+# Tests of the firmware build and firmware-in-the-loop runs.

@@ -1,0 +1,1 @@
+# Tests of the paper reproduction: demo, figures, drive, calibrate, coverage, theory.

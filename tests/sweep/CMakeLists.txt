@@ -1,0 +1,1 @@
+# Tests of sweeps, statistics, shards, merge and the Slurm job array.
