@@ -26,6 +26,9 @@ add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(bench)
 add_subdirectory(cli)
+# the Mega 2560 firmware and firmware-in-the-loop, when gcc-avr and simavr are installed
+add_subdirectory(firmware)
+add_subdirectory(fil)
 
 if(HRIBENCH_BUILD_TESTS)
   enable_testing()

@@ -11,9 +11,8 @@ set(ARDUINO_CORE_DIR ${ARDUINO_AVR_DIR}/cores/arduino)
 if(NOT EXISTS ${ARDUINO_CORE_DIR}/Arduino.h)
   message(FATAL_ERROR "Arduino AVR core not found in ${ARDUINO_AVR_DIR}: run scripts/install-deps")
 endif()
-if(NOT HRIBENCH_CONTROLLER_SOURCES)
-  file(GLOB HRIBENCH_CONTROLLER_SOURCES ${HRIBENCH_ROOT}/controller/src/*.cpp)
-endif()
+# every controller source: the firmware holds every algorithm
+file(GLOB HRIBENCH_CONTROLLER_SOURCES CONFIGURE_DEPENDS ${HRIBENCH_ROOT}/controller/src/*.cpp)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_CXX_STANDARD 14)

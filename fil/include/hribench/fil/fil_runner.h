@@ -27,16 +27,16 @@ class FilError : public std::runtime_error {
 
 /// What the harness saw besides the run's outputs.
 struct FilStats {
-  uint64_t cycles = 0;              ///< AVR cycles simulated, boot included.
-  double boot_s = 0.0;              ///< AVR time from reset to the run LED, s.
-  bool config_acked = false;        ///< The firmware acknowledged the configuration sent.
-  uint32_t frames = 0;              ///< Telemetry frames decoded.
-  uint32_t rejected_frames = 0;     ///< Malformed telemetry frames.
-  uint32_t dropped_frames = 0;      ///< Frames the firmware reported dropping (TX full).
-  uint32_t pings = 0;               ///< Triggers answered by the simulated HC-SR04s.
-  uint32_t ping_mismatches = 0;     ///< Firmware-measured echoes more than 2 us off the model.
-  uint32_t bad_triggers = 0;        ///< Trigger pulses shorter than 10 us, or while busy.
-  uint32_t bad_servo_pulses = 0;    ///< Servo pulses outside 400..2600 us (ignored).
+  uint64_t cycles = 0;            ///< AVR cycles simulated, boot included.
+  double boot_s = 0.0;            ///< AVR time from reset to the run LED, s.
+  bool config_acked = false;      ///< The firmware acknowledged the configuration sent.
+  uint32_t frames = 0;            ///< Telemetry frames decoded.
+  uint32_t rejected_frames = 0;   ///< Malformed telemetry frames.
+  uint32_t dropped_frames = 0;    ///< Frames the firmware reported dropping (TX full).
+  uint32_t pings = 0;             ///< Triggers answered by the simulated HC-SR04s.
+  uint32_t ping_mismatches = 0;   ///< Firmware-measured echoes more than 2 us off the model.
+  uint32_t bad_triggers = 0;      ///< Trigger pulses shorter than 10 us, or while busy.
+  uint32_t bad_servo_pulses = 0;  ///< Servo pulses outside 400..2600 us (ignored).
 };
 
 /// A finished firmware-in-the-loop run.
@@ -48,8 +48,7 @@ struct FilOutput {
 /// Runs `scenario` with the firmware at `elf_path`: sends the scenario's algorithm and
 /// parameters as the start-up configuration, starts the world's clock when the firmware
 /// lights its run LED, and stops after scenario.duration_s. Throws FilError.
-FilOutput run_fil(const bench::Scenario& scenario, const std::string& elf_path,
-                  bool trace = true);
+FilOutput run_fil(const bench::Scenario& scenario, const std::string& elf_path, bool trace = true);
 
 /// AVR clock of the Mega 2560, Hz.
 constexpr uint64_t kAvrHz = 16'000'000;

@@ -1,0 +1,27 @@
+# Firmware-in-the-loop: the firmware ELF on libsimavr against the simulated world.
+# Needs the firmware (firmware/CMakeLists.txt) and Debian's libsimavr-dev and libelf-dev.
+find_path(SIMAVR_INCLUDE_DIR sim_avr.h PATH_SUFFIXES simavr)
+# the static library runs about 15-20% faster than the shared one; it needs libelf
+find_library(SIMAVR_LIBRARY NAMES libsimavr.a simavr)
+find_library(LIBELF_LIBRARY NAMES elf)
+if(NOT HRIBENCH_FIRMWARE_ELF OR NOT SIMAVR_INCLUDE_DIR OR NOT SIMAVR_LIBRARY OR NOT LIBELF_LIBRARY)
+  message(STATUS "hribench: firmware, libsimavr-dev or libelf-dev missing: firmware-in-the-loop "
+                 "(hribench fil) is skipped (run scripts/install-deps)")
+  set(HRIBENCH_HAVE_FIL OFF CACHE INTERNAL "")
+  return()
+endif()
+set(HRIBENCH_HAVE_FIL ON CACHE INTERNAL "")
+
+add_library(hribench_fil STATIC src/fil_runner.cpp)
+target_include_directories(hribench_fil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${PROJECT_SOURCE_DIR}/firmware/include)
+# simavr's headers are C; SYSTEM keeps their warnings out of ours
+target_include_directories(hribench_fil SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIR})
+target_link_libraries(hribench_fil PUBLIC hribench_bench PRIVATE ${SIMAVR_LIBRARY} ${LIBELF_LIBRARY})
+target_compile_options(hribench_fil PRIVATE ${HRIBENCH_WARNINGS})
+
+# `hribench fil`, attached to the command-line tool from here because it needs libsimavr
+target_sources(hribench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fil_command.cpp)
+target_include_directories(hribench PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+target_link_libraries(hribench PRIVATE hribench_fil)
+

@@ -1,0 +1,31 @@
+# The Mega 2560 firmware is cross-compiled in its own CMake project (firmware/mega2560) with
+# the AVR toolchain file; this file builds it as part of the host build when gcc-avr,
+# avr-libc and Debian's Arduino core are installed (scripts/install-deps), and tells the
+# rest of the build where the ELF lands (HRIBENCH_FIRMWARE_ELF).
+set(HRIBENCH_ARDUINO_AVR_DIR /usr/share/arduino/hardware/arduino/avr CACHE PATH
+    "Debian's Arduino AVR core (arduino-core-avr)")
+find_program(HRIBENCH_AVR_SIZE avr-size)
+find_program(HRIBENCH_AVR_OBJCOPY avr-objcopy)
+if(NOT HRIBENCH_HAVE_AVR OR NOT HRIBENCH_AVR_SIZE OR NOT HRIBENCH_AVR_OBJCOPY
+   OR NOT EXISTS ${HRIBENCH_ARDUINO_AVR_DIR}/cores/arduino/Arduino.h)
+  message(STATUS "hribench: gcc-avr, binutils-avr or arduino-core-avr missing: the firmware "
+                 "and firmware-in-the-loop are skipped (run scripts/install-deps)")
+  set(HRIBENCH_FIRMWARE_ELF "" CACHE INTERNAL "")
+  return()
+endif()
+
+include(ExternalProject)
+set(fw_binary_dir ${CMAKE_CURRENT_BINARY_DIR}/mega2560)
+ExternalProject_Add(firmware
+  SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/mega2560
+  BINARY_DIR ${fw_binary_dir}
+  CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/avr-toolchain.cmake
+             -DCMAKE_BUILD_TYPE=MinSizeRel
+             -DARDUINO_AVR_DIR=${HRIBENCH_ARDUINO_AVR_DIR}
+  BUILD_ALWAYS ON
+  INSTALL_COMMAND ""
+  BUILD_BYPRODUCTS ${fw_binary_dir}/hribench-firmware.elf ${fw_binary_dir}/hribench-firmware.hex
+  USES_TERMINAL_BUILD ON)
+set(HRIBENCH_FIRMWARE_ELF ${fw_binary_dir}/hribench-firmware.elf CACHE INTERNAL
+    "The firmware ELF that firmware-in-the-loop tests run")
+message(STATUS "hribench: firmware for the ATmega2560 is built to ${HRIBENCH_FIRMWARE_ELF}")
