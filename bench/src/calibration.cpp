@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Dense>
 #include <fmt/format.h>
+#include <Eigen/Dense>
 
 #include "hribench/bench/csv.h"
 #include "hribench/bench/outputs.h"
@@ -27,9 +27,8 @@ std::vector<SpeedSample> read_speed_table(const std::string& path) {
     out.push_back(s);
   }
   if (out.size() < 2) {
-    throw CsvError(path, 0,
-                   fmt::format("need at least two rows of data to fit a line, found {}",
-                               out.size()));
+    throw CsvError(
+        path, 0, fmt::format("need at least two rows of data to fit a line, found {}", out.size()));
   }
   const auto [lo, hi] = std::minmax_element(
       out.begin(), out.end(), [](const auto& a, const auto& b) { return a.dt_ms < b.dt_ms; });
@@ -81,8 +80,7 @@ nlohmann::ordered_json speed_fit_json(const SpeedFit& fit) {
   j["max_abs_residual_cm"] = fit.max_abs_residual_cm;
   j["r_squared"] = fit.r_squared;
   j["residuals_cm"] = fit.residuals_cm;
-  j["platform"] = {{"top_speed_mps", fit.top_speed_mps()},
-                   {"spin_up_tau_s", fit.spin_up_tau_s()}};
+  j["platform"] = {{"top_speed_mps", fit.top_speed_mps()}, {"spin_up_tau_s", fit.spin_up_tau_s()}};
   return j;
 }
 
@@ -96,8 +94,7 @@ std::string platform_yaml(const SpeedFit& fit) {
 }
 
 FigureFiles draw_calibration_figure(const std::filesystem::path& stem,
-                                    const std::vector<SpeedSample>& samples,
-                                    const SpeedFit& fit) {
+                                    const std::vector<SpeedSample>& samples, const SpeedFit& fit) {
   const std::string name = stem.filename().string();
   std::string data = "dt_ms,dd_cm,fit_cm,residual_cm\n";
   double dt_max = 0.0;
@@ -150,8 +147,7 @@ unset multiplot
 )",
       fmt::arg("v", fit.speed_cm_per_ms), fmt::arg("b", fit.intercept_cm),
       fmt::arg("m", fit.mean_ratio_cm_per_ms), fmt::arg("xmax", x_max), fmt::arg("n", fit.n),
-      fmt::arg("name", name), fmt::arg("rmax", r_max),
-      fmt::arg("rstep", r_max > 2.0 ? 1.0 : 0.5));
+      fmt::arg("name", name), fmt::arg("rmax", r_max), fmt::arg("rstep", r_max > 2.0 ? 1.0 : 0.5));
   return draw_figure(stem, body, FigureSize{640, 560, 11});
 }
 

@@ -83,8 +83,8 @@ CoverageRing SensorCoverage::ring(double clearance_m, double step_deg) {
       int k = next;
       while (!seen[(k + 1) % n]) k = (k + 1) % n;
       const double a = i * step;
-      const double b = a + step;                       // first unseen sample
-      const double c = a + step * (((k - i + n) % n)); // last unseen sample
+      const double b = a + step;                        // first unseen sample
+      const double c = a + step * (((k - i + n) % n));  // last unseen sample
       const double from = boundary_deg(a, b, clearance_m);
       const double to = boundary_deg(c + step, c, clearance_m);
       BearingGap gap{wrap_deg(from), to - from};
@@ -172,9 +172,9 @@ FigureFiles draw_coverage_figure(const std::filesystem::path& stem, SensorCovera
   const double ring_m = coverage.model().sonar.ring_radius_m;
   for (int k = 0; k < controller::kNumSensors; ++k) {
     const double a = controller::kSensorBearingDeg[k] * kDegToRad;
-    sensors += fmt::format(
-        "set label {} '{}' at {:.4f},{:.4f} center front font ',9' tc rgb '#000000'\n", k + 1,
-        k + 1, 0.6 * ring_m * std::cos(a), 0.6 * ring_m * std::sin(a));
+    sensors +=
+        fmt::format("set label {} '{}' at {:.4f},{:.4f} center front font ',9' tc rgb '#000000'\n",
+                    k + 1, k + 1, 0.6 * ring_m * std::cos(a), 0.6 * ring_m * std::sin(a));
   }
   const double rho_max = base_m + max_clearance_m + r_m;
   const double d_rho = base_m + ring.clearance_m + r_m;

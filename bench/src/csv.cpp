@@ -89,9 +89,9 @@ CsvTable parse_csv(const std::string& text, const std::string& source) {
       continue;
     }
     if (fields.size() != table.header.size()) {
-      throw CsvError(source, line_no,
-                     fmt::format("{} field(s), but the header has {}", fields.size(),
-                                 table.header.size()));
+      throw CsvError(
+          source, line_no,
+          fmt::format("{} field(s), but the header has {}", fields.size(), table.header.size()));
     }
     table.rows.push_back(std::move(fields));
     table.lines.push_back(line_no);

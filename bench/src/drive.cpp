@@ -40,7 +40,8 @@ std::optional<controller::Primitive> find_primitive(std::string_view name) {
 
 std::string primitive_names() {
   std::string out;
-  for (const auto& row : controller::kPrimitives) out += (out.empty() ? "" : ", ") + std::string(row.name);
+  for (const auto& row : controller::kPrimitives)
+    out += (out.empty() ? "" : ", ") + std::string(row.name);
   return out;
 }
 

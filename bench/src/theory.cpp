@@ -44,8 +44,7 @@ double base_escape_m(const ApproachModel& m, double u_s) {
   return m.top_speed_mps * (u_s - m.spin_up_tau_s * (1.0 - std::exp(-u_s / m.spin_up_tau_s)));
 }
 
-double approach_clearance_m(const ApproachModel& m, double v_mps, double base_start_s,
-                            double s_s) {
+double approach_clearance_m(const ApproachModel& m, double v_mps, double base_start_s, double s_s) {
   return m.safe_distance_m - v_mps * s_s + base_escape_m(m, s_s - base_start_s);
 }
 
@@ -87,8 +86,8 @@ ApproachPrediction predict_head_on(const ApproachModel& m, double v_mps) {
   return p;
 }
 
-Scenario head_on_scenario(controller::AlgorithmId algorithm, double v_mps,
-                          double start_clearance_m, double duration_s) {
+Scenario head_on_scenario(controller::AlgorithmId algorithm, double v_mps, double start_clearance_m,
+                          double duration_s) {
   Scenario s;
   s.name = fmt::format("head-on-{:.2f}", v_mps);
   s.duration_s = duration_s;
@@ -131,13 +130,14 @@ std::vector<TheoryRow> compare_head_on(const Scenario& base, const std::vector<d
         s.robot.arm_mapping = base.robot.arm_mapping;
         const RunOutput out = run_native(s, false);
         r.sim_min_clearance_m = out.summary.min_clearance_m;
-        if (out.summary.first_contact_s) r.sim_contact_after_s = *out.summary.first_contact_s - r.cross_s;
+        if (out.summary.first_contact_s)
+          r.sim_contact_after_s = *out.summary.first_contact_s - r.cross_s;
 
         // agreement: the same outcome, inside the band
         if (r.theory.contact_best_s && r.theory.contact_worst_s) {
-          r.agrees = r.sim_contact_after_s &&
-                     within(*r.sim_contact_after_s, *r.theory.contact_best_s,
-                            *r.theory.contact_worst_s, kTimeToleranceS);
+          r.agrees =
+              r.sim_contact_after_s && within(*r.sim_contact_after_s, *r.theory.contact_best_s,
+                                              *r.theory.contact_worst_s, kTimeToleranceS);
         } else if (r.theory.min_clearance_best_m && r.theory.min_clearance_worst_m) {
           r.agrees = !r.sim_contact_after_s &&
                      within(r.sim_min_clearance_m, *r.theory.min_clearance_worst_m,
@@ -157,12 +157,12 @@ std::string theory_csv(const std::vector<TheoryRow>& rows) {
       "sim_contact_after_s,theory_min_clearance_best_m,theory_min_clearance_worst_m,"
       "theory_contact_best_s,theory_contact_worst_s,agrees\n";
   for (const auto& r : rows) {
-    out += fmt::format("{:.3f},{},{},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{}\n", r.v_mps,
-                       controller::algorithm_name(r.algorithm), r.phase, r.start_clearance_m,
-                       r.cross_s, r.sim_min_clearance_m, opt(r.sim_contact_after_s),
-                       opt(r.theory.min_clearance_best_m), opt(r.theory.min_clearance_worst_m),
-                       opt(r.theory.contact_best_s), opt(r.theory.contact_worst_s),
-                       r.agrees ? 1 : 0);
+    out +=
+        fmt::format("{:.3f},{},{},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{}\n", r.v_mps,
+                    controller::algorithm_name(r.algorithm), r.phase, r.start_clearance_m,
+                    r.cross_s, r.sim_min_clearance_m, opt(r.sim_contact_after_s),
+                    opt(r.theory.min_clearance_best_m), opt(r.theory.min_clearance_worst_m),
+                    opt(r.theory.contact_best_s), opt(r.theory.contact_worst_s), r.agrees ? 1 : 0);
   }
   return out;
 }

@@ -1,1 +1,3 @@
 # Tests of the paper reproduction: demo, figures, drive, calibrate, coverage, theory.
+hribench_test(demo_test demo_test.cpp)
+target_include_directories(demo_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

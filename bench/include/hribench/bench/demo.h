@@ -1,0 +1,46 @@
+// The paper's evaluation end to end (section III): both experiments under both algorithms
+// with the Fig. 7 / Fig. 8 panels, one side-by-side figure per scenario, and a summary
+// table of the safety metrics of every run.
+#ifndef HRIBENCH_BENCH_DEMO_H_
+#define HRIBENCH_BENCH_DEMO_H_
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "hribench/bench/figures.h"
+#include "hribench/bench/gnuplot.h"
+#include "hribench/bench/runner.h"
+#include "hribench/bench/scenario.h"
+
+namespace hribench::bench {
+
+/// One run of the demo.
+struct DemoRun {
+  std::filesystem::path dir;         ///< OUT/<scenario>-<algorithm>.
+  RunOutput output;                  ///< The run itself.
+  std::vector<FigureFiles> figures;  ///< paths, clearance, reaction.
+};
+
+/// What the demo wrote.
+struct DemoResult {
+  std::vector<DemoRun> runs;             ///< Scenario-major, then algorithm.
+  std::vector<FigureFiles> comparisons;  ///< OUT/<scenario>-compare, one per scenario.
+  std::filesystem::path summary_md;      ///< OUT/summary.md.
+  std::string summary_table;             ///< The Markdown table of summary.md.
+};
+
+/// Runs every scenario under every algorithm in `algorithms`, writes each run directory
+/// (trace.csv, summary.json, events.csv, figure data, panels a-c), one comparison figure
+/// per scenario and OUT/summary.md. Figures need gnuplot; without it, their scripts and
+/// data are still written and FigureFiles::problem says so.
+DemoResult run_demo(const std::vector<Scenario>& scenarios,
+                    const std::vector<controller::AlgorithmId>& algorithms,
+                    const std::filesystem::path& out_dir, const RunFigureOptions& options = {});
+
+/// The Markdown table of the safety metrics, one row per run.
+std::string summary_table_markdown(const std::vector<DemoRun>& runs);
+
+}  // namespace hribench::bench
+
+#endif  // HRIBENCH_BENCH_DEMO_H_

@@ -1,0 +1,84 @@
+#include "hribench/bench/demo.h"
+
+#include <fmt/format.h>
+
+#include "hribench/bench/outputs.h"
+
+namespace hribench::bench {
+namespace {
+
+std::string seconds(const std::optional<double>& s) {
+  return s ? fmt::format("{:.2f}", *s) : "–";
+}
+
+}  // namespace
+
+std::string summary_table_markdown(const std::vector<DemoRun>& runs) {
+  std::string out =
+      "| scenario | algorithm | min clearance (m) | min arm clearance (m) | contacts | "
+      "contact time (s) | time unsafe (s) | of it at rest (s) | intrusions | unanswered | "
+      "mean / max latency (s) | arm reactions | base moves | base travel (m) | pings | "
+      "missed pings |\n"
+      "|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
+  for (const DemoRun& r : runs) {
+    const Summary& s = r.output.summary;
+    out += fmt::format(
+        "| {} | {} | {:.3f} | {:.3f} | {} | {:.2f} | {:.2f} | {:.2f} | {} | {} | {} / {} | {} | "
+        "{} | {:.2f} | {} | {} |\n",
+        r.output.scenario, r.output.algorithm, s.min_clearance_m, s.min_arm_clearance_m, s.contacts,
+        s.contact_time_s, s.time_unsafe_s, s.time_unsafe_at_rest_s, s.intrusions,
+        s.unanswered_intrusions, seconds(s.reaction_latency_s), seconds(s.max_reaction_latency_s),
+        s.arm_reactions, s.base_moves, s.base_travel_m, s.pings, s.missed_pings);
+  }
+  return out;
+}
+
+DemoResult run_demo(const std::vector<Scenario>& scenarios,
+                    const std::vector<controller::AlgorithmId>& algorithms,
+                    const std::filesystem::path& out_dir, const RunFigureOptions& options) {
+  DemoResult result;
+  std::filesystem::create_directories(out_dir);
+  for (const Scenario& base : scenarios) {
+    std::vector<RunOutput> outputs;
+    std::vector<std::string> dirs;
+    for (controller::AlgorithmId id : algorithms) {
+      Scenario s = base;
+      s.robot.algorithm = id;
+      DemoRun run;
+      const std::string name = fmt::format("{}-{}", s.name, controller::algorithm_name(id));
+      run.dir = out_dir / name;
+      run.output = run_native(s, true);
+      write_run_dir(run.dir, run.output);
+      run.figures = draw_run_figures(run.dir, s, run.output, options);
+      outputs.push_back(run.output);
+      dirs.push_back(name);
+      result.runs.push_back(std::move(run));
+    }
+    result.comparisons.push_back(
+        draw_comparison_figure(out_dir / (base.name + "-compare"), base, outputs, dirs, options));
+  }
+
+  // summary.md: the table, then where each figure is
+  result.summary_table = summary_table_markdown(result.runs);
+  std::string md =
+      "# hribench demo: the paper's two experiments under both algorithms\n\n"
+      "Scenarios from the paper's section III-B (Fig. 7: scenario 1, Fig. 8: scenario 2), "
+      "run in the simulator. Distances in m, times in s; clearance is rim to body surface. "
+      "docs/metrics.md defines every column.\n\n" +
+      result.summary_table + "\n## Figures\n\n";
+  for (const DemoRun& r : result.runs) {
+    md += fmt::format("- `{0}/`: `paths.png` (a), `clearance.png` (b), `reaction.png` (c)\n",
+                      r.dir.filename().string());
+  }
+  for (const FigureFiles& f : result.comparisons) {
+    md += fmt::format("- `{}`: both algorithms side by side\n", f.png.filename().string());
+  }
+  md +=
+      "\nEach figure has its gnuplot script (`.gp`) and data beside it; "
+      "`gnuplot NAME.gp` in its folder redraws it.\n";
+  result.summary_md = out_dir / "summary.md";
+  write_file_atomic(result.summary_md, md);
+  return result;
+}
+
+}  // namespace hribench::bench

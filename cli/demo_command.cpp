@@ -1,0 +1,98 @@
+// hribench demo [--out DIR] [--scenarios DIR]: the paper's two experiments under both
+// algorithms, with the Fig. 7 / Fig. 8 panels per run, a side-by-side figure per scenario
+// and DIR/summary.md.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "command_support.h"
+#include "commands.h"
+#include "hribench/bench/demo.h"
+#include "hribench/bench/gnuplot.h"
+#include "hribench/controller/algorithms.h"
+
+namespace hribench::cli {
+namespace {
+
+constexpr const char* kPaperScenarios[] = {"paper-s1.yaml", "paper-s2.yaml"};
+
+struct DemoArgs {
+  std::string out = "out/demo";
+  std::string scenarios;
+};
+
+// The built-in scenario folder: ./scenarios, else the one beside the build folder that
+// holds this executable (build/hribench -> scenarios/).
+std::filesystem::path find_scenarios_dir(const std::string& given) {
+  if (!given.empty()) return given;
+  if (std::filesystem::exists("scenarios/paper-s1.yaml")) return "scenarios";
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path beside = exe.parent_path().parent_path() / "scenarios";
+    if (std::filesystem::exists(beside / "paper-s1.yaml")) return beside;
+  }
+  throw CommandError(kBadInput,
+                     "cannot find the paper's scenarios (scenarios/paper-s1.yaml): run from the "
+                     "project folder or pass --scenarios DIR");
+}
+
+void print_figures(const std::vector<bench::FigureFiles>& figures, const std::string& indent) {
+  for (const bench::FigureFiles& f : figures) {
+    if (f.drawn) {
+      fmt::print("{}{} (+ .svg, .gp)\n", indent, f.png.string());
+    } else {
+      fmt::print("{}{} (script only: {})\n", indent, f.script.string(), f.problem);
+    }
+  }
+}
+
+void demo(const DemoArgs& args) {
+  const std::filesystem::path dir = find_scenarios_dir(args.scenarios);
+  std::vector<bench::Scenario> scenarios;
+  for (const char* file : kPaperScenarios) {
+    scenarios.push_back(load_scenario((dir / file).string(), {}));
+  }
+  std::vector<controller::AlgorithmId> algorithms;
+  for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
+    algorithms.push_back(static_cast<controller::AlgorithmId>(i));
+  }
+  const bool gnuplot = bench::gnuplot_available();
+  const bench::DemoResult result = bench::run_demo(scenarios, algorithms, args.out);
+
+  fmt::print("{}\n", result.summary_table);
+  fmt::print("Wrote, under {}:\n", args.out);
+  for (const bench::DemoRun& r : result.runs) {
+    fmt::print("  {}/: trace.csv, summary.json, events.csv, figure data\n", r.dir.string());
+    print_figures(r.figures, "    ");
+  }
+  print_figures(result.comparisons, "  ");
+  fmt::print("  {}\n", result.summary_md.string());
+  if (!gnuplot) {
+    fmt::print(stderr,
+               "hribench: gnuplot is not installed (Debian: apt-get install gnuplot-nox): wrote "
+               "the data and the .gp scripts, but no PNG or SVG\n");
+  }
+}
+
+void add_demo_command(CLI::App& app) {
+  auto args = std::make_shared<DemoArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "demo",
+      "Reproduce the paper's Fig. 7 and Fig. 8: both paper scenarios under both algorithms, "
+      "figures per run and per scenario, DIR/summary.md");
+  cmd->add_option("--out", args->out, "Output directory")->capture_default_str();
+  cmd->add_option("--scenarios", args->scenarios,
+                  "Folder holding paper-s1.yaml and paper-s2.yaml (default: ./scenarios, or the "
+                  "one beside the build folder)");
+  cmd->callback([args] { demo(*args); });
+}
+
+const CommandRegistration kRegistration{20, add_demo_command};
+
+}  // namespace
+}  // namespace hribench::cli

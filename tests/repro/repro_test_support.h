@@ -1,0 +1,54 @@
+// Helpers the reproduction tests share: scratch folders, the source tree, file checks.
+#ifndef HRIBENCH_TESTS_REPRO_REPRO_TEST_SUPPORT_H_
+#define HRIBENCH_TESTS_REPRO_REPRO_TEST_SUPPORT_H_
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+namespace hribench::repro_test {
+
+/// The project's source folder (ctest sets HRIBENCH_SOURCE_DIR), else the working folder.
+inline std::filesystem::path source_dir() {
+  const char* s = std::getenv("HRIBENCH_SOURCE_DIR");
+  return s ? std::filesystem::path(s) : std::filesystem::current_path();
+}
+
+/// An empty folder under the system's temporary folder, unique to this process and `tag`.
+inline std::filesystem::path fresh_dir(const std::string& tag) {
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / fmt::format("hribench-{}-{}", tag, ::getpid());
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+/// A whole file as text ("" when it cannot be read).
+inline std::string read(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+/// The file starts with the PNG signature and is more than a header.
+inline bool is_png(const std::filesystem::path& p) {
+  const std::string s = read(p);
+  return s.size() > 1000 && s.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+}
+
+/// The file is an SVG document that gnuplot wrote.
+inline bool is_gnuplot_svg(const std::filesystem::path& p) {
+  const std::string s = read(p);
+  return s.find("<svg") != std::string::npos && s.find("Gnuplot") != std::string::npos &&
+         s.find("</svg>") != std::string::npos;
+}
+
+}  // namespace hribench::repro_test
+
+#endif  // HRIBENCH_TESTS_REPRO_REPRO_TEST_SUPPORT_H_
