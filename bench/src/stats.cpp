@@ -26,10 +26,15 @@ uint64_t SplitMix64::next() {
   return mix64(state_);
 }
 
-double SplitMix64::uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+double SplitMix64::uniform01() {
+  return static_cast<double>(next() >> 11) * 0x1.0p-53;
+}
 
 uint64_t SplitMix64::below(uint64_t n) {
-  return static_cast<uint64_t>((static_cast<unsigned __int128>(next()) * n) >> 64);
+  // multiply-shift on the top 32 bits: no division and no 128-bit type (ISO C++ has none);
+  // the bias is below n / 2^32, under 1e-5 for any sample a sweep resamples
+  if (n <= UINT32_MAX) return ((next() >> 32) * n) >> 32;
+  return next() % n;
 }
 
 RateEstimate wilson_interval(size_t k, size_t n, double z) {

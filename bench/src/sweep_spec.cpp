@@ -18,8 +18,8 @@
 namespace hribench::bench {
 namespace {
 
-constexpr std::string_view kSweepKeys[] = {"name", "base",  "scenario", "algorithms",
-                                           "runs_per_point", "seed", "vary", "expanded"};
+constexpr std::string_view kSweepKeys[] = {"name",           "base", "scenario", "algorithms",
+                                           "runs_per_point", "seed", "vary",     "expanded"};
 constexpr std::string_view kKindKeys[] = {"grid", "uniform", "around", "radius_m"};
 /// Salt of the streams that draw uniform/around values, so they never coincide with the
 /// run seeds (which derive from the bare sweep seed).
@@ -49,7 +49,9 @@ std::string list_of(std::span<const std::string_view> names) {
   return out;
 }
 
-bool is_quoted(const YAML::Node& n) { return n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str"; }
+bool is_quoted(const YAML::Node& n) {
+  return n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str";
+}
 
 double read_number(const std::string& source, const YAML::Node& n, const std::string& what) {
   if (!n.IsScalar() || is_quoted(n)) fail(source, n, fmt::format("{} must be a number", what));
@@ -69,8 +71,7 @@ uint64_t read_count(const std::string& source, const YAML::Node& n, const std::s
   const std::string text = n.IsScalar() && !is_quoted(n) ? n.Scalar() : std::string();
   uint64_t v = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || v < lo ||
-      v > hi) {
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi) {
     fail(source, n,
          fmt::format("{} must be a whole number in [{}, {}], got {}", what, lo, hi,
                      n.IsScalar() ? "'" + n.Scalar() + "'" : std::string("a non-scalar")));
@@ -137,8 +138,7 @@ std::string describe(const YAML::Node& n) {
 
 /// Sets `value` at `steps` in `root` (a copy owned by the caller), creating map keys that
 /// are missing; returns an error message, or "" on success.
-std::string apply_path(YAML::Node root, const std::vector<Step>& steps,
-                       const YAML::Node& value) {
+std::string apply_path(YAML::Node root, const std::vector<Step>& steps, const YAML::Node& value) {
   YAML::Node cur;
   cur.reset(root);
   std::string where;
@@ -162,8 +162,8 @@ std::string apply_path(YAML::Node root, const std::vector<Step>& steps,
       cur.reset(next);
     } else {
       if (!cur.IsSequence()) {
-        return fmt::format("'{}' is {}, not a list, so [{}] does not exist", where,
-                           describe(cur), s.index);
+        return fmt::format("'{}' is {}, not a list, so [{}] does not exist", where, describe(cur),
+                           s.index);
       }
       if (s.index >= cur.size()) {
         return fmt::format("index [{}] is past the end of '{}', which has {} item(s)", s.index,
@@ -181,7 +181,9 @@ std::string apply_path(YAML::Node root, const std::vector<Step>& steps,
   return "";
 }
 
-YAML::Node number_node(double v) { return YAML::Node(fmt::format("{}", v)); }
+YAML::Node number_node(double v) {
+  return YAML::Node(fmt::format("{}", v));
+}
 
 /// A drawn value of a random entry, from `rng`.
 YAML::Node draw(const VarySpec& v, SplitMix64& rng) {
@@ -209,10 +211,9 @@ VarySpec read_vary_entry(const std::string& source, const YAML::Node& key,
   if (v.path == "name" || v.path == "seed" || v.path == "robot.algorithm") {
     fail(source, key,
          fmt::format("vary: '{}' cannot be varied: {}", v.path,
-                     v.path == "seed" ? "run seeds derive from the sweep's `seed`"
-                     : v.path == "name"
-                         ? "the scenario name labels every run of the sweep"
-                         : "list the algorithms under `algorithms:` instead"));
+                     v.path == "seed"   ? "run seeds derive from the sweep's `seed`"
+                     : v.path == "name" ? "the scenario name labels every run of the sweep"
+                                        : "list the algorithms under `algorithms:` instead"));
   }
   if (!value.IsMap()) {
     fail(source, value.IsNull() ? key : value,
@@ -223,17 +224,17 @@ VarySpec read_vary_entry(const std::string& source, const YAML::Node& key,
   for (auto it = value.begin(); it != value.end(); ++it) {
     const std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
     if (std::find(std::begin(kKindKeys), std::end(kKindKeys), k) == std::end(kKindKeys)) {
-      fail(source, it->first,
-           fmt::format("vary '{}': unknown key '{}' (expected: {})", v.path, k,
-                       list_of(kKindKeys)));
+      fail(
+          source, it->first,
+          fmt::format("vary '{}': unknown key '{}' (expected: {})", v.path, k, list_of(kKindKeys)));
     }
     if (k == "radius_m") {
       radius_node = it->second;
     } else {
       if (kind_node) {
         fail(source, it->first,
-             fmt::format("vary '{}': give one of grid, uniform, around, not both {} and {}",
-                         v.path, kind, k));
+             fmt::format("vary '{}': give one of grid, uniform, around, not both {} and {}", v.path,
+                         kind, k));
       }
       kind = k;
       kind_node = it->second;
@@ -323,7 +324,9 @@ size_t Sweep::num_replicates() const {
   return num_points() * static_cast<size_t>(runs_per_point);
 }
 
-size_t Sweep::num_runs() const { return num_replicates() * algorithms.size(); }
+size_t Sweep::num_runs() const {
+  return num_replicates() * algorithms.size();
+}
 
 std::vector<size_t> Sweep::grid_indices(size_t point_id) const {
   std::vector<size_t> idx(vary.size(), 0);
@@ -368,7 +371,9 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
   Sweep sw;
   sw.source = source;
   if (!root.IsMap()) fail(source, root, "a sweep file must be a map (name, base, vary, ...)");
-  YAML::Node keys[std::size(kSweepKeys)];
+  // an absent key stays an undefined node (a default YAML::Node is a defined null)
+  std::vector<YAML::Node> keys(std::size(kSweepKeys), YAML::Node(YAML::NodeType::Undefined));
+  std::vector<bool> present(std::size(kSweepKeys), false);
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
     const auto found = std::find(std::begin(kSweepKeys), std::end(kSweepKeys), k);
@@ -376,14 +381,16 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
       fail(source, it->first,
            fmt::format("unknown key '{}' in the sweep (expected: {})", k, list_of(kSweepKeys)));
     }
-    YAML::Node& slot = keys[found - std::begin(kSweepKeys)];
-    if (slot.IsDefined()) fail(source, it->first, fmt::format("duplicate key '{}'", k));
+    const size_t at = static_cast<size_t>(found - std::begin(kSweepKeys));
+    if (present[at]) fail(source, it->first, fmt::format("duplicate key '{}'", k));
+    present[at] = true;
+    YAML::Node& slot = keys[at];
     slot.reset(it->second);
     if (it->second.IsNull()) slot.reset(it->first);  // a null value is reported at its key
   }
   const auto get = [&](std::string_view k) -> const YAML::Node& {
-    return keys[std::find(std::begin(kSweepKeys), std::end(kSweepKeys), k) -
-                std::begin(kSweepKeys)];
+    return keys[static_cast<size_t>(std::find(std::begin(kSweepKeys), std::end(kSweepKeys), k) -
+                                    std::begin(kSweepKeys))];
   };
 
   const YAML::Node& name = get("name");
@@ -407,8 +414,8 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
     sw.base = base.Scalar();
     const std::filesystem::path file = base_dir / sw.base;
     if (!std::filesystem::is_regular_file(file)) {
-      fail(source, base, fmt::format("base scenario '{}' not found (looked for {})", sw.base,
-                                     file.string()));
+      fail(source, base,
+           fmt::format("base scenario '{}' not found (looked for {})", sw.base, file.string()));
     }
     sw.scenario = load_scenario_file(file.string());
   } else {
@@ -443,7 +450,8 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
   }
 
   if (const YAML::Node& r = get("runs_per_point"); r.IsDefined()) {
-    sw.runs_per_point = static_cast<int>(read_count(source, r, "runs_per_point", 1, kMaxRunsPerPoint));
+    sw.runs_per_point =
+        static_cast<int>(read_count(source, r, "runs_per_point", 1, kMaxRunsPerPoint));
   }
   if (const YAML::Node& s = get("seed"); s.IsDefined()) {
     sw.seed = read_count(source, s, "seed", 0, UINT64_MAX);
@@ -539,24 +547,22 @@ std::vector<Replicate> expand_sweep(const Sweep& sweep) {
         rep.scenario = parse_scenario(node, sweep.source);
       } catch (const ScenarioError& e) {
         const std::string context =
-            fmt::format(" (point {}, repetition {}: the values {} together)", p, r,
-                        [&] {
-                          std::string s;
-                          for (size_t j = 0; j < values.size(); ++j) {
-                            s += fmt::format("{}{} = {}", j ? ", " : "", sweep.vary[j].path,
-                                             rep.values[j]);
-                          }
-                          return s;
-                        }());
+            fmt::format(" (point {}, repetition {}: the values {} together)", p, r, [&] {
+              std::string s;
+              for (size_t j = 0; j < values.size(); ++j) {
+                s += fmt::format("{}{} = {}", j ? ", " : "", sweep.vary[j].path, rep.values[j]);
+              }
+              return s;
+            }());
         // blame the first entry that is bad alone; else the combination, at the first entry
         for (size_t j = 0; j < values.size(); ++j) {
           if (auto f = check_alone(sweep, sweep.vary[j], steps[j], values[j])) {
             const FileMark at = sweep.vary[j].kind == VaryKind::kGrid
                                     ? sweep.vary[j].grid_marks[idx[j]]
                                     : sweep.vary[j].value_mark;
-            fail_vary(sweep, sweep.vary[j], at, *f,
-                      fmt::format(" (drawn value {}, point {}, repetition {})", rep.values[j], p,
-                                  r));
+            fail_vary(
+                sweep, sweep.vary[j], at, *f,
+                fmt::format(" (drawn value {}, point {}, repetition {})", rep.values[j], p, r));
           }
         }
         fail(sweep.source, sweep.vary.empty() ? FileMark{} : sweep.vary[0].key_mark,
@@ -570,7 +576,21 @@ std::vector<Replicate> expand_sweep(const Sweep& sweep) {
   return out;
 }
 
-std::string sweep_expanded_yaml(const Sweep& sweep) {
+std::optional<Shard> parse_shard(const std::string& text) {
+  const size_t slash = text.find('/');
+  if (slash == std::string::npos) return std::nullopt;
+  Shard s;
+  const char* b = text.data();
+  const auto [e1, ec1] = std::from_chars(b, b + slash, s.index);
+  const auto [e2, ec2] = std::from_chars(b + slash + 1, b + text.size(), s.count);
+  if (ec1 != std::errc() || e1 != b + slash || ec2 != std::errc() || e2 != b + text.size() ||
+      slash == 0 || slash + 1 == text.size() || s.index < 1 || s.count < 1 || s.index > s.count) {
+    return std::nullopt;
+  }
+  return s;
+}
+
+std::string sweep_expanded_yaml(const Sweep& sweep, const Shard& shard) {
   YAML::Emitter e;
   e << YAML::BeginMap;
   e << YAML::Key << "name" << YAML::Value << sweep.name;
@@ -608,6 +628,9 @@ std::string sweep_expanded_yaml(const Sweep& sweep) {
     << "written by hribench; ignored when this file is read back as a sweep, except base";
   e << YAML::Key << "version" << YAML::Value << kVersion;
   e << YAML::Key << "base" << YAML::Value << sweep.base;
+  if (!shard.whole()) {
+    e << YAML::Key << "shard" << YAML::Value << fmt::format("{}/{}", shard.index, shard.count);
+  }
   e << YAML::Key << "points" << YAML::Value << sweep.num_points();
   e << YAML::Key << "runs" << YAML::Value << sweep.num_runs();
   e << YAML::Key << "run_seed" << YAML::Value

@@ -27,8 +27,8 @@ class SplitMix64 {
   uint64_t next();
   /// Uniform double in [0, 1) with 53 random bits.
   double uniform01();
-  /// Uniform integer in [0, n), n >= 1 (Lemire's multiply-shift; bias below 2^-40 for the
-  /// sample sizes of a sweep).
+  /// Uniform integer in [0, n), n >= 1 (multiply-shift of the top 32 bits; bias below
+  /// n / 2^32, negligible for the sample sizes of a sweep).
   uint64_t below(uint64_t n);
 
  private:

@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,30 +46,30 @@ enum class VaryKind {
 
 /// One entry of `vary:`.
 struct VarySpec {
-  std::string path;              ///< Scenario path as written, e.g. "humans[0].start".
+  std::string path;  ///< Scenario path as written, e.g. "humans[0].start".
   VaryKind kind = VaryKind::kGrid;
-  std::vector<YAML::Node> grid;  ///< kGrid: the values, in order.
-  double lo = 0.0;               ///< kUniform: lower end.
-  double hi = 0.0;               ///< kUniform: upper end (>= lo).
-  double center_x = 0.0;         ///< kAround: disc centre x, m.
-  double center_y = 0.0;         ///< kAround: disc centre y, m.
-  double radius_m = 0.0;         ///< kAround: disc radius, m (> 0).
-  FileMark key_mark;             ///< Where the path is written.
-  FileMark value_mark;           ///< Where its value map is written.
+  std::vector<YAML::Node> grid;      ///< kGrid: the values, in order.
+  double lo = 0.0;                   ///< kUniform: lower end.
+  double hi = 0.0;                   ///< kUniform: upper end (>= lo).
+  double center_x = 0.0;             ///< kAround: disc centre x, m.
+  double center_y = 0.0;             ///< kAround: disc centre y, m.
+  double radius_m = 0.0;             ///< kAround: disc radius, m (> 0).
+  FileMark key_mark;                 ///< Where the path is written.
+  FileMark value_mark;               ///< Where its value map is written.
   std::vector<FileMark> grid_marks;  ///< kGrid: where each value is written.
 };
 
 /// A parsed and validated sweep (the base scenario is valid; the varied values are checked
 /// by expand_sweep).
 struct Sweep {
-  std::string name;        ///< name: titles the report.
-  std::string source;      ///< The sweep file, as given (names it in errors).
-  std::string base;        ///< base: as written; empty when the scenario is inline.
-  Scenario scenario;       ///< The base scenario.
+  std::string name;          ///< name: titles the report.
+  std::string source;        ///< The sweep file, as given (names it in errors).
+  std::string base;          ///< base: as written; empty when the scenario is inline.
+  Scenario scenario;         ///< The base scenario.
   YAML::Node scenario_node;  ///< scenario_to_yaml(scenario): every key, defaults included.
   std::vector<controller::AlgorithmId> algorithms;  ///< algorithms: default the base's.
-  int runs_per_point = 1;  ///< runs_per_point: repetitions of each grid point, >= 1.
-  uint64_t seed = 1;       ///< seed: the root of every run seed and every drawn value.
+  int runs_per_point = 1;      ///< runs_per_point: repetitions of each grid point, >= 1.
+  uint64_t seed = 1;           ///< seed: the root of every run seed and every drawn value.
   std::vector<VarySpec> vary;  ///< vary: in file order.
 
   /// Grid points: the product of the grid sizes (1 without grid entries).
@@ -96,11 +97,11 @@ uint64_t replicate_seed(uint64_t sweep_seed, size_t replicate);
 
 /// One (grid point, repetition) pair: the scenario every algorithm of the pair runs.
 struct Replicate {
-  size_t point_id = 0;               ///< Grid point.
-  size_t repetition = 0;             ///< 0 .. runs_per_point-1.
-  uint64_t seed = 0;                 ///< replicate_seed(); also the scenario's seed.
-  std::vector<std::string> values;   ///< One results.csv cell per vary entry.
-  Scenario scenario;                 ///< Validated; algorithm left at the base's.
+  size_t point_id = 0;              ///< Grid point.
+  size_t repetition = 0;            ///< 0 .. runs_per_point-1.
+  uint64_t seed = 0;                ///< replicate_seed(); also the scenario's seed.
+  std::vector<std::string> values;  ///< One results.csv cell per vary entry.
+  Scenario scenario;                ///< Validated; algorithm left at the base's.
 };
 
 /// Every replicate, in order, each scenario validated by parse_scenario. A path that the
@@ -117,10 +118,31 @@ inline size_t run_algorithm(const Sweep& sweep, size_t run_id) {
   return run_id % sweep.algorithms.size();
 }
 
+/// A slice of a sweep: shard `index` (1-based) of `count`. Shard K of N runs the replicates
+/// [floor((K-1) R / N), floor(K R / N)) of the R replicates, every algorithm of each, so the
+/// pairs of a paired comparison never straddle two shards. {1, 1} is the whole sweep.
+struct Shard {
+  size_t index = 1;  ///< K, 1 .. count.
+  size_t count = 1;  ///< N, >= 1.
+
+  /// First replicate of the shard.
+  size_t first_replicate(size_t replicates) const { return (index - 1) * replicates / count; }
+  /// One past the last replicate of the shard.
+  size_t end_replicate(size_t replicates) const { return index * replicates / count; }
+  /// Whether this is the whole sweep.
+  bool whole() const { return count == 1; }
+  /// Field-by-field equality.
+  bool operator==(const Shard&) const = default;
+};
+
+/// Parses "K/N" (1 <= K <= N); nullopt when malformed.
+std::optional<Shard> parse_shard(const std::string& text);
+
 /// sweep.expanded.yaml: the sweep with the base scenario inline and every default written
-/// out, plus an `expanded:` section (version, counts, the grid points) that readers ignore.
-/// It is itself a sweep file that reproduces the same runs.
-std::string sweep_expanded_yaml(const Sweep& sweep);
+/// out, plus an `expanded:` section (version, counts, the grid points, and the shard when
+/// `shard` is not the whole sweep) that readers ignore. It is itself a sweep file that
+/// reproduces the same runs.
+std::string sweep_expanded_yaml(const Sweep& sweep, const Shard& shard = {});
 
 /// A results.csv cell for a YAML value: a scalar's text, a list as "[a, b]".
 std::string value_cell(const YAML::Node& value);

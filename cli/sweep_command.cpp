@@ -1,0 +1,116 @@
+// hribench sweep SWEEP.yaml [--out DIR] [--jobs N] [--shard K/N]
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "commands.h"
+#include "hribench/bench/results.h"
+#include "hribench/bench/scenario_yaml.h"
+#include "hribench/bench/sweep.h"
+#include "hribench/bench/sweep_runner.h"
+
+namespace hribench::cli {
+namespace {
+
+/// Exit status of a sweep stopped by SIGINT or SIGTERM (128 + SIGINT, as shells report).
+constexpr int kInterrupted = 130;
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_stop_signal(int) {
+  g_stop.store(true);
+  // a second signal ends the process at once; every row written so far is kept
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+struct SweepArgs {
+  std::string sweep;
+  std::string out;
+  int jobs = 0;
+  std::string shard = "1/1";
+  bool no_report = false;
+};
+
+void run(const SweepArgs& args) {
+  // everything is read and checked before anything is written
+  const auto shard = bench::parse_shard(args.shard);
+  if (!shard) {
+    throw CommandError(kBadInput,
+                       fmt::format("--shard: expected K/N with 1 <= K <= N, got '{}'", args.shard));
+  }
+  bench::Sweep sweep;
+  std::vector<bench::Replicate> replicates;
+  try {
+    sweep = bench::load_sweep_file(args.sweep);
+    replicates = bench::expand_sweep(sweep);
+  } catch (const bench::ScenarioError& e) {
+    throw CommandError(kBadInput, e.what());
+  }
+  bench::SweepOptions options;
+  options.out_dir = args.out.empty() ? std::filesystem::path("out") / ("sweep-" + sweep.name)
+                                     : std::filesystem::path(args.out);
+  options.jobs = args.jobs;
+  options.shard = *shard;
+  options.progress = ::isatty(STDERR_FILENO) != 0;
+  options.report = !args.no_report;
+  options.stop = &g_stop;
+
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  bench::SweepOutcome outcome;
+  try {
+    outcome = bench::run_sweep(sweep, replicates, options);
+  } catch (const bench::ResultsError& e) {
+    throw CommandError(kBadInput, e.what());
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+
+  const std::string dir = options.out_dir.string();
+  const std::string shard_note =
+      shard->whole() ? "" : fmt::format(" (shard {}/{})", shard->index, shard->count);
+  if (outcome.torn_row_dropped) {
+    fmt::print(stderr, "hribench: dropped a torn last row of {}/results.csv\n", dir);
+  }
+  if (!outcome.complete) {
+    throw CommandError(
+        kInterrupted,
+        fmt::format("interrupted: {}/results.csv keeps {} of {} runs{}; run the "
+                    "same command again to resume",
+                    dir, outcome.resumed + outcome.ran, outcome.shard_runs, shard_note));
+  }
+  const double rate =
+      outcome.wall_s > 0.0 ? static_cast<double>(outcome.ran) / outcome.wall_s : 0.0;
+  fmt::print("{}: {} runs{}, {} resumed, {} run in {:.2f} s on {} thread(s) ({:.0f} runs/s){}\n",
+             dir, outcome.shard_runs, shard_note, outcome.resumed, outcome.ran, outcome.wall_s,
+             outcome.jobs, rate, options.report ? fmt::format("; see {}/report.md", dir) : "");
+}
+
+void add_sweep_command(CLI::App& app) {
+  auto args = std::make_shared<SweepArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep",
+      "Run a sweep (YAML: base scenario, algorithms, what varies); write DIR/results.csv, "
+      "DIR/report.md with figures, DIR/sweep.expanded.yaml. Resumes an interrupted sweep.");
+  cmd->add_option("sweep", args->sweep, "Sweep file (YAML); see docs/sweeps.md")->required();
+  cmd->add_option("--out", args->out, "Output directory (default: out/sweep-<name>)");
+  cmd->add_option("--jobs", args->jobs, "Worker threads (default: the core count)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--shard", args->shard,
+                  "Run only slice K of N (1-based), e.g. 2/4; merge the slices with "
+                  "`hribench merge` (default: 1/1, the whole sweep)");
+  cmd->add_flag("--no-report", args->no_report,
+                "Write results.csv only (a shard's report is rebuilt by merge anyway)");
+  cmd->callback([args] { run(*args); });
+}
+
+const CommandRegistration kRegistration{50, add_sweep_command};
+
+}  // namespace
+}  // namespace hribench::cli
