@@ -66,7 +66,9 @@ void Metrics::observe(const sim::WorldState& state, int64_t dt_us) {
 }
 
 void Metrics::response(int64_t t_us) {
-  if (!in_unsafe_ || answered_) return;
+  // a command issued before the intrusion began (reported late, as firmware telemetry is)
+  // does not answer it
+  if (!in_unsafe_ || answered_ || t_us < unsafe_since_us_) return;
   answered_ = true;
   const double latency_s = seconds(t_us - unsafe_since_us_);
   latency_sum_s_ += latency_s;

@@ -92,11 +92,15 @@ void shift(uint8_t* buf, uint8_t* n, uint8_t by) {
 }  // namespace
 
 uint8_t crc8(const uint8_t* data, uint8_t n, uint8_t crc) {
+  // four bits at a time through a 16-entry table: kCrcNibble[i] is the CRC register after
+  // shifting i << 4 through four steps of the polynomial. A quarter of the bit-serial loop's
+  // cost on the AVR, for 16 bytes of RAM (tests check it against the bit-serial definition)
+  static const uint8_t kCrcNibble[16] = {0x00, 0x07, 0x0E, 0x09, 0x1C, 0x1B, 0x12, 0x15,
+                                         0x38, 0x3F, 0x36, 0x31, 0x24, 0x23, 0x2A, 0x2D};
   for (uint8_t i = 0; i < n; ++i) {
     crc = static_cast<uint8_t>(crc ^ data[i]);
-    for (uint8_t b = 0; b < 8; ++b) {
-      crc = (crc & 0x80) ? static_cast<uint8_t>((crc << 1) ^ 0x07) : static_cast<uint8_t>(crc << 1);
-    }
+    crc = static_cast<uint8_t>((crc << 4) ^ kCrcNibble[crc >> 4]);
+    crc = static_cast<uint8_t>((crc << 4) ^ kCrcNibble[crc >> 4]);
   }
   return crc;
 }

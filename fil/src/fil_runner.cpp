@@ -36,6 +36,10 @@ constexpr uint64_t kMinTriggerCycles = 10 * kCyclesPerUs;
 // pin changes closer together than this are one actuator command (set_wheels writes the
 // enables, then all direction inputs at once)
 constexpr uint64_t kMotorSettleCycles = 20 * kCyclesPerUs;
+// a firmware-measured echo may differ from the model's by the latency of its edge
+// interrupts: an edge that arrives while another ISR runs (Timer0's millis tick, the UART's
+// transmit) waits for it; up to about 12 us is seen, a quarter of the module's 3 mm step
+constexpr int kEchoToleranceUs = 20;
 // the world is brought up to the AVR's time at least this often
 constexpr uint64_t kLockstepCycles = 1000 * kCyclesPerUs;
 // a firmware that has not lit its run LED by then is broken
@@ -101,8 +105,12 @@ bool same_pose(ctl::ArmPose a, ctl::ArmPose b) {
 
 class Harness {
  public:
-  Harness(const bench::Scenario& scenario, const std::string& elf_path, bool trace)
-      : scenario_(scenario), model_(scenario.world_model()), world_(scenario, model_, trace) {
+  Harness(const bench::Scenario& scenario, const std::string& elf_path, const FilOptions& options)
+      : scenario_(scenario),
+        options_(options),
+        model_(scenario.world_model()),
+        world_(scenario, model_, options.trace) {
+    elf_path_ = elf_path;
     load(elf_path);
     attach();
   }
@@ -120,6 +128,8 @@ class Harness {
   FilOutput run() {
     for (;;) {
       const int state = avr_run(avr_);
+      // callbacks run inside simavr's C code: they record a failure rather than throw
+      if (!error_.empty()) throw FilError(error_);
       if (state == cpu_Done || state == cpu_Crashed) {
         throw FilError("firmware " + std::string(state == cpu_Done ? "stopped" : "crashed") +
                        " at cycle " + std::to_string(avr_->cycle));
@@ -127,7 +137,7 @@ class Harness {
       if (started_) {
         if (avr_->cycle >= end_cycle_) break;
       } else if (avr_->cycle > kBootLimitCycles) {
-        throw FilError("firmware did not light its run LED (pin 13) within 5 s");
+        throw FilError("firmware " + elf_path_ + " did not light its run LED (pin 13) within 5 s");
       }
     }
     FilOutput out;
@@ -384,20 +394,24 @@ class Harness {
     switch (f.type) {
       case tm::Type::kHello:
         if (f.protocol_version != tm::kProtocolVersion) {
-          throw FilError("firmware speaks telemetry protocol " +
-                         std::to_string(f.protocol_version) + ", the host " +
-                         std::to_string(tm::kProtocolVersion));
+          fail("firmware speaks telemetry protocol " + std::to_string(f.protocol_version) +
+               ", the host " + std::to_string(tm::kProtocolVersion));
+        } else if (options_.send_config) {
+          send_config();
         }
-        send_config();
         break;
       case tm::Type::kConfigAck: {
         const tm::Config& c = f.config;
-        stats_.config_acked = f.config_from_host && c.algorithm == sent_config_.algorithm &&
-                              c.params.safe_distance_mm == sent_config_.params.safe_distance_mm &&
-                              c.params.arm_hold_ms == sent_config_.params.arm_hold_ms &&
-                              c.params.base_hold_ms == sent_config_.params.base_hold_ms &&
-                              c.params.arm_mapping == sent_config_.params.arm_mapping;
-        if (!stats_.config_acked) throw FilError("firmware did not accept the configuration");
+        stats_.config_from_host = f.config_from_host;
+        stats_.config = c;
+        const tm::Config want = options_.send_config ? sent_config_ : tm::Config();
+        stats_.config_acked = f.config_from_host == options_.send_config &&
+                              c.algorithm == want.algorithm &&
+                              c.params.safe_distance_mm == want.params.safe_distance_mm &&
+                              c.params.arm_hold_ms == want.params.arm_hold_ms &&
+                              c.params.base_hold_ms == want.params.base_hold_ms &&
+                              c.params.arm_mapping == want.params.arm_mapping;
+        if (!stats_.config_acked) fail("firmware did not acknowledge the configuration sent");
         break;
       }
       case tm::Type::kStart:
@@ -414,21 +428,25 @@ class Harness {
         const uint16_t model = model_echo_[f.sensor];
         const bool agree = (model == tm::kEchoNone || f.echo_us == tm::kEchoNone)
                                ? model == f.echo_us
-                               : std::abs(int{model} - int{f.echo_us}) <= 2;
+                               : std::abs(int{model} - int{f.echo_us}) <= kEchoToleranceUs;
         if (!agree) ++stats_.ping_mismatches;
         break;
       }
       case tm::Type::kWheels:
         // a repeated command leaves the pins alone, but it is still the algorithm's answer
-        // to an intrusion: tell the metrics, as a native run does
-        if (started_ && same_drive(f.drive, applied_drive_.data())) {
+        // to an intrusion: tell the metrics, as a native run does. A repeat is a frame equal
+        // to the previous one and to what the pins say (the pins carried every change)
+        if (started_ && same_drive(f.drive, frame_drive_.data()) &&
+            same_drive(f.drive, applied_drive_.data())) {
           world_.metrics().on_wheels(f.drive, world_us_of(f.t_us));
         }
+        std::memcpy(frame_drive_.data(), f.drive, sizeof f.drive);
         break;
       case tm::Type::kArm:
-        if (started_ && same_pose(f.arm, applied_arm_)) {
+        if (started_ && same_pose(f.arm, frame_arm_) && same_pose(f.arm, applied_arm_)) {
           world_.metrics().on_arm(f.arm, world_us_of(f.t_us));
         }
+        frame_arm_ = f.arm;
         break;
       case tm::Type::kDropped:
         stats_.dropped_frames += f.dropped;
@@ -438,7 +456,15 @@ class Harness {
     }
   }
 
+  // records the first failure seen inside a simavr callback; run() throws it
+  void fail(const std::string& message) {
+    if (error_.empty()) error_ = message;
+  }
+
   const bench::Scenario& scenario_;
+  const FilOptions options_;
+  std::string error_;
+  std::string elf_path_;
   const sim::WorldModel model_;
   bench::WorldDriver world_;
   avr_t* avr_ = nullptr;
@@ -461,18 +487,21 @@ class Harness {
 
   std::array<bool, 3 * ctl::kNumWheels> motor_level_{};
   std::array<int8_t, ctl::kNumWheels> applied_drive_{};
+  std::array<int8_t, ctl::kNumWheels> frame_drive_{};  // of the last Wheels frame
 
   std::array<uint64_t, 2> servo_rise_{};
   std::array<uint8_t, 2> servo_deg_{ctl::kServoUprightDeg, ctl::kServoUprightDeg};
   std::array<bool, 2> servo_fell_{};
   ctl::ArmPose decoded_arm_ = ctl::kArmUpright;
   ctl::ArmPose applied_arm_ = ctl::kArmUpright;
+  ctl::ArmPose frame_arm_ = ctl::kArmUpright;  // of the last Arm frame
 };
 
 }  // namespace
 
-FilOutput run_fil(const bench::Scenario& scenario, const std::string& elf_path, bool trace) {
-  Harness harness(scenario, elf_path, trace);
+FilOutput run_fil(const bench::Scenario& scenario, const std::string& elf_path,
+                  const FilOptions& options) {
+  Harness harness(scenario, elf_path, options);
   return harness.run();
 }
 

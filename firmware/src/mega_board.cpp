@@ -24,6 +24,10 @@ static_assert(kMotorInA[1].port == 'C' && kMotorInA[1].bit == 2 && kMotorInB[2].
 static_assert(kServoPins[0].port == 'B' && kServoPins[0].bit == 5 && kServoPins[1].bit == 6,
               "servos must be OC1A/OC1B");
 
+// pulse widths waiting for the next TIMER1_COMPC_vect, OCR1A/OCR1B values
+volatile uint16_t g_servo_ocr[2] = {0, 0};
+volatile bool g_servo_pending = false;
+
 // Timer5 overflows since clock_begin()
 volatile uint32_t g_overflows = 0;
 
@@ -77,6 +81,13 @@ void on_echo_edge(uint8_t sensor, bool high) {
 
 void on_clock_overflow() {
   ++g_overflows;
+}
+
+void on_servo_latch() {
+  if (!g_servo_pending) return;
+  OCR1A = g_servo_ocr[0];
+  OCR1B = g_servo_ocr[1];
+  g_servo_pending = false;
 }
 
 }  // namespace detail
@@ -215,9 +226,16 @@ void MegaBoard::begin() {
   ICR1 = kServoFrameTicks - 1;
   OCR1A = controller::servo_pulse_ticks(controller::kServoUprightDeg) - 1;
   OCR1B = controller::servo_pulse_ticks(controller::kServoUprightDeg) - 1;
+  // compare C (no pin) interrupts once per frame after both pulses have ended: the only
+  // moment new pulse widths are written (see TIMER1_COMPC_vect)
+  OCR1C = kServoLatchTicks;
+  TIFR1 = 0xFF;
+  TIMSK1 = _BV(OCIE1C);
   DDRB |= _BV(5) | _BV(6);
+  // the timer stays stopped until signal_run(), so the servo frames start a fixed time
+  // after the run LED whatever the start-up handshake took (the native model relies on it)
   TCCR1A = _BV(COM1A1) | _BV(COM1B1) | _BV(WGM11);
-  TCCR1B = _BV(WGM13) | _BV(WGM12) | _BV(CS11);
+  TCCR1B = _BV(WGM13) | _BV(WGM12);
 
   // run LED off until the algorithm starts
   PORTB = static_cast<uint8_t>(PORTB & ~_BV(7));
@@ -227,6 +245,7 @@ void MegaBoard::begin() {
 
 void MegaBoard::signal_run() {
   PORTB |= _BV(7);
+  TCCR1B |= _BV(CS11);  // servo frames from now on
 }
 
 uint32_t MegaBoard::ping_echo_us(uint8_t sensor) {
@@ -302,10 +321,10 @@ void MegaBoard::set_wheels(const int8_t drive[controller::kNumWheels]) {
 void MegaBoard::set_arm(controller::ArmPose pose) {
   const uint16_t a = controller::servo_pulse_ticks(pose.servo1_deg) - 1;
   const uint16_t b = controller::servo_pulse_ticks(pose.servo2_deg) - 1;
-  // 16-bit registers share one temporary byte with the ISRs' reads: write with interrupts off
   cli();
-  OCR1A = a;
-  OCR1B = b;
+  g_servo_ocr[0] = a;
+  g_servo_ocr[1] = b;
+  g_servo_pending = true;
   sei();
 
   controller::telemetry::Frame f;
@@ -355,6 +374,13 @@ ISR(INT1_vect) {
 }
 ISR(INT0_vect) {
   hribench::firmware::detail::on_echo_edge(5, PIND & _BV(0));
+}
+// New servo pulse widths are written here, 3 ms into the frame, after both pulses ended.
+// The hardware double-buffers OCR1x and takes them at the next frame start; writing only
+// here makes that behaviour independent of the buffering (simavr updates them at once),
+// so a pose always reaches the servos with the first pulse of the next frame.
+ISR(TIMER1_COMPC_vect) {
+  hribench::firmware::detail::on_servo_latch();
 }
 ISR(TIMER5_OVF_vect) {
   hribench::firmware::detail::on_clock_overflow();

@@ -71,6 +71,36 @@ class WorldDriver {
   int64_t end_us_, step_us_, log_us_, next_log_us_;
 };
 
+/// CPU time the Mega's firmware spends in and around each Board call, beyond what the
+/// sonar and the waits take: building and queueing the call's telemetry frame (about
+/// 200 us at 16 MHz), converting an echo to a range, the algorithm's own glue. `*_setup_us`
+/// is charged before the call takes effect (trigger, pin write), the rest after it.
+/// Measured on the firmware ELF in firmware-in-the-loop (docs/timing.md); the native board
+/// charges them to simulated time so native and firmware runs keep the same loop period
+/// and the same instants of actuation. All in us.
+struct FirmwareCosts {
+  int64_t ping_setup_us = 25;         ///< From the call to the trigger's rising edge.
+  int64_t ping_finish_us = 238;       ///< From the echo's fall to the return: no echo.
+  int64_t ping_finish_echo_us = 263;  ///< The same with an echo (range conversion).
+  int64_t wheels_setup_us = 95;       ///< set_wheels: up to the direction-pin write.
+  int64_t wheels_us = 236;            ///< set_wheels: after it (the Wheels frame).
+  int64_t arm_setup_us = 43;          ///< set_arm: up to the new pulse widths.
+  int64_t arm_us = 218;               ///< set_arm: after them (the Arm frame).
+  int64_t state_setup_us = 20;        ///< report_state: before the State frame.
+  int64_t state_us = 215;             ///< report_state: the State frame.
+  int64_t loop_us = 190;              ///< Between two loop() passes: the Loop frame.
+  /// Servo frame, us: Timer1 at 50 Hz, started with the run LED (world t = 0), so frames
+  /// start at whole multiples of it.
+  int64_t servo_frame_us = 20000;
+  /// Where in each frame the firmware writes new pulse widths, us: after the longest
+  /// pulse. A pose set before that point rides the next frame, else the one after; the
+  /// servos know it when that frame's pulse ends (docs/timing.md).
+  int64_t servo_latch_us = 3000;
+};
+
+/// The costs of the shipped firmware (firmware/), as measured.
+constexpr FirmwareCosts kFirmwareCosts{};
+
 /// Runs a scenario natively: its algorithm, on the simulated board, for its duration.
 RunOutput run_native(const Scenario& scenario, bool trace = true);
 

@@ -16,6 +16,7 @@
 
 #include "hribench/bench/runner.h"
 #include "hribench/bench/scenario.h"
+#include "hribench/controller/telemetry.h"
 
 namespace hribench::fil {
 
@@ -27,14 +28,16 @@ class FilError : public std::runtime_error {
 
 /// What the harness saw besides the run's outputs.
 struct FilStats {
-  uint64_t cycles = 0;            ///< AVR cycles simulated, boot included.
-  double boot_s = 0.0;            ///< AVR time from reset to the run LED, s.
-  bool config_acked = false;      ///< The firmware acknowledged the configuration sent.
-  uint32_t frames = 0;            ///< Telemetry frames decoded.
-  uint32_t rejected_frames = 0;   ///< Malformed telemetry frames.
-  uint32_t dropped_frames = 0;    ///< Frames the firmware reported dropping (TX full).
-  uint32_t pings = 0;             ///< Triggers answered by the simulated HC-SR04s.
-  uint32_t ping_mismatches = 0;   ///< Firmware-measured echoes more than 2 us off the model.
+  uint64_t cycles = 0;                   ///< AVR cycles simulated, boot included.
+  double boot_s = 0.0;                   ///< AVR time from reset to the run LED, s.
+  bool config_acked = false;             ///< The firmware acknowledged the configuration sent.
+  bool config_from_host = false;         ///< Its ConfigAck said a host configuration is in force.
+  controller::telemetry::Config config;  ///< The configuration the firmware acknowledged.
+  uint32_t frames = 0;                   ///< Telemetry frames decoded.
+  uint32_t rejected_frames = 0;          ///< Malformed telemetry frames.
+  uint32_t dropped_frames = 0;           ///< Frames the firmware reported dropping (TX full).
+  uint32_t pings = 0;                    ///< Triggers answered by the simulated HC-SR04s.
+  uint32_t ping_mismatches = 0;   ///< Firmware-measured echoes more than 20 us off the model.
   uint32_t bad_triggers = 0;      ///< Trigger pulses shorter than 10 us, or while busy.
   uint32_t bad_servo_pulses = 0;  ///< Servo pulses outside 400..2600 us (ignored).
 };
@@ -45,10 +48,20 @@ struct FilOutput {
   FilStats stats;
 };
 
+/// How to run the firmware.
+struct FilOptions {
+  bool trace = true;        ///< Build trace.csv (off: faster, for tests and sweeps).
+  bool send_config = true;  ///< Answer Hello with the scenario's Config; off: the firmware
+                            ///< waits out kConfigTimeoutMs and runs its defaults.
+};
+
 /// Runs `scenario` with the firmware at `elf_path`: sends the scenario's algorithm and
 /// parameters as the start-up configuration, starts the world's clock when the firmware
-/// lights its run LED, and stops after scenario.duration_s. Throws FilError.
-FilOutput run_fil(const bench::Scenario& scenario, const std::string& elf_path, bool trace = true);
+/// lights its run LED, and stops after scenario.duration_s. Throws FilError when the ELF
+/// cannot be loaded or the firmware misbehaves (never starts, rejects the configuration,
+/// crashes); nothing is written.
+FilOutput run_fil(const bench::Scenario& scenario, const std::string& elf_path,
+                  const FilOptions& options = {});
 
 /// AVR clock of the Mega 2560, Hz.
 constexpr uint64_t kAvrHz = 16'000'000;

@@ -49,7 +49,8 @@ class MegaBoard final : public controller::Board {
   void wait_ms(uint16_t ms) override;
   void report_state(controller::Phase phase, uint8_t sensor) override;
 
-  /// Lights the run LED (pin 13): firmware-in-the-loop starts its world clock here.
+  /// Lights the run LED (pin 13) and starts the servo frames (Timer1): firmware-in-the-loop
+  /// starts its world clock at this edge.
   void signal_run();
 
  private:

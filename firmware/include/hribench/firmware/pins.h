@@ -50,6 +50,9 @@ constexpr PortBit kRunLedPin = {'B', 7, 13};
 
 /// Servo frame: 20 ms (50 Hz) in Timer1 ticks of 0.5 us (prescaler 8 at 16 MHz).
 constexpr uint16_t kServoFrameTicks = 40000;
+/// Timer1 compare C, in ticks: 3 ms into each frame, after the longest (2.5 ms) servo
+/// pulse. Its interrupt writes new pulse widths, which the next frame then carries.
+constexpr uint16_t kServoLatchTicks = 6000;
 /// Motor enable PWM: Timer4 fast PWM, 8 bit, prescaler 64: 16 MHz / 64 / 256 = 977 Hz.
 constexpr uint8_t kEnablePwmTop = 255;
 
