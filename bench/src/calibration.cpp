@@ -13,27 +13,31 @@ namespace hribench::bench {
 
 std::vector<SpeedSample> read_speed_table(const std::string& path) {
   const CsvTable table = read_csv_file(path);
-  const size_t dt_col = table.require("dt_ms");
-  const size_t dd_col = table.require("dd_cm");
+  const std::string why = "needed to fit the speed (columns dt_ms, dd_cm; others are ignored)";
+  const size_t dt_col = table.require("dt_ms", why);
+  const size_t dd_col = table.require("dd_cm", why);
   std::vector<SpeedSample> out;
   for (size_t i = 0; i < table.rows.size(); ++i) {
     SpeedSample s{table.number(i, dt_col), table.number(i, dd_col), table.lines[i]};
     if (s.dt_ms <= 0.0) {
-      throw CsvError(path, s.line, fmt::format("dt_ms must be > 0, got {}", s.dt_ms));
+      throw CsvError(path, s.line, table.columns[i][dt_col],
+                     fmt::format("dt_ms must be > 0, got {}", s.dt_ms));
     }
     if (s.dd_cm < 0.0) {
-      throw CsvError(path, s.line, fmt::format("dd_cm must be >= 0, got {}", s.dd_cm));
+      throw CsvError(path, s.line, table.columns[i][dd_col],
+                     fmt::format("dd_cm must be >= 0, got {}", s.dd_cm));
     }
     out.push_back(s);
   }
   if (out.size() < 2) {
     throw CsvError(
-        path, 0, fmt::format("need at least two rows of data to fit a line, found {}", out.size()));
+        path, 0, 0,
+        fmt::format("need at least two rows of data to fit a line, found {}", out.size()));
   }
   const auto [lo, hi] = std::minmax_element(
       out.begin(), out.end(), [](const auto& a, const auto& b) { return a.dt_ms < b.dt_ms; });
   if (lo->dt_ms == hi->dt_ms) {
-    throw CsvError(path, 0,
+    throw CsvError(path, 0, 0,
                    fmt::format("every row has dt_ms = {}: need two different drive times to "
                                "separate speed from lag",
                                lo->dt_ms));
@@ -87,8 +91,8 @@ nlohmann::ordered_json speed_fit_json(const SpeedFit& fit) {
 std::string platform_yaml(const SpeedFit& fit) {
   return fmt::format(
       "platform:\n"
-      "  top_speed_mps: {:.4f}    # least-squares slope {:.5f} cm/ms\n"
-      "  spin_up_tau_s: {:.3f}    # lag -intercept/slope = {:.1f} ms{}\n",
+      "  top_speed_mps: {:.4f}   # least-squares slope, {:.5f} cm/ms\n"
+      "  spin_up_tau_s: {:.4f}   # lag = -intercept / slope, {:.1f} ms{}\n",
       fit.top_speed_mps(), fit.speed_cm_per_ms, fit.spin_up_tau_s(), fit.lag_ms,
       fit.lag_ms < 0.0 ? " (negative: clamped to 0)" : "");
 }
@@ -122,7 +126,7 @@ set yrange [0:*]
 set format x ''
 set ylabel 'distance travelled (cm)'
 set grid
-set key top left box opaque
+set key bottom right box opaque
 set title 'Base speed from drive time: {n} runs'
 plot v*x + b with lines lw 2 lc rgb '#1f77b4' \
        title sprintf('least squares: %.5f cm/ms × (Δt − %.0f ms)', v, -b/v), \

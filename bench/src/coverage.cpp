@@ -167,75 +167,73 @@ FigureFiles draw_coverage_figure(const std::filesystem::path& stem, SensorCovera
   }
   write_file_atomic(stem.string() + "-ring.csv", fraction);
 
-  // sensor positions and axes, drawn as arrows from the rim
+  // sensor numbers outside the map, on each sensor's axis
+  const double rho_max = base_m + max_clearance_m + r_m;
+  const double rmax = std::ceil((rho_max + 0.15) * 2.0) / 2.0;
   std::string sensors;
-  const double ring_m = coverage.model().sonar.ring_radius_m;
   for (int k = 0; k < controller::kNumSensors; ++k) {
     const double a = controller::kSensorBearingDeg[k] * kDegToRad;
-    sensors +=
-        fmt::format("set label {} '{}' at {:.4f},{:.4f} center front font ',9' tc rgb '#000000'\n",
-                    k + 1, k + 1, 0.6 * ring_m * std::cos(a), 0.6 * ring_m * std::sin(a));
+    sensors += fmt::format(
+        "set label {} 'S{}' at {:.4f},{:.4f} center front font ',11' tc rgb '#000000'\n", k + 1,
+        k + 1, (rho_max + 0.14) * std::cos(a), (rho_max + 0.14) * std::sin(a));
   }
-  const double rho_max = base_m + max_clearance_m + r_m;
   const double d_rho = base_m + ring.clearance_m + r_m;
   const std::string body = fmt::format(
-      R"(# left: where the person's centre is seen, robot frame; right: coverage vs clearance
+      R"gp(# left: where the person's centre is seen, robot frame; right: coverage vs clearance
 set multiplot
-set origin 0, 0
-set size 0.56, 1
+set lmargin at screen 0.08; set rmargin at screen 0.44
+set bmargin at screen 0.13; set tmargin at screen 0.87
 set view map
 set size ratio -1
 set pm3d map corners2color c1
-set palette defined (0 '#f2f2f2', 0.999 '#f2f2f2', 1 '#9ecae1', 1.999 '#9ecae1', 2 '#2171b5', 3 '#08306b')
+set palette defined (0 '#eeeeee', 0.999 '#eeeeee', 1 '#9ecae1', 1.999 '#9ecae1', 2 '#2171b5', 3 '#08306b')
 set cbrange [0:3]
 set cbtics ('0' 0.5, '1' 1.5, '2' 2.5) scale 0
-set cblabel 'sensors that see the person' offset -1
-set colorbox horizontal user origin 0.08, 0.1 size 0.4, 0.035
+set cblabel 'sensors that see the person' offset 1.5,0
+set colorbox vertical user origin 0.455, 0.2 size 0.015, 0.6
 set xrange [-{rmax}:{rmax}]
 set yrange [-{rmax}:{rmax}]
-set xlabel 'x, forward (m)'
-set ylabel 'y, left (m)'
+set xlabel "person's centre x, forward (m)"
+set ylabel "person's centre y, left (m)"
 set xtics 0.5
 set ytics 0.5
-set tmargin 3; set bmargin 8
-set title sprintf('Person of radius %.2f m: where its centre is seen', {r})
-{sensors}set object 1 circle at 0,0 size {base} front fs empty border lc rgb '#000000' lw 1.5
+set title sprintf('(a) person of radius %.2f m: who sees them', {r})
+{sensors}set label 20 sprintf('%.2f m', {d}) at {d_rho}*cos(45*pi/180), {d_rho}*sin(45*pi/180) offset 0.6,0.6 front font ',10' tc rgb '#d62728'
+set object 1 circle at 0,0 size {base} front fs solid 1.0 border lc rgb '#000000' fc rgb '#ffffff' lw 1.5
+set label 21 'robot' at 0,0 center front font ',9'
 set parametric
 set urange [0:2*pi]
-splot '{name}-grid.dat' using 3:4:5 with pm3d notitle, \
-      {d_rho}*cos(u), {d_rho}*sin(u), 0 with lines dt 2 lw 2 lc rgb '#d62728' notitle, \
-      {base}*cos(u), {base}*sin(u), 0 with lines lc rgb '#000000' notitle
+splot '{name}-grid.dat' using 3:4:5 with pm3d notitle,       {d_rho}*cos(u), {d_rho}*sin(u), 0 with lines dt 2 lw 2 lc rgb '#d62728' notitle
 unset parametric
 unset object 1
 unset label
 unset colorbox
 unset view
 # right: fraction of bearings covered at each clearance
-set origin 0.56, 0.1
-set size 0.44, 0.8
+set lmargin at screen 0.62; set rmargin at screen 0.97
+set bmargin at screen 0.13; set tmargin at screen 0.87
 set size noratio
 set datafile separator ','
-set tmargin 3; set bmargin 3.5
 set xrange [0:{cmax}]
 set yrange [0:1.05]
-set xtics 0.5
+set xtics 0.25
 set ytics 0.2
 set xlabel 'clearance, rim to body (m)'
 set ylabel 'fraction of bearings seen'
 set grid
-set title 'Coverage of the circle'
-set key bottom left box opaque
+set title '(b) coverage of the circle at each clearance'
+set key bottom right nobox width -4
 set arrow 1 from {d},0 to {d},1.05 nohead dt 2 lw 2 lc rgb '#d62728' back
-set label 2 sprintf('%.2f m: %.0f %%', {d}, 100*{frac}) at {d},{frac} point pt 7 lc rgb '#d62728' offset 1,0.8 front
+set label 2 sprintf('%.2f m: %.1f %%, gaps %.1f°', {d}, 100*{frac}, {gap}) at {d},{frac} point pt 7 lc rgb '#d62728' offset 0.8,-1.2 front
 plot '{name}-ring.csv' using 'clearance_m':'covered_fraction' with lines lw 2 lc rgb '#2171b5' title 'seen by ≥ 1 sensor', \
-     0.5 with lines dt 3 lc rgb '#7f7f7f' title 'six 30° cones: 1/2'
+     0.5 with lines dt 3 lw 1.5 lc rgb '#555555' title 'six 30° cones: 1/2 of the circle'
 unset multiplot
-)",
-      fmt::arg("rmax", std::ceil(rho_max * 2.0) / 2.0), fmt::arg("r", r_m),
-      fmt::arg("sensors", sensors), fmt::arg("base", base_m), fmt::arg("name", name),
-      fmt::arg("d_rho", d_rho), fmt::arg("cmax", max_clearance_m), fmt::arg("d", ring.clearance_m),
-      fmt::arg("frac", ring.covered_fraction));
-  return draw_figure(stem, body, FigureSize{1000, 560, 12});
+)gp",
+      fmt::arg("rmax", rmax), fmt::arg("r", r_m), fmt::arg("sensors", sensors),
+      fmt::arg("base", base_m), fmt::arg("name", name), fmt::arg("d_rho", d_rho),
+      fmt::arg("cmax", max_clearance_m), fmt::arg("d", ring.clearance_m),
+      fmt::arg("frac", ring.covered_fraction), fmt::arg("gap", ring.largest_gap_deg));
+  return draw_figure(stem, body, FigureSize{1000, 500, 12});
 }
 
 }  // namespace hribench::bench

@@ -1,5 +1,6 @@
 #include "hribench/bench/csv.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -16,25 +17,32 @@ std::string trim(const std::string& s) {
   return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
 }
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
+// Splits a line at commas into trimmed fields and the 1-based column where each starts.
+void split(const std::string& line, std::vector<std::string>& fields, std::vector<int>& columns) {
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    out.push_back(trim(line.substr(start, comma - start)));
-    if (comma == std::string::npos) return out;
+    const std::string raw = line.substr(start, comma - start);
+    const size_t lead = std::min(raw.find_first_not_of(" \t\r"), raw.size());
+    fields.push_back(trim(raw));
+    columns.push_back(static_cast<int>(start + lead) + 1);
+    if (comma == std::string::npos) return;
     start = comma + 1;
   }
 }
 
-std::string where(const std::string& source, int line) {
-  return line > 0 ? fmt::format("{}:{}", source, line) : source;
+std::string where(const std::string& source, int line, int column) {
+  if (line <= 0) return source;
+  return column > 0 ? fmt::format("{}:{}:{}", source, line, column)
+                    : fmt::format("{}:{}", source, line);
 }
 
 }  // namespace
 
-CsvError::CsvError(const std::string& source, int line, const std::string& message)
-    : std::runtime_error(where(source, line) + ": " + message), line_(line) {}
+CsvError::CsvError(const std::string& source, int line, int column, const std::string& message)
+    : std::runtime_error(where(source, line, column) + ": " + message),
+      line_(line),
+      column_(column) {}
 
 std::optional<size_t> CsvTable::find(const std::string& name) const {
   for (size_t i = 0; i < header.size(); ++i) {
@@ -43,12 +51,13 @@ std::optional<size_t> CsvTable::find(const std::string& name) const {
   return std::nullopt;
 }
 
-size_t CsvTable::require(const std::string& name) const {
+size_t CsvTable::require(const std::string& name, const std::string& why) const {
   if (auto i = find(name)) return *i;
   std::string have;
   for (const auto& h : header) have += (have.empty() ? "" : ", ") + h;
-  throw CsvError(source, header_line,
-                 fmt::format("no column '{}' in the header (columns: {})", name, have));
+  throw CsvError(source, header_line, 1,
+                 fmt::format("no column '{}' in the header{} (columns: {})", name,
+                             why.empty() ? "" : ", " + why, have));
 }
 
 std::optional<double> CsvTable::number_or_empty(size_t row, size_t col) const {
@@ -58,7 +67,7 @@ std::optional<double> CsvTable::number_or_empty(size_t row, size_t col) const {
   const char* end = field.data() + field.size();
   const auto [ptr, ec] = std::from_chars(field.data(), end, value);
   if (ec != std::errc() || ptr != end || !std::isfinite(value)) {
-    throw CsvError(source, lines[row],
+    throw CsvError(source, lines[row], columns[row][col],
                    fmt::format("column '{}': '{}' is not a number", header[col], field));
   }
   return value;
@@ -66,7 +75,8 @@ std::optional<double> CsvTable::number_or_empty(size_t row, size_t col) const {
 
 double CsvTable::number(size_t row, size_t col) const {
   if (auto v = number_or_empty(row, col)) return *v;
-  throw CsvError(source, lines[row], fmt::format("column '{}' is empty", header[col]));
+  throw CsvError(source, lines[row], columns[row][col],
+                 fmt::format("column '{}' is empty", header[col]));
 }
 
 CsvTable parse_csv(const std::string& text, const std::string& source) {
@@ -79,30 +89,50 @@ CsvTable parse_csv(const std::string& text, const std::string& source) {
     ++line_no;
     const std::string t = trim(line);
     if (t.empty() || t[0] == '#') continue;
-    std::vector<std::string> fields = split(t);
+    if (const size_t q = line.find('"'); q != std::string::npos) {
+      throw CsvError(source, line_no, static_cast<int>(q) + 1,
+                     "quoted fields are not supported: write plain numbers and names");
+    }
+    std::vector<std::string> fields;
+    std::vector<int> columns;
+    split(line, fields, columns);
     if (table.header.empty()) {
-      for (const auto& f : fields) {
-        if (f.empty()) throw CsvError(source, line_no, "empty column name in the header");
+      for (size_t i = 0; i < fields.size(); ++i) {
+        if (fields[i].empty()) {
+          throw CsvError(source, line_no, columns[i], "empty column name in the header");
+        }
+        for (size_t j = 0; j < i; ++j) {
+          if (fields[j] == fields[i]) {
+            throw CsvError(source, line_no, columns[i],
+                           fmt::format("column '{}' appears twice in the header", fields[i]));
+          }
+        }
       }
       table.header = std::move(fields);
+      table.header_columns = std::move(columns);
       table.header_line = line_no;
       continue;
     }
     if (fields.size() != table.header.size()) {
+      // point at the first extra field, or at the end of a short line
+      const int col = fields.size() > table.header.size()
+                          ? columns[table.header.size()]
+                          : static_cast<int>(line.find_last_not_of(" \t\r") + 2);
       throw CsvError(
-          source, line_no,
+          source, line_no, col,
           fmt::format("{} field(s), but the header has {}", fields.size(), table.header.size()));
     }
     table.rows.push_back(std::move(fields));
+    table.columns.push_back(std::move(columns));
     table.lines.push_back(line_no);
   }
-  if (table.header.empty()) throw CsvError(source, 0, "empty file: no header row");
+  if (table.header.empty()) throw CsvError(source, 0, 0, "empty file: no header row");
   return table;
 }
 
 CsvTable read_csv_file(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
-  if (!f) throw CsvError(path, 0, "cannot read the file");
+  if (!f) throw CsvError(path, 0, 0, "cannot read the file");
   std::ostringstream text;
   text << f.rdbuf();
   return parse_csv(text.str(), path);

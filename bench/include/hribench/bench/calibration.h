@@ -27,15 +27,15 @@ std::vector<SpeedSample> read_speed_table(const std::string& path);
 
 /// The speed model fitted to a table.
 struct SpeedFit {
-  int n = 0;                            ///< Number of samples.
-  double speed_cm_per_ms = 0.0;         ///< Least-squares slope of dd on dt.
-  double intercept_cm = 0.0;            ///< Least-squares intercept; negative: a start-up lag.
-  double lag_ms = 0.0;                  ///< -intercept / slope: the t0 of d = v (t - t0).
-  double mean_ratio_cm_per_ms = 0.0;    ///< The paper's estimate: the mean of dd / dt.
-  double rms_residual_cm = 0.0;         ///< Root mean square of the fit's residuals.
-  double max_abs_residual_cm = 0.0;     ///< Largest residual, in magnitude.
-  double r_squared = 0.0;               ///< Coefficient of determination of the fit.
-  std::vector<double> residuals_cm;     ///< dd - (slope dt + intercept), per sample.
+  int n = 0;                          ///< Number of samples.
+  double speed_cm_per_ms = 0.0;       ///< Least-squares slope of dd on dt.
+  double intercept_cm = 0.0;          ///< Least-squares intercept; negative: a start-up lag.
+  double lag_ms = 0.0;                ///< -intercept / slope: the t0 of d = v (t - t0).
+  double mean_ratio_cm_per_ms = 0.0;  ///< The paper's estimate: the mean of dd / dt.
+  double rms_residual_cm = 0.0;       ///< Root mean square of the fit's residuals.
+  double max_abs_residual_cm = 0.0;   ///< Largest residual, in magnitude.
+  double r_squared = 0.0;             ///< Coefficient of determination of the fit.
+  std::vector<double> residuals_cm;   ///< dd - (slope dt + intercept), per sample.
 
   /// The scenario `platform:` top speed that applies the fit, m/s (1 cm/ms = 10 m/s).
   double top_speed_mps() const { return speed_cm_per_ms * 10.0; }
@@ -60,8 +60,7 @@ std::string platform_yaml(const SpeedFit& fit);
 /// Writes STEM-data.csv (dt_ms, dd_cm, fit_cm, residual_cm) and draws STEM: the data
 /// with the fit and the mean-ratio line above, the residuals below.
 FigureFiles draw_calibration_figure(const std::filesystem::path& stem,
-                                    const std::vector<SpeedSample>& samples,
-                                    const SpeedFit& fit);
+                                    const std::vector<SpeedSample>& samples, const SpeedFit& fit);
 
 }  // namespace hribench::bench
 

@@ -10,28 +10,33 @@
 
 namespace hribench::bench {
 
-/// A bad table. what() is "FILE:LINE: MESSAGE" (":LINE" left out when it is 0).
+/// A bad table. what() is "FILE:LINE:COLUMN: MESSAGE"; ":COLUMN" is left out when it is 0
+/// and ":LINE:COLUMN" when the line is 0 (the whole file is at fault).
 class CsvError : public std::runtime_error {
  public:
-  CsvError(const std::string& source, int line, const std::string& message);
-  int line() const { return line_; }  ///< 1-based; 0 when the whole file is at fault.
+  CsvError(const std::string& source, int line, int column, const std::string& message);
+  int line() const { return line_; }      ///< 1-based; 0 when the whole file is at fault.
+  int column() const { return column_; }  ///< 1-based character column; 0 when unknown.
 
  private:
-  int line_;
+  int line_, column_;
 };
 
 /// A parsed table: fields kept as text, numbers parsed on request.
 struct CsvTable {
-  std::string source;                         ///< File name, for messages.
-  std::vector<std::string> header;            ///< Column names, trimmed.
+  std::string source;                          ///< File name, for messages.
+  std::vector<std::string> header;             ///< Column names, trimmed.
   std::vector<std::vector<std::string>> rows;  ///< Fields, trimmed; every row has header.size().
-  std::vector<int> lines;                     ///< 1-based file line of each row.
-  int header_line = 0;                        ///< 1-based file line of the header.
+  std::vector<int> lines;                      ///< 1-based file line of each row.
+  std::vector<std::vector<int>> columns;       ///< 1-based character column of each field.
+  std::vector<int> header_columns;             ///< 1-based character column of each name.
+  int header_line = 0;                         ///< 1-based file line of the header.
 
   /// Index of column `name`, or nullopt.
   std::optional<size_t> find(const std::string& name) const;
   /// Index of column `name`; throws CsvError naming the header line when it is missing.
-  size_t require(const std::string& name) const;
+  /// `why` (e.g. "needed to fit the speed") is added to the message when not empty.
+  size_t require(const std::string& name, const std::string& why = "") const;
   /// Field (row, col) as a finite number; throws CsvError naming the row's line when it is
   /// not one. An empty field throws too; use number_or_empty for optional values.
   double number(size_t row, size_t col) const;
@@ -40,7 +45,8 @@ struct CsvTable {
 };
 
 /// Parses CSV text: comma separated, no quoting (none of our tables need it); blank lines
-/// and lines starting with '#' are skipped; a row with the wrong number of fields throws.
+/// and lines starting with '#' are skipped; a row with the wrong number of fields, a quote
+/// character or a repeated column name throws.
 CsvTable parse_csv(const std::string& text, const std::string& source);
 
 /// Reads and parses a CSV file; a file that cannot be read throws CsvError (line 0).

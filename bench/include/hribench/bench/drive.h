@@ -24,12 +24,12 @@ std::string primitive_names();
 
 /// Where a timed drive left the base.
 struct DriveResult {
-  double drive_s = 0.0;        ///< How long the wheels were driven, s.
-  double coast_s = 0.0;        ///< Time after the stop until the wheels were at rest, s.
-  sim::Vec2 displacement_m;    ///< Robot-frame displacement (the base starts at heading 0).
-  double distance_m = 0.0;     ///< |displacement|.
-  double heading_deg = 0.0;    ///< Direction of the displacement, robot frame, [0, 360).
-  double rotation_deg = 0.0;   ///< Change of heading; 0 for a pure primitive.
+  double drive_s = 0.0;       ///< How long the wheels were driven, s.
+  double coast_s = 0.0;       ///< Time after the stop until the wheels were at rest, s.
+  sim::Vec2 displacement_m;   ///< Robot-frame displacement (the base starts at heading 0).
+  double distance_m = 0.0;    ///< |displacement|.
+  double heading_deg = 0.0;   ///< Direction of the displacement, robot frame, [0, 360).
+  double rotation_deg = 0.0;  ///< Change of heading; 0 for a pure primitive.
 };
 
 /// Drives primitive `p` at full drive for `drive_s` from rest, stops the wheels, and
@@ -40,9 +40,9 @@ DriveResult drive_primitive(const sim::PlatformSpec& platform, controller::Primi
 
 /// One row of the paper's Table III: drive time and distance measured on the real robot.
 struct PaperTable3Row {
-  int test;            ///< Test number.
-  double dt_ms;        ///< Drive time, ms.
-  double dd_cm;        ///< Distance measured, cm.
+  int test;      ///< Test number.
+  double dt_ms;  ///< Drive time, ms.
+  double dd_cm;  ///< Distance measured, cm.
 };
 
 /// The paper's Table III (section III-A), verbatim.

@@ -1,0 +1,98 @@
+// hribench calibrate FILE.csv [--json] [--out DIR]: fit the base speed model to a measured
+// table of drive time against distance (the paper's Table III, or your own robot's).
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "hribench/bench/calibration.h"
+#include "hribench/bench/csv.h"
+#include "hribench/bench/outputs.h"
+
+namespace hribench::cli {
+namespace {
+
+struct CalibrateArgs {
+  std::string file;
+  bool json = false;
+  std::string out;
+};
+
+void calibrate(const CalibrateArgs& args) {
+  // read and fit before anything is written
+  std::vector<bench::SpeedSample> samples;
+  try {
+    samples = bench::read_speed_table(args.file);
+  } catch (const bench::CsvError& e) {
+    throw CommandError(kBadInput, e.what());
+  }
+  const bench::SpeedFit fit = bench::fit_speed(samples);
+  if (!(fit.speed_cm_per_ms > 0.0)) {
+    throw CommandError(kBadInput,
+                       fmt::format("{}: the fitted speed is {:.5f} cm/ms: distance must grow "
+                                   "with drive time",
+                                   args.file, fit.speed_cm_per_ms));
+  }
+  const std::filesystem::path dir = args.out.empty() ? "out/calibrate" : args.out;
+  std::filesystem::create_directories(dir);
+  nlohmann::ordered_json j = bench::speed_fit_json(fit);
+  bench::write_file_atomic(dir / "calibration.json", j.dump(2) + "\n");
+  bench::write_file_atomic(dir / "platform.yaml", bench::platform_yaml(fit));
+  const bench::FigureFiles fig = bench::draw_calibration_figure(dir / "calibration", samples, fit);
+
+  if (args.json) {
+    // stdout holds exactly the JSON object; where the files went is said on stderr
+    fmt::print("{}\n", j.dump(2));
+    fmt::print(stderr, "hribench: wrote {}, {} and {}\n", (dir / "calibration.json").string(),
+               (dir / "platform.yaml").string(),
+               fig.drawn ? fig.png.string() : fig.script.string());
+    if (!fig.drawn) fmt::print(stderr, "hribench: {}\n", fig.problem);
+    return;
+  }
+  fmt::print("{}: {} runs\n", args.file, fit.n);
+  fmt::print("  least squares     dd = {:.5f} cm/ms x dt {:+.3f} cm  (R^2 {:.5f})\n",
+             fit.speed_cm_per_ms, fit.intercept_cm, fit.r_squared);
+  fmt::print("  lag               {:.1f} ms  (-intercept / slope: d = v (t - t0))\n", fit.lag_ms);
+  fmt::print("  mean of ratios    {:.5f} cm/ms  (the paper's estimate, sum(dd/dt) / n)\n",
+             fit.mean_ratio_cm_per_ms);
+  fmt::print("  residuals         rms {:.3f} cm, largest {:.3f} cm\n", fit.rms_residual_cm,
+             fit.max_abs_residual_cm);
+  fmt::print("  {:>5} {:>8} {:>8} {:>9} {:>9}\n", "line", "dt_ms", "dd_cm", "fit_cm", "resid_cm");
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const auto& s = samples[i];
+    fmt::print("  {:>5} {:>8g} {:>8g} {:>9.2f} {:>+9.2f}\n", s.line, s.dt_ms, s.dd_cm,
+               fit.speed_cm_per_ms * s.dt_ms + fit.intercept_cm, fit.residuals_cm[i]);
+  }
+  fmt::print("\nScenario keys that run the bench on this fit (paste into a scenario):\n{}\n",
+             bench::platform_yaml(fit));
+  fmt::print("Wrote:\n  {}\n  {}\n", (dir / "calibration.json").string(),
+             (dir / "platform.yaml").string());
+  if (fig.drawn) {
+    fmt::print("  {} (+ .svg, .gp, calibration-data.csv)\n", fig.png.string());
+  } else {
+    fmt::print("  {} and calibration-data.csv (no image)\n", fig.script.string());
+    fmt::print(stderr, "hribench: {}\n", fig.problem);
+  }
+}
+
+void add_calibrate_command(CLI::App& app) {
+  auto args = std::make_shared<CalibrateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "calibrate",
+      "Fit the base speed model d = v (t - t0) to a CSV of drive times and distances "
+      "(columns dt_ms, dd_cm) and print the scenario keys that apply it");
+  cmd->add_option("file", args->file, "CSV with columns dt_ms and dd_cm (others ignored)")
+      ->required();
+  cmd->add_flag("--json", args->json, "Print the fit as one JSON object on stdout");
+  cmd->add_option("--out", args->out,
+                  "Folder for calibration.json, platform.yaml and the figure (default: "
+                  "out/calibrate)");
+  cmd->callback([args] { calibrate(*args); });
+}
+
+const CommandRegistration kRegistration{32, add_calibrate_command};
+
+}  // namespace
+}  // namespace hribench::cli
