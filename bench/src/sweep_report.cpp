@@ -102,6 +102,11 @@ Table make_table(const Sweep& sweep, const std::vector<ResultRow>& rows) {
                       row.cells.begin() + static_cast<std::ptrdiff_t>(first_metric));
     t.rows.push_back(std::move(out));
   }
+  // run_id order: the bootstrap resamples by position, so the order must not depend on
+  // which thread or shard finished first
+  std::sort(t.rows.begin(), t.rows.end(), [algs](const Table::Row& a, const Table::Row& b) {
+    return a.replicate * algs + a.algorithm < b.replicate * algs + b.algorithm;
+  });
   return t;
 }
 

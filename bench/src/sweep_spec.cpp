@@ -420,8 +420,12 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
     sw.scenario = load_scenario_file(file.string());
   } else {
     sw.scenario = parse_scenario(inline_scenario, source);
-    const YAML::Node expanded = root["expanded"];
-    if (expanded.IsMap() && expanded["base"].IsScalar()) sw.base = expanded["base"].Scalar();
+    // a missing key gives an invalid node, on which only IsDefined() is safe
+    const YAML::Node& expanded = get("expanded");
+    if (expanded.IsDefined() && expanded.IsMap() && expanded["base"].IsDefined() &&
+        expanded["base"].IsScalar()) {
+      sw.base = expanded["base"].Scalar();
+    }
   }
   sw.scenario_node = scenario_to_yaml(sw.scenario);
 

@@ -1,0 +1,240 @@
+// Sweep files: grid sizes, seeds, paths into the scenario, drawn values, and errors that
+// name the sweep file's line and column.
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "hribench/bench/scenario_yaml.h"
+#include "hribench/bench/stats.h"
+#include "hribench/bench/sweep.h"
+
+namespace hribench::bench {
+namespace {
+
+std::filesystem::path sweeps_dir() {
+  const char* src = std::getenv("HRIBENCH_SOURCE_DIR");
+  return std::filesystem::path(src ? src : ".") / "sweeps";
+}
+
+Sweep parse(const std::string& text) {
+  return parse_sweep(YAML::Load(text), "test.yaml", sweeps_dir());
+}
+
+/// The ScenarioError that parsing and expanding `text` throws.
+ScenarioError error_of(const std::string& text) {
+  try {
+    expand_sweep(parse(text));
+  } catch (const ScenarioError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return ScenarioError("", 0, 0, "");
+}
+
+const char* kHeader =
+    "name: t\n"
+    "base: ../scenarios/paper-s1.yaml\n"
+    "algorithms: [arm-first, base-first]\n"
+    "runs_per_point: 3\n"
+    "seed: 5\n";
+
+TEST(SweepExpansion, GridIsTheProductOfItsAxesTimesRepetitionsTimesAlgorithms) {
+  const Sweep s = parse(std::string(kHeader) +
+                        "vary:\n"
+                        "  humans[0].path[0].speed_mps: {grid: [0.1, 0.3, 0.6, 1.2]}\n"
+                        "  robot.safe_distance_m: {grid: [0.4, 0.5]}\n"
+                        "  sensors.dropout_prob: {uniform: [0.0, 0.1]}\n");
+  EXPECT_EQ(s.num_points(), 8u);       // 4 x 2; uniform adds no axis
+  EXPECT_EQ(s.num_replicates(), 24u);  // x 3 repetitions
+  EXPECT_EQ(s.num_runs(), 48u);        // x 2 algorithms
+  const auto reps = expand_sweep(s);
+  ASSERT_EQ(reps.size(), 24u);
+  // the first grid entry varies slowest: point 5 is speed index 2, distance index 1
+  EXPECT_EQ(s.grid_indices(5), (std::vector<size_t>{2, 1, 0}));
+  const Replicate& r = reps[5 * 3 + 2];
+  EXPECT_EQ(r.point_id, 5u);
+  EXPECT_EQ(r.repetition, 2u);
+  EXPECT_DOUBLE_EQ(r.scenario.humans[0].path[0].speed_mps, 0.6);
+  EXPECT_DOUBLE_EQ(r.scenario.robot.safe_distance_m, 0.5);
+  EXPECT_EQ(r.values[0], "0.6");
+  EXPECT_EQ(r.values[1], "0.5");
+  // the rest of the scenario is the base's
+  EXPECT_DOUBLE_EQ(r.scenario.humans[0].path[2].speed_mps, 0.25);
+  EXPECT_EQ(r.scenario.duration_s, 20.0);
+}
+
+TEST(SweepExpansion, SeedsDeriveFromSweepSeedAndReplicateOnly) {
+  const Sweep s =
+      parse(std::string(kHeader) + "vary:\n  humans[0].path[0].speed_mps: {grid: [0.1, 0.3]}\n");
+  const auto reps = expand_sweep(s);
+  std::set<uint64_t> seeds;
+  for (size_t i = 0; i < reps.size(); ++i) {
+    EXPECT_EQ(reps[i].seed, derive_seed(5, i));
+    EXPECT_EQ(reps[i].scenario.seed, reps[i].seed);
+    seeds.insert(reps[i].seed);
+  }
+  EXPECT_EQ(seeds.size(), reps.size());  // every replicate its own stream
+  // runs 2k and 2k+1 (the two algorithms) share replicate k, hence scenario and seed
+  EXPECT_EQ(run_replicate(s, 6), 3u);
+  EXPECT_EQ(run_replicate(s, 7), 3u);
+  EXPECT_EQ(run_algorithm(s, 6), 0u);
+  EXPECT_EQ(run_algorithm(s, 7), 1u);
+  // another sweep seed, other run seeds
+  const Sweep t = parse(
+      "name: t\nbase: ../scenarios/paper-s1.yaml\nseed: 6\nruns_per_point: 3\n"
+      "vary:\n  humans[0].path[0].speed_mps: {grid: [0.1, 0.3]}\n");
+  EXPECT_NE(expand_sweep(t)[0].seed, reps[0].seed);
+}
+
+TEST(SweepExpansion, DrawnValuesStayInTheirRangeAndDifferPerRepetition) {
+  const Sweep s = parse(
+      "name: t\nbase: ../scenarios/paper-s1.yaml\nruns_per_point: 50\nseed: 5\n"
+      "vary:\n"
+      "  sensors.dropout_prob: {uniform: [0.02, 0.1]}\n"
+      "  humans[0].start: {around: [2.0, 0.5], radius_m: 0.3}\n");
+  const auto reps = expand_sweep(s);
+  ASSERT_EQ(reps.size(), 50u);
+  std::set<double> dropouts;
+  for (const auto& r : reps) {
+    const double p = r.scenario.sensors.dropout_prob;
+    EXPECT_GE(p, 0.02);
+    EXPECT_LT(p, 0.1);
+    dropouts.insert(p);
+    const double dx = r.scenario.humans[0].start.x() - 2.0;
+    const double dy = r.scenario.humans[0].start.y() - 0.5;
+    EXPECT_LE(std::hypot(dx, dy), 0.3 + 1e-12);
+  }
+  EXPECT_EQ(dropouts.size(), 50u);
+  // the same sweep draws the same values again
+  EXPECT_EQ(expand_sweep(s)[17].scenario, reps[17].scenario);
+}
+
+TEST(SweepExpansion, KeysTheBaseLeavesAtTheirDefaultCanBeVaried) {
+  // paper-s1.yaml has no sensors: or platform: section
+  const Sweep s = parse(std::string(kHeader) +
+                        "vary:\n"
+                        "  sensors.noise_sd_m: {grid: [0.0, 0.02]}\n"
+                        "  platform.top_speed_mps: {grid: [0.3]}\n");
+  const auto reps = expand_sweep(s);
+  EXPECT_DOUBLE_EQ(reps[3].scenario.sensors.noise_sd_m, 0.02);
+  EXPECT_DOUBLE_EQ(reps[3].scenario.platform.top_speed_mps, 0.3);
+}
+
+TEST(SweepExpansion, NoAlgorithmsMeansTheBaseScenariosOwn) {
+  const Sweep s = parse("name: t\nbase: ../scenarios/paper-s2.yaml\n");
+  ASSERT_EQ(s.algorithms.size(), 1u);
+  EXPECT_EQ(
+      s.algorithms[0],
+      load_scenario_file((sweeps_dir() / "../scenarios/paper-s2.yaml").string()).robot.algorithm);
+  EXPECT_EQ(s.num_runs(), 1u);
+}
+
+TEST(SweepExpansion, ExpandedFileReadsBackAsTheSameSweep) {
+  const Sweep s = parse(std::string(kHeader) +
+                        "vary:\n"
+                        "  humans[0].path[0].speed_mps: {grid: [0.1, 0.3]}\n"
+                        "  sensors.dropout_prob: {uniform: [0.0, 0.1]}\n"
+                        "  humans[0].start: {around: [1.5, 0.5], radius_m: 0.2}\n");
+  const std::string text = sweep_expanded_yaml(s);
+  const Sweep back = parse_sweep(YAML::Load(text), "sweep.expanded.yaml", "/nonexistent");
+  EXPECT_EQ(sweep_expanded_yaml(back), text);
+  const auto a = expand_sweep(s);
+  const auto b = expand_sweep(back);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].values, b[i].values);
+    EXPECT_EQ(a[i].seed, b[i].seed);
+  }
+}
+
+TEST(SweepExpansion, ShardsSplitReplicatesDisjointlyAndCompletely) {
+  EXPECT_FALSE(parse_shard("0/3"));
+  EXPECT_FALSE(parse_shard("4/3"));
+  EXPECT_FALSE(parse_shard("1/0"));
+  EXPECT_FALSE(parse_shard("a/3"));
+  EXPECT_FALSE(parse_shard("2"));
+  ASSERT_TRUE(parse_shard("3/3"));
+  // 10 replicates in 4 shards: [0,2) [2,5) [5,7) [7,10)
+  size_t next = 0;
+  for (size_t k = 1; k <= 4; ++k) {
+    const Shard sh{k, 4};
+    EXPECT_EQ(sh.first_replicate(10), next);
+    next = sh.end_replicate(10);
+  }
+  EXPECT_EQ(next, 10u);
+  EXPECT_EQ((Shard{2, 4}.end_replicate(10)), 5u);
+}
+
+// --- errors name the sweep file, line and column ---
+
+TEST(SweepErrors, PathTheSchemaLacksIsReportedAtTheKey) {
+  const ScenarioError e = error_of(std::string(kHeader) +
+                                   "vary:\n"
+                                   "  sensors.dropout_prob: {grid: [0.1]}\n"
+                                   "  sensors.no_such_key: {grid: [1]}\n");
+  EXPECT_EQ(e.file(), "test.yaml");
+  EXPECT_EQ(e.line(), 8);
+  EXPECT_EQ(e.column(), 3);
+  EXPECT_NE(e.message().find("no_such_key"), std::string::npos) << e.what();
+}
+
+TEST(SweepErrors, IndexPastTheEndOfAListIsReportedAtTheKey) {
+  const ScenarioError e =
+      error_of(std::string(kHeader) + "vary:\n  humans[1].radius_m: {grid: [0.3]}\n");
+  EXPECT_EQ(e.line(), 7);
+  EXPECT_EQ(e.column(), 3);
+  EXPECT_NE(e.message().find("past the end"), std::string::npos) << e.what();
+}
+
+TEST(SweepErrors, ValueTheScenarioRejectsIsReportedAtTheValue) {
+  // a negative walking speed, the third grid value
+  const ScenarioError e = error_of(std::string(kHeader) +
+                                   "vary:\n"
+                                   "  humans[0].path[0].speed_mps: {grid: [0.1, 0.3, -1]}\n");
+  EXPECT_EQ(e.line(), 7);
+  EXPECT_EQ(e.column(), 50);
+  EXPECT_NE(e.message().find("speed_mps"), std::string::npos) << e.what();
+}
+
+TEST(SweepErrors, MalformedEntriesAreReportedWhereTheyAre) {
+  EXPECT_EQ(
+      error_of(std::string(kHeader) + "vary:\n  sensors.dropout_prob: {uniform: [0.2, 0.1]}\n")
+          .line(),
+      7);
+  EXPECT_EQ(
+      error_of(std::string(kHeader) + "vary:\n  sensors.dropout_prob: {range: [0, 1]}\n").column(),
+      26);
+  EXPECT_EQ(error_of(std::string(kHeader) + "vary:\n  humans[0].start: {around: [1, 0]}\n").line(),
+            7);
+  EXPECT_EQ(error_of(std::string(kHeader) + "vary:\n  humans[0.start: {grid: [1]}\n").line(), 7);
+  EXPECT_EQ(error_of(std::string(kHeader) + "vary:\n  seed: {grid: [1, 2]}\n").line(), 7);
+  const ScenarioError unknown = error_of(std::string(kHeader) + "repeats: 3\n");
+  EXPECT_EQ(unknown.line(), 6);
+  EXPECT_EQ(unknown.column(), 1);
+  const ScenarioError alg =
+      error_of("name: t\nbase: ../scenarios/paper-s1.yaml\nalgorithms: [arm-first, wall-hugger]\n");
+  EXPECT_EQ(alg.line(), 3);
+  EXPECT_EQ(alg.column(), 25);
+  EXPECT_EQ(error_of("name: t\nbase: missing.yaml\n").line(), 2);
+  EXPECT_EQ(error_of("name: t\nbase: ../scenarios/paper-s1.yaml\nruns_per_point: 0\n").line(), 3);
+}
+
+TEST(SweepErrors, ErrorsInTheBaseScenarioNameTheBaseFile) {
+  const ScenarioError e = error_of(
+      "name: t\n"
+      "scenario:\n"
+      "  name: inline\n"
+      "  duration_s: 5\n"
+      "  robot: {start: [0, 0], algorithm: arm-first}\n"
+      "  humans: [{start: [1, 0], radius_m: -0.2}]\n");
+  EXPECT_EQ(e.file(), "test.yaml");
+  EXPECT_EQ(e.line(), 6);
+}
+
+}  // namespace
+}  // namespace hribench::bench

@@ -1,0 +1,177 @@
+// Running sweeps into directories: thread counts, shards and merge, and resuming from a
+// damaged or partial results.csv give the bytes of one uninterrupted sweep.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "hribench/bench/merge.h"
+#include "hribench/bench/results.h"
+#include "hribench/bench/sweep.h"
+#include "hribench/bench/sweep_runner.h"
+
+namespace fs = std::filesystem;
+
+namespace hribench::bench {
+namespace {
+
+fs::path source_dir() {
+  const char* src = std::getenv("HRIBENCH_SOURCE_DIR");
+  return fs::path(src ? src : ".");
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+/// A fresh folder for one test, removed afterwards.
+class SweepRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("hribench-sweep-run-" + std::to_string(::getpid()) + "-" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    sweep_ = load_sweep_file((source_dir() / "tests/sweep/data/small.yaml").string());
+    replicates_ = expand_sweep(sweep_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  SweepOutcome run(const std::string& name, int jobs, Shard shard = {}, bool report = false) {
+    SweepOptions o;
+    o.out_dir = root_ / name;
+    o.jobs = jobs;
+    o.shard = shard;
+    o.report = report;
+    return run_sweep(sweep_, replicates_, o);
+  }
+
+  fs::path root_;
+  Sweep sweep_;
+  std::vector<Replicate> replicates_;
+};
+
+TEST_F(SweepRun, ResultsDoNotDependOnTheThreadCount) {
+  const SweepOutcome one = run("j1", 1);
+  const SweepOutcome two = run("j2", 2);
+  EXPECT_TRUE(one.complete);
+  EXPECT_EQ(one.ran, 36u);
+  EXPECT_EQ(two.jobs, 2);
+  const std::string a = read(root_ / "j1/results.csv");
+  EXPECT_EQ(a, read(root_ / "j2/results.csv"));
+  // a header and 36 rows, in run_id order
+  std::istringstream lines(a);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line.rfind("run_id,point_id,algorithm,seed,humans[0].path[0].speed_mps,", 0), 0u);
+  for (int id = 0; id < 36; ++id) {
+    ASSERT_TRUE(std::getline(lines, line));
+    EXPECT_EQ(line.rfind(std::to_string(id) + ",", 0), 0u) << line;
+  }
+  EXPECT_FALSE(std::getline(lines, line));
+}
+
+TEST_F(SweepRun, RowsMatchSingleRunsOfTheSameScenario) {
+  run("j2", 2);
+  const ResultsFile f = read_results_file(root_ / "j2/results.csv", sweep_, false);
+  ASSERT_EQ(f.rows.size(), 36u);
+  // run 13 is replicate 6 (point 1) under base-first; rerun it alone
+  const RunOutput alone = run_one(sweep_, replicates_, 13);
+  EXPECT_EQ(alone.algorithm, "base-first");
+  EXPECT_EQ(f.rows[13].cells, make_result_row(sweep_, 13, replicates_[6], alone).cells);
+  EXPECT_EQ(f.rows[13].cells[1], "1");
+}
+
+TEST_F(SweepRun, ShardsMergeIntoTheUnshardedSweep) {
+  run("whole", 2, {}, /*report=*/true);
+  std::vector<fs::path> shards;
+  size_t total = 0;
+  for (size_t k = 1; k <= 4; ++k) {
+    const std::string name = "shard" + std::to_string(k);
+    total += run(name, 1, Shard{k, 4}).shard_runs;
+    shards.push_back(root_ / name);
+  }
+  EXPECT_EQ(total, 36u);
+  merge_sweep_dirs(shards, root_ / "merged");
+  for (const char* f :
+       {"results.csv", "sweep.expanded.yaml", "report.md", "stats.csv", "paired.csv"}) {
+    EXPECT_EQ(read(root_ / "whole" / f), read(root_ / "merged" / f)) << f;
+  }
+  // a shard's expanded file says which shard it is
+  EXPECT_NE(read(root_ / "shard2/sweep.expanded.yaml").find("shard: 2/4"), std::string::npos);
+}
+
+TEST_F(SweepRun, MergeRefusesOverlapsAndGaps) {
+  run("a", 1, Shard{1, 2});
+  run("b", 1, Shard{2, 2});
+  EXPECT_THROW(merge_sweep_dirs({root_ / "a"}, root_ / "m"), ResultsError);
+  EXPECT_THROW(merge_sweep_dirs({root_ / "a", root_ / "a"}, root_ / "m"), ResultsError);
+  EXPECT_FALSE(fs::exists(root_ / "m"));
+  EXPECT_NO_THROW(merge_sweep_dirs({root_ / "b", root_ / "a"}, root_ / "m", false));
+}
+
+TEST_F(SweepRun, ResumeDropsATornRowAndFinishesTheSameFile) {
+  run("whole", 2);
+  const std::string whole = read(root_ / "whole/results.csv");
+  // a sweep stopped after 10 rows (in completion order), the 11th cut in the middle of a
+  // write, as a power cut can leave it
+  run("part", 2);
+  const std::string all = read(root_ / "part/results.csv");
+  std::vector<std::string> lines;
+  std::istringstream in(all);
+  for (std::string l; std::getline(in, l);) lines.push_back(l + "\n");
+  std::string partial = lines[0];
+  for (int i : {5, 2, 9, 1, 30, 7, 3, 8, 12, 20}) partial += lines[static_cast<size_t>(i)];
+  partial += lines[4].substr(0, lines[4].size() / 2);
+  write(root_ / "part/results.csv", partial);
+
+  const SweepOutcome o = run("part", 2);
+  EXPECT_TRUE(o.torn_row_dropped);
+  EXPECT_EQ(o.resumed, 10u);
+  EXPECT_EQ(o.ran, 26u);
+  EXPECT_EQ(read(root_ / "part/results.csv"), whole);
+
+  // once complete, running again does nothing and changes nothing
+  const SweepOutcome again = run("part", 1);
+  EXPECT_EQ(again.resumed, 36u);
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(read(root_ / "part/results.csv"), whole);
+}
+
+TEST_F(SweepRun, DamageBeforeTheLastRowIsAnErrorNotASilentRerun) {
+  run("d", 1);
+  std::string text = read(root_ / "d/results.csv");
+  const size_t third = text.find('\n', text.find('\n', text.find('\n') + 1) + 1);
+  text.insert(third + 1, "garbage,row\n");
+  write(root_ / "d/results.csv", text);
+  try {
+    run("d", 1);
+    FAIL() << "no error";
+  } catch (const ResultsError& e) {
+    EXPECT_NE(std::string(e.what()).find("results.csv:4:"), std::string::npos) << e.what();
+  }
+  // nothing was changed
+  EXPECT_EQ(read(root_ / "d/results.csv"), text);
+}
+
+TEST_F(SweepRun, ADirectoryOfAnotherSweepOrShardIsRefused) {
+  run("x", 1, Shard{1, 2});
+  EXPECT_THROW(run("x", 1, Shard{2, 2}), ResultsError);
+  EXPECT_THROW(run("x", 1), ResultsError);
+}
+
+}  // namespace
+}  // namespace hribench::bench
