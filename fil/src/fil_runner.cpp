@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -61,31 +62,55 @@ void quiet_logger(avr_t* /*avr*/, const int level, const char* format, va_list a
 // the default sleep hook calls usleep to pace the simulation in real time; we want speed
 void no_sleep(avr_t* /*avr*/, avr_cycle_count_t /*how_long*/) {}
 
-// simavr's ELF loader prints to stdout: point fd 1 at /dev/null while it runs
-class StdoutSilencer {
+// simavr's ELF loader prints to stdout (and, through perror, to stderr): point the file
+// descriptor at /dev/null while it runs; the harness reports failures itself
+class FdSilencer {
  public:
-  StdoutSilencer() {
-    std::fflush(stdout);
-    saved_ = ::dup(1);
+  explicit FdSilencer(int fd) : fd_(fd) {
+    std::fflush(nullptr);
+    saved_ = ::dup(fd_);
     const int null_fd = ::open("/dev/null", O_WRONLY);
     if (null_fd >= 0) {
-      ::dup2(null_fd, 1);
+      ::dup2(null_fd, fd_);
       ::close(null_fd);
     }
   }
-  ~StdoutSilencer() {
-    std::fflush(stdout);
+  ~FdSilencer() {
+    std::fflush(nullptr);
     if (saved_ >= 0) {
-      ::dup2(saved_, 1);
+      ::dup2(saved_, fd_);
       ::close(saved_);
     }
   }
-  StdoutSilencer(const StdoutSilencer&) = delete;
-  StdoutSilencer& operator=(const StdoutSilencer&) = delete;
+  FdSilencer(const FdSilencer&) = delete;
+  FdSilencer& operator=(const FdSilencer&) = delete;
 
  private:
+  int fd_;
   int saved_ = -1;
 };
+
+// Throws unless `path` is a readable ELF file for the AVR (e_machine 83), so a wrong file
+// gets a clear message instead of whatever simavr would make of it.
+void check_avr_elf(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    throw FilError("firmware " + path + ": " + std::strerror(errno));
+  }
+  unsigned char header[20] = {};
+  const size_t n = std::fread(header, 1, sizeof header, f);
+  std::fclose(f);
+  if (n < sizeof header || std::memcmp(header,
+                                       "\x7f"
+                                       "ELF",
+                                       4) != 0) {
+    throw FilError("firmware " + path + ": not an ELF file (give the .elf, not the .hex)");
+  }
+  constexpr unsigned kEmAvr = 83;
+  if ((header[18] | (header[19] << 8)) != kEmAvr) {
+    throw FilError("firmware " + path + ": an ELF for another processor, not the AVR");
+  }
+}
 
 class Harness;
 
@@ -156,10 +181,10 @@ class Harness {
     avr_global_logger_set(&quiet_logger);
     auto fw = std::make_unique<elf_firmware_t>();
     std::memset(fw.get(), 0, sizeof(elf_firmware_t));
-    StdoutSilencer silence;
-    if (::access(elf_path.c_str(), R_OK) != 0 ||
-        elf_read_firmware(elf_path.c_str(), fw.get()) != 0) {
-      throw FilError("cannot read firmware ELF " + elf_path);
+    check_avr_elf(elf_path);
+    FdSilencer quiet_stdout(1), quiet_stderr(2);
+    if (elf_read_firmware(elf_path.c_str(), fw.get()) != 0) {
+      throw FilError("firmware " + elf_path + ": simavr cannot load this ELF");
     }
     // Arduino ELFs carry no .mmcu section: name the part and its clock here
     std::snprintf(fw->mmcu, sizeof fw->mmcu, "%s", "atmega2560");
@@ -341,8 +366,14 @@ class Harness {
   void servo_edge(int s, bool high) {
     if (high) {
       servo_rise_[s] = avr_->cycle;
+      servo_high_[s] = true;
       return;
     }
+    // a pulse is a rise and a fall seen while the servos are powered (after the run LED);
+    // the boot code's pin set-up is not one
+    if (!servo_high_[s]) return;
+    servo_high_[s] = false;
+    if (!started_ || servo_rise_[s] < start_cycle_) return;
     const uint64_t width_ns = (avr_->cycle - servo_rise_[s]) * 1000 / kCyclesPerUs;
     if (width_ns < kMinServoPulseNs || width_ns > kMaxServoPulseNs) {
       ++stats_.bad_servo_pulses;
@@ -492,6 +523,7 @@ class Harness {
   std::array<uint64_t, 2> servo_rise_{};
   std::array<uint8_t, 2> servo_deg_{ctl::kServoUprightDeg, ctl::kServoUprightDeg};
   std::array<bool, 2> servo_fell_{};
+  std::array<bool, 2> servo_high_{};  // a rise was seen and its fall not yet
   ctl::ArmPose decoded_arm_ = ctl::kArmUpright;
   ctl::ArmPose applied_arm_ = ctl::kArmUpright;
   ctl::ArmPose frame_arm_ = ctl::kArmUpright;  // of the last Arm frame

@@ -1,0 +1,148 @@
+// Firmware-in-the-loop runs of the real firmware ELF with outcomes a person can check: the
+// pin map (every sensor, every motor direction, both servos), the start-up configuration
+// over serial and its documented default, bad firmware files, determinism.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "hribench/bench/runner.h"
+#include "hribench/fil/fil_runner.h"
+
+namespace hribench::fil {
+namespace {
+
+namespace ctl = controller;
+using bench::ActuatorEvent;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+const std::string kElf = HRIBENCH_FIRMWARE_ELF;
+
+// A robot at the origin and one person standing `clearance_m` from the rim straight in
+// front of sensor k (0-based), so only sensor k sees anyone.
+bench::Scenario person_at_sensor(int k, double clearance_m, ctl::AlgorithmId algorithm,
+                                 double duration_s) {
+  bench::Scenario s;
+  s.name = "fil-test";
+  s.duration_s = duration_s;
+  s.robot.algorithm = algorithm;
+  sim::HumanSpec h;
+  h.start = (0.25 + clearance_m + h.radius_m) * sim::unit(ctl::kSensorBearingDeg[k] * kDeg);
+  s.humans.push_back(h);
+  return s;
+}
+
+// the first event of `kind` that is not the start-up command (upright arm, wheels stopped)
+const ActuatorEvent* first_reaction(const bench::RunOutput& r, ActuatorEvent::Kind kind) {
+  for (const ActuatorEvent& e : r.events) {
+    if (e.kind != kind) continue;
+    if (kind == ActuatorEvent::Kind::kArm && e.arm.servo1_deg == 90 && e.arm.servo2_deg == 90)
+      continue;
+    if (kind == ActuatorEvent::Kind::kBase && e.drive[0] == 0 && e.drive[1] == 0 && e.drive[2] == 0)
+      continue;
+    return &e;
+  }
+  return nullptr;
+}
+
+TEST(FilRunner, EachSensorsEchoReachesTheFirmwareAndTheArmTiltsAwayFromIt) {
+  // arm-first: the first answer to a person at sensor k is the geometric pose for k, read
+  // back from the servo pulses. Checks all six trigger/echo pairs and both servo outputs
+  for (int k = 0; k < ctl::kNumSensors; ++k) {
+    const auto out =
+        run_fil(person_at_sensor(k, 0.3, ctl::AlgorithmId::kArmFirst, 0.6), kElf, {.trace = false});
+    const ActuatorEvent* arm = first_reaction(out.run, ActuatorEvent::Kind::kArm);
+    ASSERT_NE(arm, nullptr) << "sensor " << k + 1;
+    EXPECT_EQ(arm->arm.servo1_deg, ctl::kArmGeometric[k].servo1_deg) << "sensor " << k + 1;
+    EXPECT_EQ(arm->arm.servo2_deg, ctl::kArmGeometric[k].servo2_deg) << "sensor " << k + 1;
+    EXPECT_EQ(out.stats.ping_mismatches, 0u);
+    EXPECT_EQ(out.stats.bad_triggers, 0u);
+    EXPECT_EQ(out.stats.bad_servo_pulses, 0u);
+  }
+}
+
+TEST(FilRunner, EachSensorDrivesTheBaseAwayThroughTheL293dInputs) {
+  // base-first: the first answer is the Table I primitive away from sensor k, read back from
+  // the direction and enable pins: all six primitives, every motor in both senses
+  for (int k = 0; k < ctl::kNumSensors; ++k) {
+    const auto out = run_fil(person_at_sensor(k, 0.3, ctl::AlgorithmId::kBaseFirst, 0.3), kElf,
+                             {.trace = false});
+    const ActuatorEvent* base = first_reaction(out.run, ActuatorEvent::Kind::kBase);
+    ASSERT_NE(base, nullptr) << "sensor " << k + 1;
+    int8_t want[ctl::kNumWheels];
+    ctl::primitive_drive(ctl::kAwayFromSensor[k], want);
+    for (int i = 0; i < ctl::kNumWheels; ++i) {
+      EXPECT_EQ(base->drive[i], want[i]) << "sensor " << k + 1 << " wheel " << i + 1;
+    }
+    EXPECT_EQ(first_reaction(out.run, ActuatorEvent::Kind::kArm), nullptr);
+  }
+}
+
+TEST(FilRunner, TheScenariosConfigurationTravelsOverSerial) {
+  bench::Scenario s = person_at_sensor(1, 0.3, ctl::AlgorithmId::kBaseFirst, 1.0);
+  s.robot.arm_hold_s = 0.35;
+  s.robot.base_hold_s = 0.25;
+  const auto out = run_fil(s, kElf, {.trace = false});
+  EXPECT_TRUE(out.stats.config_acked);
+  EXPECT_TRUE(out.stats.config_from_host);
+  EXPECT_EQ(out.stats.config.algorithm, ctl::AlgorithmId::kBaseFirst);
+  EXPECT_EQ(out.stats.config.params.arm_hold_ms, 350);
+  EXPECT_EQ(out.stats.config.params.base_hold_ms, 250);
+  // the config exchange is quick: Hello, Config and ConfigAck are a few bytes at 115200 Bd
+  EXPECT_LT(out.stats.boot_s, 0.01);
+
+  // a person at 30 cm with a 25 cm safe distance is no intrusion: nothing moves
+  s.robot.safe_distance_m = 0.25;
+  const auto calm = run_fil(s, kElf, {.trace = false});
+  EXPECT_EQ(calm.stats.config.params.safe_distance_mm, 250);
+  EXPECT_EQ(calm.run.summary.arm_reactions, 0);
+  EXPECT_EQ(calm.run.summary.base_moves, 0);
+}
+
+TEST(FilRunner, WithoutAConfigurationTheFirmwareRunsItsDefaultsAfterTheTimeout) {
+  // the scenario asks for base-first, but nobody tells the firmware: after 1 s it runs its
+  // documented default, arm-first with 50 cm, so the arm answers first
+  const bench::Scenario s = person_at_sensor(0, 0.3, ctl::AlgorithmId::kBaseFirst, 0.6);
+  const auto out = run_fil(s, kElf, {.trace = false, .send_config = false});
+  EXPECT_FALSE(out.stats.config_from_host);
+  EXPECT_EQ(out.stats.config.algorithm, ctl::AlgorithmId::kArmFirst);
+  EXPECT_EQ(out.stats.config.params.safe_distance_mm, 500);
+  EXPECT_EQ(out.stats.config.params.arm_hold_ms, 200);
+  EXPECT_EQ(out.stats.config.params.base_hold_ms, 500);
+  EXPECT_EQ(out.stats.config.params.arm_mapping, ctl::ArmMapping::kGeometric);
+  EXPECT_GE(out.stats.boot_s, ctl::telemetry::kConfigTimeoutMs / 1000.0);
+  EXPECT_NE(first_reaction(out.run, ActuatorEvent::Kind::kArm), nullptr);
+}
+
+TEST(FilRunner, TheSameRunGivesTheSameBytes) {
+  const bench::Scenario s = person_at_sensor(2, 0.2, ctl::AlgorithmId::kArmFirst, 2.0);
+  const auto a = run_fil(s, kElf), b = run_fil(s, kElf);
+  EXPECT_FALSE(a.run.trace_csv.empty());
+  EXPECT_EQ(a.run.trace_csv, b.run.trace_csv);
+  EXPECT_EQ(a.stats.cycles, b.stats.cycles);
+}
+
+TEST(FilRunner, AMissingFirmwareFileIsAClearError) {
+  const bench::Scenario s = person_at_sensor(0, 1.0, ctl::AlgorithmId::kArmFirst, 0.1);
+  try {
+    run_fil(s, "no-such-firmware.elf");
+    FAIL() << "no error";
+  } catch (const FilError& e) {
+    EXPECT_NE(std::string(e.what()).find("no-such-firmware.elf"), std::string::npos);
+  }
+}
+
+TEST(FilRunner, AFileThatIsNotAnElfIsAClearError) {
+  const auto path = std::filesystem::temp_directory_path() / "hribench-not-an-elf.txt";
+  std::ofstream(path) << "this is not firmware\n";
+  const bench::Scenario s = person_at_sensor(0, 1.0, ctl::AlgorithmId::kArmFirst, 0.1);
+  EXPECT_THROW(run_fil(s, path.string()), FilError);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace hribench::fil
