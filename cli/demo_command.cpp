@@ -46,7 +46,7 @@ void print_figures(const std::vector<bench::FigureFiles>& figures, const std::st
     if (f.drawn) {
       fmt::print("{}{} (+ .svg, .gp)\n", indent, f.png.string());
     } else {
-      fmt::print("{}{} (script only: {})\n", indent, f.script.string(), f.problem);
+      fmt::print("{}{} (script and data, no image)\n", indent, f.script.string());
     }
   }
 }
@@ -72,6 +72,10 @@ void demo(const DemoArgs& args) {
   }
   print_figures(result.comparisons, "  ");
   fmt::print("  {}\n", result.summary_md.string());
+  for (const bench::FigureFiles* f : {&result.theory.figure}) print_figures({*f}, "  ");
+  fmt::print("  {} (theory.csv: {} of {} head-on runs inside the model's band)\n",
+             (args.out / std::filesystem::path("theory")).string(), result.theory.agreeing,
+             result.theory.rows.size());
   if (!gnuplot) {
     fmt::print(stderr,
                "hribench: gnuplot is not installed (Debian: apt-get install gnuplot-nox): wrote "

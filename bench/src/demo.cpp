@@ -58,6 +58,9 @@ DemoResult run_demo(const std::vector<Scenario>& scenarios,
         draw_comparison_figure(out_dir / (base.name + "-compare"), base, outputs, dirs, options));
   }
 
+  // the paper says its results were close to theory: head-on approaches beside the model
+  result.theory = write_theory_comparison(out_dir / "theory");
+
   // summary.md: the table, then where each figure is
   result.summary_table = summary_table_markdown(result.runs);
   std::string md =

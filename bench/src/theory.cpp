@@ -25,16 +25,28 @@ bool within(double x, double lo, double hi, double tol) {
 
 ApproachModel approach_model(const Scenario& scenario) {
   const sim::SonarSpec& so = scenario.sensors;
+  const FirmwareCosts& fw = kFirmwareCosts;
+  auto us = [](int64_t t_us) { return static_cast<double>(t_us) * 1e-6; };
   ApproachModel m;
   m.safe_distance_m = scenario.robot.safe_distance_m;
   m.top_speed_mps = scenario.platform.top_speed_mps;
   m.spin_up_tau_s = scenario.platform.spin_up_tau_s;
-  const double pulse_s = so.trigger_s + so.burst_s;
-  m.ping_s = pulse_s + 2.0 * m.safe_distance_m / sim::speed_of_sound_mps(so.temperature_c);
-  m.sweep_s = m.ping_s + (controller::kNumSensors - 1) * (pulse_s + so.no_echo_s);
-  m.response_delay_s = scenario.robot.algorithm == controller::AlgorithmId::kArmFirst
-                           ? scenario.robot.arm_hold_s + m.ping_s
-                           : 0.0;
+  // a ping: setup and trigger, then the module senses; burst, round trip, range conversion
+  const double echo_s = 2.0 * m.safe_distance_m / sim::speed_of_sound_mps(so.temperature_c);
+  const double before_sense_s = us(fw.ping_setup_us) + so.trigger_s;
+  const double after_sense_s = so.burst_s + echo_s + us(fw.ping_finish_echo_us);
+  m.ping_s = before_sense_s + after_sense_s;
+  const double silent_ping_s = before_sense_s + so.burst_s + so.no_echo_s + us(fw.ping_finish_us);
+  m.sweep_s = m.ping_s + (controller::kNumSensors - 1) * silent_ping_s +
+              us(fw.state_setup_us + fw.state_us) + us(fw.loop_us);
+  // from the sense to the wheels: the rest of that ping, the state report, then base-first
+  // the wheel command; arm-first the arm command, its report, the hold and a re-measure first
+  const double report_s = us(fw.state_setup_us + fw.state_us);
+  m.sense_to_base_s = after_sense_s + report_s + us(fw.wheels_setup_us);
+  if (scenario.robot.algorithm == controller::AlgorithmId::kArmFirst) {
+    m.sense_to_base_s +=
+        us(fw.arm_setup_us + fw.arm_us) + report_s + scenario.robot.arm_hold_s + m.ping_s;
+  }
   return m;
 }
 
@@ -181,39 +193,48 @@ FigureFiles draw_theory_figure(const std::filesystem::path& stem, const std::str
   std::string curve =
       "v_mps,arm_clear_best_m,arm_clear_worst_m,base_clear_best_m,base_clear_worst_m,"
       "arm_contact_best_s,arm_contact_worst_s,base_contact_best_s,base_contact_worst_s\n";
-  for (int i = 1; i <= 400; ++i) {
-    const double v = max_speed_mps * i / 400.0;
+  // a fine grid, plus a speed just below V so the clearance band reaches its end
+  std::vector<double> speeds;
+  for (int i = 1; i <= 400; ++i) speeds.push_back(max_speed_mps * i / 400.0);
+  speeds.push_back(v_top * (1.0 - 1e-6));
+  std::sort(speeds.begin(), speeds.end());
+  for (double v : speeds) {
     const ApproachPrediction a = predict_head_on(ma, v), b = predict_head_on(mb, v);
     curve += fmt::format("{:.5f},{},{},{},{},{},{},{},{}\n", v, opt(a.min_clearance_best_m),
                          opt(a.min_clearance_worst_m), opt(b.min_clearance_best_m),
                          opt(b.min_clearance_worst_m), opt(a.contact_best_s),
                          opt(a.contact_worst_s), opt(b.contact_best_s), opt(b.contact_worst_s));
   }
-  // a point just below V, so the clearance band reaches its limit D - V (L + tau)
   write_file_atomic(stem.string() + "-curve.csv", curve);
+  // panel (a) down to the lowest clearance either band reaches (just below V), in 5 cm
+  const double v_edge = v_top * (1.0 - 1e-6);
+  const double lowest = std::min(min_clearance_m(ma, v_edge, ma.base_start_max_s()),
+                                 min_clearance_m(mb, v_edge, mb.base_start_max_s()));
+  const double y_lo = std::max(0.0, std::floor((lowest - 0.02) * 20.0) / 20.0);
 
   const std::string body = fmt::format(
       R"(set datafile separator ','
 set datafile missing ''
 VTOP = {vtop}
 armc = '#d62728'; basec = '#1f77b4'
-set multiplot layout 1,2 margins 0.09, 0.98, 0.2, 0.88 spacing 0.09
+set multiplot layout 1,2 margins 0.09, 0.98, 0.14, 0.8 spacing 0.09 title 'Head-on approach: the model (bands: earliest to latest detection) beside simulated runs' font ',13'
 set grid
 set style fill transparent solid 0.25 noborder
 # (a) clearance kept
 set title '(a) person slower than the base: clearance kept'
 set xlabel 'person speed v (m/s)'
 set ylabel 'minimum clearance (m)'
+set xlabel sprintf('person speed v (m/s); V = %.4f m/s, the base top speed', VTOP)
 set xrange [0:VTOP*1.05]
-set yrange [0:{d}*1.05]
+set yrange [{ylo}:{d}+0.01]
 set xtics 0.05
 set arrow 1 from VTOP, graph 0 to VTOP, graph 1 nohead dt 2 lc rgb '#555555'
-set label 1 'V' at VTOP, graph 1 offset 0.5,-1 tc rgb '#555555'
-set key bottom left box opaque
+set label 1 'V' at VTOP, graph 1 offset 0,0.6 center tc rgb '#555555'
+set key at graph 0.02, graph 0.14 left bottom box opaque font ',10'
 plot '{name}-curve.csv' using 'v_mps':'arm_clear_worst_m':'arm_clear_best_m' with filledcurves lc rgb armc title 'theory, arm-first', \
      '' using 'v_mps':'base_clear_worst_m':'base_clear_best_m' with filledcurves lc rgb basec title 'theory, base-first', \
-     '{rows}' using (strcol('algorithm') eq 'arm-first' && column('v_mps') < VTOP ? column('v_mps') : NaN):'sim_min_clearance_m' with points pt 9 ps 1.1 lc rgb armc title 'simulated', \
-     '' using (strcol('algorithm') eq 'base-first' && column('v_mps') < VTOP ? column('v_mps') : NaN):'sim_min_clearance_m' with points pt 7 ps 0.9 lc rgb basec title 'simulated'
+     '{rows}' using (strcol('algorithm') eq 'arm-first' && column('v_mps') < VTOP ? column('v_mps') : NaN):'sim_min_clearance_m' with points pt 9 ps 1.1 lc rgb armc title 'simulated, arm-first', \
+     '' using (strcol('algorithm') eq 'base-first' && column('v_mps') < VTOP ? column('v_mps') : NaN):'sim_min_clearance_m' with points pt 7 ps 0.9 lc rgb basec title 'simulated, base-first'
 unset arrow 1
 unset label 1
 # (b) time to contact
@@ -225,17 +246,29 @@ set xtics 0.2
 set logscale y
 set yrange [0.3:60]
 set ytics (0.3, 1, 3, 10, 30)
-set key top right box opaque
+set key default
+set key top right box opaque font ',10'
 plot '{name}-curve.csv' using 'v_mps':'arm_contact_best_s':'arm_contact_worst_s' with filledcurves lc rgb armc title 'theory, arm-first', \
      '' using 'v_mps':'base_contact_best_s':'base_contact_worst_s' with filledcurves lc rgb basec title 'theory, base-first', \
-     '{rows}' using (strcol('algorithm') eq 'arm-first' ? column('v_mps') : NaN):'sim_contact_after_s' with points pt 9 ps 1.1 lc rgb armc title 'simulated', \
-     '' using (strcol('algorithm') eq 'base-first' ? column('v_mps') : NaN):'sim_contact_after_s' with points pt 7 ps 0.9 lc rgb basec title 'simulated'
+     '{rows}' using (strcol('algorithm') eq 'arm-first' ? column('v_mps') : NaN):'sim_contact_after_s' with points pt 9 ps 1.1 lc rgb armc title 'simulated, arm-first', \
+     '' using (strcol('algorithm') eq 'base-first' ? column('v_mps') : NaN):'sim_contact_after_s' with points pt 7 ps 0.9 lc rgb basec title 'simulated, base-first'
 unset multiplot
 )",
       fmt::arg("vtop", v_top), fmt::arg("d", ma.safe_distance_m), fmt::arg("name", name),
-      fmt::arg("rows", rows_file), fmt::arg("vmax", max_speed_mps));
-  (void)mb;
-  return draw_figure(stem, body, FigureSize{1000, 440, 12});
+      fmt::arg("rows", rows_file), fmt::arg("vmax", max_speed_mps), fmt::arg("ylo", y_lo));
+  return draw_figure(stem, body, FigureSize{1000, 460, 12});
+}
+
+TheoryReport write_theory_comparison(const std::filesystem::path& dir, const Scenario& base,
+                                     int phases) {
+  TheoryReport r;
+  r.rows = compare_head_on(base, kTheorySpeedsMps, phases);
+  for (const TheoryRow& row : r.rows) r.agreeing += row.agrees ? 1 : 0;
+  std::filesystem::create_directories(dir);
+  r.csv = dir / "theory.csv";
+  write_file_atomic(r.csv, theory_csv(r.rows));
+  r.figure = draw_theory_figure(dir / "theory", "theory.csv", base, kTheorySpeedsMps.back());
+  return r;
 }
 
 }  // namespace hribench::bench

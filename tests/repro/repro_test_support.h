@@ -36,6 +36,12 @@ inline std::string read(const std::filesystem::path& p) {
   return s.str();
 }
 
+/// Writes `text` to `p`.
+inline void write(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+}
+
 /// The file starts with the PNG signature and is more than a header.
 inline bool is_png(const std::filesystem::path& p) {
   const std::string s = read(p);

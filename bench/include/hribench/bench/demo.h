@@ -12,6 +12,7 @@
 #include "hribench/bench/gnuplot.h"
 #include "hribench/bench/runner.h"
 #include "hribench/bench/scenario.h"
+#include "hribench/bench/theory.h"
 
 namespace hribench::bench {
 
@@ -28,12 +29,14 @@ struct DemoResult {
   std::vector<FigureFiles> comparisons;  ///< OUT/<scenario>-compare, one per scenario.
   std::filesystem::path summary_md;      ///< OUT/summary.md.
   std::string summary_table;             ///< The Markdown table of summary.md.
+  TheoryReport theory;                   ///< OUT/theory: head-on runs beside the model.
 };
 
 /// Runs every scenario under every algorithm in `algorithms`, writes each run directory
 /// (trace.csv, summary.json, events.csv, figure data, panels a-c), one comparison figure
-/// per scenario and OUT/summary.md. Figures need gnuplot; without it, their scripts and
-/// data are still written and FigureFiles::problem says so.
+/// per scenario, the theory comparison under OUT/theory (docs/theory.md) and OUT/summary.md.
+/// Figures need gnuplot; without it, their scripts and data are still written and
+/// FigureFiles::problem says so.
 DemoResult run_demo(const std::vector<Scenario>& scenarios,
                     const std::vector<controller::AlgorithmId>& algorithms,
                     const std::filesystem::path& out_dir, const RunFigureOptions& options = {});

@@ -14,19 +14,22 @@
 
 namespace hribench::bench {
 
-/// The constants of the head-on model, all from a scenario's platform, sensors and robot.
+/// The constants of the head-on model, all from a scenario's platform, sensors and robot
+/// and the board's per-call costs (kFirmwareCosts). docs/theory.md derives them.
 struct ApproachModel {
   double safe_distance_m = 0.5;   ///< D: a reading below it is an intrusion.
   double top_speed_mps = 0.2045;  ///< V: base speed on a primitive.
   double spin_up_tau_s = 0.079;   ///< tau: first-order motor lag.
-  double ping_s = 0.0;            ///< One ping of the approached sensor with the person at D.
-  double sweep_s = 0.0;           ///< One sweep of all six sensors (only the person in view).
-  double response_delay_s = 0.0;  ///< Detection to base start: 0 base-first; arm hold + ping
-                                  ///< (the re-measure) arm-first.
-  /// Earliest base start after the person crosses D: the ping fired right at the crossing.
-  double base_start_min_s() const { return ping_s + response_delay_s; }
-  /// Latest base start: the ping fired just before the crossing, the next one a sweep later.
-  double base_start_max_s() const { return sweep_s + ping_s + response_delay_s; }
+  double ping_s = 0.0;  ///< One ping of the approached sensor with the person at D, call to return.
+  double sweep_s = 0.0;  ///< Between two senses of one sensor while nobody is inside D: one
+                         ///< ping with an echo, five without, the idle state report, the loop.
+  double sense_to_base_s = 0.0;  ///< From the sense that finds the person inside D to the
+                                 ///< wheels' command: the echo, the state report and, arm-first,
+                                 ///< the arm move, its hold and the re-measure.
+  /// Earliest base start after the person crosses D: a sense right at the crossing.
+  double base_start_min_s() const { return sense_to_base_s; }
+  /// Latest base start: a sense just before the crossing, the next one a sweep later.
+  double base_start_max_s() const { return sweep_s + sense_to_base_s; }
 };
 
 /// The model for `scenario`'s platform, sensors, safe distance, holds and algorithm.
@@ -64,8 +67,8 @@ ApproachPrediction predict_head_on(const ApproachModel& m, double v_mps);
 /// A head-on scenario: robot at the origin facing +x, one person of radius 0.2 m on sensor
 /// 1's axis (30 deg) at rim clearance `start_clearance_m`, walking at `v_mps` through the
 /// robot's centre and on; `duration_s` of simulated time.
-Scenario head_on_scenario(controller::AlgorithmId algorithm, double v_mps,
-                          double start_clearance_m, double duration_s);
+Scenario head_on_scenario(controller::AlgorithmId algorithm, double v_mps, double start_clearance_m,
+                          double duration_s);
 
 /// One simulated head-on run beside its prediction.
 struct TheoryRow {
@@ -74,8 +77,8 @@ struct TheoryRow {
   int phase = 0;                   ///< Which start offset (shifts the sweep phase at the crossing).
   double start_clearance_m = 0.0;  ///< Where the person started.
   double cross_s = 0.0;            ///< When they crossed D: (start - D) / v.
-  double sim_min_clearance_m = 0.0;            ///< Run's minimum clearance.
-  std::optional<double> sim_contact_after_s;   ///< First contact minus cross_s.
+  double sim_min_clearance_m = 0.0;           ///< Run's minimum clearance.
+  std::optional<double> sim_contact_after_s;  ///< First contact minus cross_s.
   ApproachPrediction theory;
   bool agrees = false;  ///< The simulated value lies inside the predicted band (+-5 mm, +-20 ms).
 };
@@ -94,6 +97,24 @@ std::string theory_csv(const std::vector<TheoryRow>& rows);
 /// simulation for both algorithms. Reads `rows_file` (theory.csv, relative to STEM's folder).
 FigureFiles draw_theory_figure(const std::filesystem::path& stem, const std::string& rows_file,
                                const Scenario& base, double max_speed_mps);
+
+/// Walking speeds of the comparison, m/s: below the base's top speed (clearance kept), near
+/// it, and above it up to ISO/TS 15066's 1.6 m/s walking speed (contact).
+inline const std::vector<double> kTheorySpeedsMps = {0.05, 0.1, 0.15, 0.18, 0.25,
+                                                     0.4,  0.8, 1.2,  1.6};
+
+/// What write_theory_comparison wrote.
+struct TheoryReport {
+  std::vector<TheoryRow> rows;  ///< Every simulated run beside its prediction.
+  int agreeing = 0;             ///< Rows whose simulated value lies in the predicted band.
+  std::filesystem::path csv;    ///< DIR/theory.csv.
+  FigureFiles figure;           ///< DIR/theory.
+};
+
+/// Runs compare_head_on over kTheorySpeedsMps with `phases` start offsets (default 4) and
+/// writes DIR/theory.csv, DIR/theory-curve.csv and the figure DIR/theory.
+TheoryReport write_theory_comparison(const std::filesystem::path& dir, const Scenario& base = {},
+                                     int phases = 4);
 
 }  // namespace hribench::bench
 

@@ -1,0 +1,150 @@
+// The reproduction commands as a user runs them: exit status, what they print, what they
+// write, and what they do without gnuplot.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "repro_test_support.h"
+
+namespace hribench {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+class ReproCli : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = repro_test::fresh_dir("cli"); }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs `hribench ARGS` in the scratch folder; `env` is put before it (e.g. "PATH=/x").
+  Result run(const std::string& args, const std::string& env = "") {
+    const std::string cmd = "cd '" + dir_.string() + "' && " + env + " '" HRIBENCH_EXE "' " + args +
+                            " >stdout.txt 2>stderr.txt";
+    Result r;
+    const int raw = std::system(cmd.c_str());
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = repro_test::read(dir_ / "stdout.txt");
+    r.err = repro_test::read(dir_ / "stderr.txt");
+    return r;
+  }
+  std::string table3() const {
+    return (repro_test::source_dir().parent_path() / "shared" / "paper" / "table3.csv").string();
+  }
+  fs::path dir_;
+};
+
+// a PATH on which no gnuplot can be found (the commands need nothing else from it)
+constexpr const char* kNoGnuplot = "PATH=/nonexistent-hribench-path";
+
+TEST_F(ReproCli, DriveTable3WritesTheTableAndSaysSoWithoutGnuplot) {
+  const Result r = run("drive --table3 --out t3", kNoGnuplot);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("gnuplot"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not installed"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "t3" / "table3.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "t3" / "table3.gp"));
+  EXPECT_TRUE(fs::exists(dir_ / "t3" / "table3-curve.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "t3" / "table3.png"));
+  EXPECT_NE(r.out.find("largest |diff| 1.28 cm"), std::string::npos) << r.out;
+}
+
+TEST_F(ReproCli, DriveTable3DrawsItsFigureWithGnuplot) {
+  const Result r = run("drive --table3 --out t3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  if (r.err.find("not installed") != std::string::npos) GTEST_SKIP() << "no gnuplot";
+  EXPECT_TRUE(repro_test::is_png(dir_ / "t3" / "table3.png"));
+  EXPECT_TRUE(repro_test::is_gnuplot_svg(dir_ / "t3" / "table3.svg"));
+}
+
+TEST_F(ReproCli, DriveOnePrimitivePrintsDistanceAndHeading) {
+  const Result r = run("drive --primitive +N --ms 2000");
+  ASSERT_EQ(r.status, 0) << r.err;
+  // 0.2045 m/s x (2 s - 0.079 s) = 39.28 cm along Table I's 210 deg
+  EXPECT_NE(r.out.find("moved 39.28 cm at heading 210.0 deg"), std::string::npos) << r.out;
+}
+
+TEST_F(ReproCli, BadArgumentsExitTwoAndWriteNothing) {
+  for (const std::string args :
+       {"drive --primitive +Q --ms 100 --out x", "drive --primitive +N", "drive --table3 --ms 5",
+        "drive --primitive -L --ms -3", "drive", "coverage --radius-m 0 --out x",
+        "coverage --clearance-m -1 --out x", "calibrate missing.csv --out x",
+        "demo --scenarios nowhere --out x"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("hribench: ", 0), 0u) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "x")) << args;
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << args;
+  }
+}
+
+TEST_F(ReproCli, MalformedCsvNamesFileLineColumnAndWritesNothing) {
+  repro_test::write(dir_ / "bad.csv", "dt_ms,dd_cm,note\n2000,38,ok\n2500,5o.5,typo\n");
+  const Result r = run("calibrate bad.csv --out x");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("bad.csv:3:6: column 'dd_cm': '5o.5' is not a number"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
+  repro_test::write(dir_ / "cols.csv", "time_ms,dd_cm\n2000,38\n");
+  const Result c = run("calibrate cols.csv --out x");
+  EXPECT_EQ(c.status, 2);
+  EXPECT_NE(c.err.find("cols.csv:1:1: no column 'dt_ms'"), std::string::npos) << c.err;
+}
+
+TEST_F(ReproCli, CalibrateJsonIsExactlyOneObjectWithTheFit) {
+  const Result r = run("calibrate '" + table3() + "' --json --out cal");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);  // throws on anything but one value
+  ASSERT_TRUE(j.is_object());
+  EXPECT_NEAR(j["speed_cm_per_ms"].get<double>(), 0.0204483, 1e-7);
+  EXPECT_NEAR(j["intercept_cm"].get<double>(), -1.62356, 1e-5);
+  EXPECT_NEAR(j["lag_ms"].get<double>(), 79.40, 0.01);
+  EXPECT_NEAR(j["mean_ratio_cm_per_ms"].get<double>(), 0.0198698, 1e-7);
+  EXPECT_NEAR(j["rms_residual_cm"].get<double>(), 0.69498, 1e-4);
+  EXPECT_TRUE(fs::exists(dir_ / "cal" / "calibration.json"));
+  EXPECT_TRUE(fs::exists(dir_ / "cal" / "calibration-data.csv"));
+}
+
+TEST_F(ReproCli, CalibratePrintsTheScenarioKeys) {
+  const Result r = run("calibrate '" + table3() + "' --out cal");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("platform:\n  top_speed_mps: 0.2045"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("spin_up_tau_s: 0.0794"), std::string::npos) << r.out;
+}
+
+TEST_F(ReproCli, CoverageJsonAtTheSafeDistance) {
+  const Result r = run("coverage --json --out cov");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  // six gaps of 2 x 6.812 deg (tests/repro/coverage_test.cpp derives them by hand)
+  EXPECT_NEAR(j["covered_fraction"].get<double>(), 1.0 - 6 * 13.6246 / 360.0, 1e-5);
+  EXPECT_NEAR(j["largest_gap_deg"].get<double>(), 13.6246, 1e-3);
+  EXPECT_DOUBLE_EQ(j["clearance_m"].get<double>(), 0.5);
+  EXPECT_TRUE(fs::exists(dir_ / "cov" / "coverage-grid.dat"));
+}
+
+TEST_F(ReproCli, DemoWithoutGnuplotWritesDataAndScriptsAndNamesThem) {
+  const Result r =
+      run("demo --scenarios '" + (repro_test::source_dir() / "scenarios").string() + "' --out demo",
+          kNoGnuplot);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("gnuplot is not installed"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("demo/summary.md"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("demo/paper-s1-compare.gp"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir_ / "demo" / "paper-s2-base-first" / "trace.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "demo" / "paper-s2-base-first" / "paths.gp"));
+  EXPECT_FALSE(fs::exists(dir_ / "demo" / "paper-s2-base-first" / "paths.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "demo" / "theory" / "theory.csv"));
+}
+
+}  // namespace
+}  // namespace hribench
