@@ -1,7 +1,7 @@
 // The robot's firmware: start-up handshake, then the chosen algorithm forever.
 //
 // At reset the firmware sends a Hello frame and waits up to kConfigTimeoutMs for a Config
-// frame on UART0 (docs/telemetry.md). A valid one picks the algorithm and its parameters;
+// frame on UART0 (docs/fil.md, "Telemetry"). A valid one picks the algorithm and its parameters;
 // otherwise the defaults of controller::telemetry::Config apply (arm-first, 50 cm, arm hold
 // 200 ms, base hold 500 ms, geometric mapping). It then acknowledges the configuration,
 // lights the run LED, reports Start and runs the algorithm. Opening the serial port resets

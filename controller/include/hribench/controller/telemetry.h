@@ -1,6 +1,6 @@
 // The serial protocol between the robot's firmware and a host: telemetry frames from the
 // robot, the start-up configuration command to it. Both sides use this one encoder and
-// decoder, so they agree by construction (docs/telemetry.md).
+// decoder, so they agree by construction (docs/fil.md, "Telemetry").
 //
 // Frame: SYNC (0xA5), LEN (payload bytes, 0..kMaxPayload), TYPE, PAYLOAD, CRC.
 // CRC is CRC-8 (polynomial 0x07, initial 0x00) over LEN, TYPE and PAYLOAD.
