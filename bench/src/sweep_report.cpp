@@ -195,7 +195,8 @@ Axis axis_for(const Sweep& sweep, size_t j) {
   const VarySpec& v = sweep.vary[j];
   Axis a;
   if (v.kind == VaryKind::kGrid) {
-    a.usable = true;
+    a.usable = v.grid.size() > 1;
+    if (!a.usable) a.why_not = "a single value, the same for every run";
     for (size_t g = 0; g < v.grid.size(); ++g) {
       const std::string label = value_cell(v.grid[g]);
       const auto d = v.grid[g].IsScalar() ? parse_double(label) : std::nullopt;
