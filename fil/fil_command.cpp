@@ -50,7 +50,8 @@ void add_fil_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "fil",
       "Run the firmware ELF in the loop on simavr; write the same files as `run` (docs/fil.md)");
-  cmd->add_option("firmware", args->firmware, "Firmware ELF (build-dir/firmware/...elf)")
+  cmd->add_option("firmware", args->firmware,
+                  "Firmware ELF (the build writes firmware/mega2560/hribench-firmware.elf)")
       ->required();
   cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
   add_override_options(*cmd, args->overrides);
