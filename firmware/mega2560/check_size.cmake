@@ -1,8 +1,13 @@
 # Prints avr-size of the firmware and fails when it does not fit the ATmega2560.
 # Flash: 256 KB less the 8 KB the Mega's serial bootloader keeps; RAM: 8 KB SRAM, of which
 # .data and .bss are static, the rest is stack.
-set(FLASH_LIMIT 253952)
-set(RAM_LIMIT 8192)
+# (the limits can be lowered with -D, which the size-guard tests do)
+if(NOT DEFINED FLASH_LIMIT)
+  set(FLASH_LIMIT 253952)
+endif()
+if(NOT DEFINED RAM_LIMIT)
+  set(RAM_LIMIT 8192)
+endif()
 execute_process(COMMAND ${AVR_SIZE} --format=berkeley ${ELF}
   OUTPUT_VARIABLE out RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

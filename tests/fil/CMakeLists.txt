@@ -21,3 +21,23 @@ add_test(NAME fil_command_outputs_and_bad_input
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fil_command_test.sh $<TARGET_FILE:hribench>
           ${HRIBENCH_FIRMWARE_ELF} ${PROJECT_SOURCE_DIR}/scenarios ${HRIBENCH_CHECK_OUTPUTS}
           ${CMAKE_CURRENT_BINARY_DIR}/fil_command_runs)
+
+# the firmware's size guard: the real ELF fits the ATmega2560, and the same check fails
+# when the limits are set below its size
+find_program(HRIBENCH_AVR_SIZE_TEST avr-size)
+foreach(limits "fits;-DFLASH_LIMIT=253952;-DRAM_LIMIT=8192;"
+               "flash_too_small;-DFLASH_LIMIT=4096;-DRAM_LIMIT=8192;needs [0-9]+ bytes of flash"
+               "ram_too_small;-DFLASH_LIMIT=253952;-DRAM_LIMIT=256;needs [0-9]+ bytes of RAM")
+  list(GET limits 0 name)
+  list(GET limits 1 flash)
+  list(GET limits 2 ram)
+  list(GET limits 3 failure)
+  add_test(NAME firmware_size_check_${name}
+    COMMAND ${CMAKE_COMMAND} -DAVR_SIZE=${HRIBENCH_AVR_SIZE_TEST} -DELF=${HRIBENCH_FIRMWARE_ELF}
+            ${flash} ${ram} -P ${PROJECT_SOURCE_DIR}/firmware/mega2560/check_size.cmake)
+  if(failure)
+    # the check must fail, and for the right reason (its fatal message)
+    set_tests_properties(firmware_size_check_${name} PROPERTIES
+                         PASS_REGULAR_EXPRESSION "${failure}")
+  endif()
+endforeach()
