@@ -551,6 +551,27 @@ void write_sweep_report(const std::filesystem::path& dir, const Sweep& sweep,
     md += "\n";
   }
 
+  // every metric, one table per algorithm: the numbers of stats.csv, for reading
+  md +=
+      "## Every metric\n\nMean [95% bootstrap interval] per grid point (rates: Wilson); "
+      "docs/metrics.md defines them.\n\n";
+  for (size_t a = 0; a < algs; ++a) {
+    md += fmt::format("### {}\n\n| metric |", alg_name(a));
+    const size_t columns = points == 1 ? 1 : points + 1;
+    for (size_t p = 0; p < columns; ++p) {
+      md += p == points ? std::string(" all points |") : fmt::format(" point {} |", p);
+    }
+    md += "\n|---|";
+    for (size_t p = 0; p < columns; ++p) md += "---|";
+    md += "\n";
+    for (size_t m = 0; m < t.names.size(); ++m) {
+      md += fmt::format("| `{}` |", t.names[m]);
+      for (size_t p = 0; p < columns; ++p) md += fmt::format(" {} |", cell_text(s.cells[a][p][m]));
+      md += "\n";
+    }
+    md += "\n";
+  }
+
   // figures: each key metric against each varied parameter
   std::string figs;
   size_t figure_index = 0;
