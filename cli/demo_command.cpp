@@ -1,6 +1,8 @@
 // hribench demo [--out DIR] [--scenarios DIR]: the paper's two experiments under both
 // algorithms, with the Fig. 7 / Fig. 8 panels per run, a side-by-side figure per scenario
 // and DIR/summary.md.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -71,11 +73,21 @@ void demo(const DemoArgs& args) {
     print_figures(r.figures, "    ");
   }
   print_figures(result.comparisons, "  ");
-  fmt::print("  {}\n", result.summary_md.string());
-  for (const bench::FigureFiles* f : {&result.theory.figure}) print_figures({*f}, "  ");
-  fmt::print("  {} (theory.csv: {} of {} head-on runs inside the model's band)\n",
-             (args.out / std::filesystem::path("theory")).string(), result.theory.agreeing,
+  double worst_cm = 0.0;
+  for (const auto& r : result.table3) worst_cm = std::max(worst_cm, std::abs(r.diff_cm));
+  const std::filesystem::path out = args.out;
+  fmt::print("  {}: Table III in simulation, largest |sim - paper| {:.2f} cm\n",
+             (out / "table3" / "table3.csv").string(), worst_cm);
+  print_figures({result.table3_figure}, "    ");
+  fmt::print("  {}: a person at the safe distance is seen at {:.1f} % of bearings\n",
+             (out / "coverage" / "coverage.json").string(),
+             100.0 * result.coverage.covered_fraction);
+  print_figures({result.coverage_figure}, "    ");
+  fmt::print("  {}: {} of {} head-on runs inside the model's band\n",
+             (out / "theory" / "theory.csv").string(), result.theory.agreeing,
              result.theory.rows.size());
+  print_figures({result.theory.figure}, "    ");
+  fmt::print("  {}: the table above, and where each figure is\n", result.summary_md.string());
   if (!gnuplot) {
     fmt::print(stderr,
                "hribench: gnuplot is not installed (Debian: apt-get install gnuplot-nox): wrote "

@@ -17,7 +17,7 @@ namespace hribench::bench {
 namespace {
 
 std::filesystem::path paper_table3() {
-  return repro_test::source_dir().parent_path() / "shared" / "paper" / "table3.csv";
+  return repro_test::source_dir() / "data" / "paper-table3.csv";
 }
 
 TEST(DriveTable3, EveryRowWithinOnePointFiveCentimetresOfThePaper) {

@@ -38,7 +38,7 @@ class ReproCli : public ::testing::Test {
     return r;
   }
   std::string table3() const {
-    return (repro_test::source_dir().parent_path() / "shared" / "paper" / "table3.csv").string();
+    return (repro_test::source_dir() / "data" / "paper-table3.csv").string();
   }
   fs::path dir_;
 };

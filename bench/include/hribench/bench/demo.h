@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "hribench/bench/coverage.h"
+#include "hribench/bench/drive.h"
 #include "hribench/bench/figures.h"
 #include "hribench/bench/gnuplot.h"
 #include "hribench/bench/runner.h"
@@ -30,11 +32,17 @@ struct DemoResult {
   std::filesystem::path summary_md;      ///< OUT/summary.md.
   std::string summary_table;             ///< The Markdown table of summary.md.
   TheoryReport theory;                   ///< OUT/theory: head-on runs beside the model.
+  std::vector<Table3Result> table3;      ///< OUT/table3: Table III in simulation (-N).
+  FigureFiles table3_figure;             ///< OUT/table3/table3.
+  CoverageRing coverage;                 ///< OUT/coverage: the ring at the safe distance.
+  FigureFiles coverage_figure;           ///< OUT/coverage/coverage.
 };
 
 /// Runs every scenario under every algorithm in `algorithms`, writes each run directory
 /// (trace.csv, summary.json, events.csv, figure data, panels a-c), one comparison figure
-/// per scenario, the theory comparison under OUT/theory (docs/theory.md) and OUT/summary.md.
+/// per scenario, Table III in simulation under OUT/table3, the sensor coverage of the
+/// first scenario's robot under OUT/coverage, the theory comparison under OUT/theory
+/// (docs/theory.md) and OUT/summary.md.
 /// Figures need gnuplot; without it, their scripts and data are still written and
 /// FigureFiles::problem says so.
 DemoResult run_demo(const std::vector<Scenario>& scenarios,
