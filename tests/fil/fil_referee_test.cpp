@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <ostream>
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -65,11 +65,8 @@ std::string command(const bench::ActuatorEvent& e) {
          std::to_string(e.drive[2]);
 }
 
-class Referee : public testing::TestWithParam<Case> {};
-
-TEST_P(Referee, NativeAndFirmwareInTheLoopAgree) {
-  bench::Scenario s = bench::load_scenario_file(GetParam().file);
-  s.robot.algorithm = GetParam().algorithm;
+// runs `s` both ways and applies every check of the referee
+void referee(const bench::Scenario& s) {
   const bench::RunOutput native = bench::run_native(s, false);
   const FilOutput fil = run_fil(s, HRIBENCH_FIRMWARE_ELF, {.trace = false});
   const bench::Summary &n = native.summary, &f = fil.run.summary;
@@ -101,6 +98,27 @@ TEST_P(Referee, NativeAndFirmwareInTheLoopAgree) {
   EXPECT_EQ(fil.stats.bad_triggers, 0u);
   EXPECT_EQ(fil.stats.bad_servo_pulses, 0u);
   EXPECT_EQ(static_cast<int>(fil.stats.pings), f.pings);
+}
+
+class Referee : public testing::TestWithParam<Case> {};
+
+TEST_P(Referee, NativeAndFirmwareInTheLoopAgree) {
+  bench::Scenario s = bench::load_scenario_file(GetParam().file);
+  s.robot.algorithm = GetParam().algorithm;
+  referee(s);
+}
+
+TEST(RefereeWithImperfectSensors, NoiseAndDropoutDrawTheSameNumbersInBoth) {
+  // the run's random stream is drawn three times per ping, in ping order: with the same
+  // pings, native and firmware runs see the same noisy and dropped readings
+  for (uint8_t a = 0; a < controller::kNumAlgorithms; ++a) {
+    bench::Scenario s = bench::load_scenario_file(HRIBENCH_SCENARIO_DIR "/paper-s1.yaml");
+    s.robot.algorithm = static_cast<controller::AlgorithmId>(a);
+    s.sensors.noise_sd_m = 0.01;
+    s.sensors.dropout_prob = 0.1;
+    SCOPED_TRACE(controller::algorithm_name(s.robot.algorithm));
+    referee(s);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltInScenarios, Referee, testing::ValuesIn(all_cases()), case_name);
