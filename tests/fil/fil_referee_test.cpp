@@ -78,7 +78,9 @@ void referee(const bench::Scenario& s) {
   }
   EXPECT_NEAR(n.min_clearance_m, f.min_clearance_m, 0.02);
   ASSERT_EQ(n.reaction_latency_s.has_value(), f.reaction_latency_s.has_value());
-  if (n.reaction_latency_s) EXPECT_NEAR(*n.reaction_latency_s, *f.reaction_latency_s, 0.05);
+  if (n.reaction_latency_s) {
+    EXPECT_NEAR(*n.reaction_latency_s, *f.reaction_latency_s, 0.05);
+  }
   EXPECT_EQ(n.contacts, f.contacts);
 
   // what the calibrated timing model gives beyond them: an event moves at most one servo
