@@ -289,8 +289,8 @@ struct Fault {
   bool in_path = false;
 };
 
-std::optional<Fault> check_alone(const Sweep& sweep, const VarySpec& v,
-                                 const std::vector<Step>& steps, const YAML::Node& value) {
+std::optional<Fault> check_alone(const Sweep& sweep, const std::vector<Step>& steps,
+                                 const YAML::Node& value) {
   YAML::Node node = YAML::Clone(sweep.scenario_node);
   const std::string why = apply_path(node, steps, value);
   if (!why.empty()) return Fault{why, true};
@@ -300,7 +300,6 @@ std::optional<Fault> check_alone(const Sweep& sweep, const VarySpec& v,
     const bool unknown = e.message().rfind("unknown key", 0) == 0;
     return Fault{e.message(), unknown};
   }
-  (void)v;
   return std::nullopt;
 }
 
@@ -493,13 +492,13 @@ std::vector<Replicate> expand_sweep(const Sweep& sweep) {
     const VarySpec& v = sweep.vary[j];
     if (v.kind == VaryKind::kGrid) {
       for (size_t g = 0; g < v.grid.size(); ++g) {
-        if (auto f = check_alone(sweep, v, steps[j], v.grid[g])) {
+        if (auto f = check_alone(sweep, steps[j], v.grid[g])) {
           fail_vary(sweep, v, v.grid_marks[g], *f, "");
         }
       }
     } else if (v.kind == VaryKind::kUniform) {
       for (double end : {v.lo, v.hi}) {
-        if (auto f = check_alone(sweep, v, steps[j], number_node(end))) {
+        if (auto f = check_alone(sweep, steps[j], number_node(end))) {
           fail_vary(sweep, v, v.value_mark, *f, fmt::format(" (at the range end {})", end));
         }
       }
@@ -507,7 +506,7 @@ std::vector<Replicate> expand_sweep(const Sweep& sweep) {
       YAML::Node c(YAML::NodeType::Sequence);
       c.push_back(number_node(v.center_x));
       c.push_back(number_node(v.center_y));
-      if (auto f = check_alone(sweep, v, steps[j], c)) {
+      if (auto f = check_alone(sweep, steps[j], c)) {
         fail_vary(sweep, v, v.value_mark, *f, " (at the centre)");
       }
     }
@@ -560,7 +559,7 @@ std::vector<Replicate> expand_sweep(const Sweep& sweep) {
             }());
         // blame the first entry that is bad alone; else the combination, at the first entry
         for (size_t j = 0; j < values.size(); ++j) {
-          if (auto f = check_alone(sweep, sweep.vary[j], steps[j], values[j])) {
+          if (auto f = check_alone(sweep, steps[j], values[j])) {
             const FileMark at = sweep.vary[j].kind == VaryKind::kGrid
                                     ? sweep.vary[j].grid_marks[idx[j]]
                                     : sweep.vary[j].value_mark;
