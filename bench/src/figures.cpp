@@ -480,7 +480,7 @@ std::vector<FigureFiles> draw_run_figures(const std::filesystem::path& run_dir,
   out.push_back(draw_figure(
       run_dir / "paths",
       head +
-          fmt::format("set title '{}(a) paths; numbers are steps, {:g} s apart'\n", title,
+          fmt::format("set title '{}(a) paths; numbers are steps, {:g} s apart' noenhanced\n", title,
                       options.step_s) +
           paths_panel(p, box, "set key below horizontal maxcols 2 width -2 font ',10'", 9),
       FigureSize{640, paths_height_px(box, 640), 11}));
@@ -488,7 +488,7 @@ std::vector<FigureFiles> draw_run_figures(const std::filesystem::path& run_dir,
   // (b) clearance
   out.push_back(
       draw_figure(run_dir / "clearance",
-                  head + fmt::format("set title '{}(b) clearance'\n", title) +
+                  head + fmt::format("set title '{}(b) clearance' noenhanced\n", title) +
                       step_tics(options.step_s, p.duration_s) +
                       fmt::format("set x2label 'step' offset 0,-0.5\n") +
                       clearance_panel(p, p.duration_s, p.clearance_lo_m, p.clearance_hi_m,
@@ -500,7 +500,7 @@ std::vector<FigureFiles> draw_run_figures(const std::filesystem::path& run_dir,
   out.push_back(
       draw_figure(run_dir / "reaction",
                   head + "set multiplot\n" +
-                      fmt::format("set title '{}(c) arm reaction and base motion'\n", title) +
+                      fmt::format("set title '{}(c) arm reaction and base motion' noenhanced\n", title) +
                       margins(0.14, 0.96, 0.56, 0.82) + step_tics(options.step_s, p.duration_s) +
                       "set x2label 'step' offset 0,-0.5\n" + arm_strip(p, p.duration_s, false) +
                       "unset title\nunset x2label\n" + margins(0.14, 0.96, 0.13, 0.52) +
@@ -564,12 +564,12 @@ FigureFiles draw_comparison_figure(const std::filesystem::path& stem, const Scen
   std::string body = "set datafile separator ','\nset datafile missing ''\nset multiplot\n";
   body += fmt::format(
       "set label 99 '{}: the algorithms side by side; numbers are steps, {:g} s apart' at "
-      "screen 0.5, screen {:.4f} center font ',14'\n",
+      "screen 0.5, screen {:.4f} center font ',14' noenhanced\n",
       scenario.name, options.step_s, 1.0 - 22.0 / h);
   for (int i = 0; i < n; ++i) {
     const RunPlot& p = plots[i];
     const double l = kLeftPx + i * (col_px + kGapPx), r = l + col_px;
-    body += fmt::format("set title \"{}\\nmin clearance {:.3f} m, {} contact(s)\" font ',13'\n",
+    body += fmt::format("set title \"{}\\nmin clearance {:.3f} m, {} contact(s)\" font ',13' noenhanced\n",
                         runs[i].algorithm, p.min_clearance_m, p.contacts);
     body += cell(l, r, paths) + paths_panel(p, shared, "unset key", 9);
     if (i == 0) body += "unset label 99\n";

@@ -1,5 +1,6 @@
 // The demo and its figures: every file a reader is told about exists, holds what it says,
 // and the PNG and SVG files were really written by gnuplot.
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -57,7 +58,10 @@ TEST_F(DemoTest, FiguresAreRealPngAndSvgFromGnuplot) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
   std::vector<FigureFiles> all = result_->comparisons;
   for (const DemoRun& r : result_->runs) all.insert(all.end(), r.figures.begin(), r.figures.end());
-  ASSERT_EQ(all.size(), 14u);
+  all.push_back(result_->table3_figure);
+  all.push_back(result_->coverage_figure);
+  all.push_back(result_->theory.figure);
+  ASSERT_EQ(all.size(), 17u);
   for (const FigureFiles& f : all) {
     EXPECT_TRUE(f.drawn) << f.script << ": " << f.problem;
     EXPECT_TRUE(repro_test::is_png(f.png)) << f.png;
@@ -76,8 +80,7 @@ void CheckSummaryMarkdownHasOneRowPerRunWithItsMetrics(const std::filesystem::pa
   }
 }
 
-void CheckStepMarkersStartWhereThePersonStarts(const std::filesystem::path* out_,
-                                               const DemoResult* result_) {
+void CheckStepMarkersStartWhereThePersonStarts(const std::filesystem::path* out_) {
   // scenarios/paper-s1.yaml: the person starts at (1.13, 0.65), the robot at the origin
   const CsvTable steps = read_csv_file((*out_ / "paper-s1-arm-first" / "steps.csv").string());
   const size_t body = steps.require("body"), label = steps.require("label"),
@@ -99,8 +102,7 @@ void CheckStepMarkersStartWhereThePersonStarts(const std::filesystem::path* out_
 
 // The person walks in along sensor 1's axis in scenario 1 and sensor 2's in scenario 2, so
 // the cone drawn as fired at the first reaction is that sensor's and no other.
-void CheckFiredConeIsTheSensorThePersonWalkedInto(const std::filesystem::path* out_,
-                                                  const DemoResult* result_) {
+void CheckFiredConeIsTheSensorThePersonWalkedInto(const std::filesystem::path* out_) {
   const std::pair<const char*, int> cases[] = {{"paper-s1-arm-first", 1},
                                                {"paper-s2-base-first", 2}};
   for (const auto& [dir, sensor] : cases) {
@@ -113,8 +115,7 @@ void CheckFiredConeIsTheSensorThePersonWalkedInto(const std::filesystem::path* o
   }
 }
 
-void CheckMotionCsvAgreesWithTheSummary(const std::filesystem::path* out_,
-                                        const DemoResult* result_) {
+void CheckMotionCsvAgreesWithTheSummary(const DemoResult* result_) {
   // the arm column rises once per arm reaction, and the base is driven when it moves
   for (const DemoRun& r : result_->runs) {
     const CsvTable m = read_csv_file((r.dir / "motion.csv").string());
@@ -137,9 +138,17 @@ void CheckMotionCsvAgreesWithTheSummary(const std::filesystem::path* out_,
 TEST_F(DemoTest, WritesRunDirectoriesSummaryAndFigureData) {
   CheckWritesEveryRunDirectoryWithItsDataFiles(out_, result_);
   CheckSummaryMarkdownHasOneRowPerRunWithItsMetrics(out_, result_);
-  CheckStepMarkersStartWhereThePersonStarts(out_, result_);
-  CheckFiredConeIsTheSensorThePersonWalkedInto(out_, result_);
-  CheckMotionCsvAgreesWithTheSummary(out_, result_);
+  CheckStepMarkersStartWhereThePersonStarts(out_);
+  CheckFiredConeIsTheSensorThePersonWalkedInto(out_);
+  CheckMotionCsvAgreesWithTheSummary(result_);
+  // the paper beside the bench: Table III within 1.5 cm, the theory runs in their bands
+  ASSERT_EQ(result_->table3.size(), 12u);
+  for (const Table3Result& r : result_->table3) EXPECT_LE(std::abs(r.diff_cm), 1.5) << r.test;
+  EXPECT_EQ(result_->theory.agreeing, static_cast<int>(result_->theory.rows.size()));
+  EXPECT_NEAR(result_->coverage.covered_fraction, 0.7729, 1e-4);
+  EXPECT_TRUE(std::filesystem::exists(*out_ / "table3" / "table3.csv"));
+  EXPECT_TRUE(std::filesystem::exists(*out_ / "coverage" / "coverage.json"));
+  EXPECT_TRUE(std::filesystem::exists(*out_ / "theory" / "theory.csv"));
 }
 
 }  // namespace

@@ -46,7 +46,9 @@ class SensorCoverage {
   /// seen/unseen boundary then refined by bisection to 1e-6 deg.
   CoverageRing ring(double clearance_m, double step_deg = 0.25);
 
+  /// The world the sonar is asked about: the robot at the origin, one person.
   const sim::WorldModel& model() const { return model_; }
+  /// The person's radius, m.
   double person_radius_m() const { return radius_m_; }
 
  private:

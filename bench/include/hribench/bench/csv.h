@@ -14,6 +14,7 @@ namespace hribench::bench {
 /// and ":LINE:COLUMN" when the line is 0 (the whole file is at fault).
 class CsvError : public std::runtime_error {
  public:
+  /// `source` names the file; `line` and `column` are 1-based, 0 when unknown.
   CsvError(const std::string& source, int line, int column, const std::string& message);
   int line() const { return line_; }      ///< 1-based; 0 when the whole file is at fault.
   int column() const { return column_; }  ///< 1-based character column; 0 when unknown.

@@ -50,11 +50,11 @@ extern const std::array<PaperTable3Row, 12> kPaperTable3;
 
 /// One row of the simulated Table III.
 struct Table3Result {
-  int test = 0;
-  double dt_ms = 0.0;
-  double paper_dd_cm = 0.0;
-  double sim_dd_cm = 0.0;
-  double diff_cm = 0.0;  ///< sim - paper.
+  int test = 0;              ///< Table III's test number.
+  double dt_ms = 0.0;        ///< Drive time, ms.
+  double paper_dd_cm = 0.0;  ///< Distance the paper measured, cm.
+  double sim_dd_cm = 0.0;    ///< Distance the simulated base travelled, cm.
+  double diff_cm = 0.0;      ///< sim - paper.
 };
 
 /// Repeats Table III in simulation: each row's drive time on primitive `p`.

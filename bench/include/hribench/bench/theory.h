@@ -45,7 +45,7 @@ double approach_clearance_m(const ApproachModel& m, double v_mps, double base_st
 
 /// What the model predicts for one walking speed, for the earliest and latest base start.
 struct ApproachPrediction {
-  double v_mps = 0.0;
+  double v_mps = 0.0;  ///< Walking speed, m/s.
   /// Smallest clearance of an intrusion (best: earliest start, worst: latest); nullopt when
   /// v >= V, where the clearance falls until contact however early the base starts.
   std::optional<double> min_clearance_best_m, min_clearance_worst_m;
@@ -72,14 +72,14 @@ Scenario head_on_scenario(controller::AlgorithmId algorithm, double v_mps, doubl
 
 /// One simulated head-on run beside its prediction.
 struct TheoryRow {
-  double v_mps = 0.0;
-  controller::AlgorithmId algorithm = controller::AlgorithmId::kArmFirst;
+  double v_mps = 0.0;                                                      ///< Walking speed, m/s.
+  controller::AlgorithmId algorithm = controller::AlgorithmId::kArmFirst;  ///< Algorithm run.
   int phase = 0;                   ///< Which start offset (shifts the sweep phase at the crossing).
   double start_clearance_m = 0.0;  ///< Where the person started.
   double cross_s = 0.0;            ///< When they crossed D: (start - D) / v.
   double sim_min_clearance_m = 0.0;           ///< Run's minimum clearance.
   std::optional<double> sim_contact_after_s;  ///< First contact minus cross_s.
-  ApproachPrediction theory;
+  ApproachPrediction theory;                  ///< The model's band for this speed and algorithm.
   bool agrees = false;  ///< The simulated value lies inside the predicted band (+-5 mm, +-20 ms).
 };
 
