@@ -126,7 +126,7 @@ set yrange [0:*]
 set format x ''
 set ylabel 'distance travelled (cm)'
 set grid
-set key bottom right box opaque
+set key top left box opaque font ',10'
 set title 'Base speed from drive time: {n} runs'
 plot v*x + b with lines lw 2 lc rgb '#1f77b4' \
        title sprintf('least squares: %.5f cm/ms × (Δt − %.0f ms)', v, -b/v), \

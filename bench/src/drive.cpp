@@ -122,7 +122,7 @@ set yrange [0:130]
 set format x ''
 set ylabel 'distance travelled (cm)'
 set grid
-set key bottom right box opaque
+set key top left box opaque font ',10'
 set title 'Table III: paper (real robot) and simulation, primitive {prim}'
 plot '{name}-curve.csv' using 'dt_ms':'sim_dd_cm' with lines lw 2 lc rgb '#1f77b4' \
        title sprintf('simulation: v = %.4f m/s, τ = %.0f ms', {v}, {tau_ms}), \
