@@ -658,13 +658,6 @@ YAML::Node locate(const YAML::Node& root, std::string_view section,
   return *sec;
 }
 
-bool valid_name(const std::string& name) {
-  if (name.empty() || name == "." || name == ".." || name.size() > 128) return false;
-  return std::all_of(name.begin(), name.end(), [](unsigned char c) {
-    return std::isalnum(c) != 0 || c == '.' || c == '_' || c == '-';
-  });
-}
-
 std::string box_text(const sim::Box& b) {
   return fmt::format("[[{}, {}], [{}, {}]]", format_number(b.min.x()), format_number(b.min.y()),
                      format_number(b.max.x()), format_number(b.max.y()));
@@ -686,7 +679,7 @@ void check_free(const Reader& r, const Scenario& s, const YAML::Node& root, cons
 }
 
 void check_rules(const Reader& r, const YAML::Node& root, const Scenario& s) {
-  if (!valid_name(s.name)) {
+  if (!is_valid_name(s.name)) {
     r.fail(locate(root, "name"),
            fmt::format("name must be 1 to 128 of the characters A-Z a-z 0-9 . _ - (it names "
                        "output directories), got '{}'",
@@ -717,6 +710,13 @@ void check_rules(const Reader& r, const YAML::Node& root, const Scenario& s) {
 }
 
 }  // namespace
+
+bool is_valid_name(const std::string& name) {
+  if (name.empty() || name == "." || name == ".." || name.size() > 128) return false;
+  return std::all_of(name.begin(), name.end(), [](unsigned char c) {
+    return std::isalnum(c) != 0 || c == '.' || c == '_' || c == '-';
+  });
+}
 
 Scenario parse_scenario(const YAML::Node& root, const std::string& source) {
   const Reader reader(source);

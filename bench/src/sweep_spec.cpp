@@ -397,6 +397,12 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
   if (!name.IsScalar() || name.Scalar().empty() || root["name"].IsNull()) {
     fail(source, name, "name must be a non-empty string");
   }
+  if (!is_valid_name(name.Scalar())) {
+    fail(source, name,
+         fmt::format("name must be 1 to 128 of the characters A-Z a-z 0-9 . _ - (it names "
+                     "the output directory), got '{}'",
+                     name.Scalar()));
+  }
   sw.name = name.Scalar();
 
   // the base scenario: a file, or inline

@@ -183,6 +183,14 @@ TEST(SweepErrors, PathTheSchemaLacksIsReportedAtTheKey) {
   EXPECT_NE(e.message().find("no_such_key"), std::string::npos) << e.what();
 }
 
+TEST(SweepErrors, NameThatCannotNameAFolderIsReportedAtTheName) {
+  // the name becomes out/sweep-<name> and figure titles: no slashes, quotes or spaces
+  const ScenarioError e = error_of("name: \"a/b'c\"\n" + std::string(kHeader).substr(8));
+  EXPECT_EQ(e.line(), 1);
+  EXPECT_EQ(e.column(), 7);
+  EXPECT_NE(e.message().find("name must be"), std::string::npos) << e.what();
+}
+
 TEST(SweepErrors, IndexPastTheEndOfAListIsReportedAtTheKey) {
   const ScenarioError e =
       error_of(std::string(kHeader) + "vary:\n  humans[1].radius_m: {grid: [0.3]}\n");

@@ -30,6 +30,10 @@ class ScenarioError : public std::runtime_error {
   std::string message_;
 };
 
+/// Whether `name` may name a scenario or sweep: 1 to 128 of A-Z a-z 0-9 . _ - and not "."
+/// or "..". Names become output folders and figure titles, so nothing else is allowed.
+bool is_valid_name(const std::string& name);
+
 /// Reads and validates a scenario file. Throws ScenarioError.
 Scenario load_scenario_file(const std::string& path);
 
