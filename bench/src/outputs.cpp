@@ -54,6 +54,7 @@ nlohmann::ordered_json summary_json(const RunOutput& run) {
   j["obstacle_contacts"] = s.obstacle_contacts;
   j["version"] = kVersion;
   // beyond the contract
+  j["runner"] = run.runner;
   j["safe_distance_m"] = run.safe_distance_m;
   j["intrusions"] = s.intrusions;
   j["time_unsafe_at_rest_s"] = s.time_unsafe_at_rest_s;

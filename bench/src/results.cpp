@@ -15,7 +15,7 @@ namespace hribench::bench {
 namespace {
 
 /// summary.json keys that are not metrics (they have their own columns or none).
-constexpr std::string_view kNotMetrics[] = {"scenario", "algorithm", "seed", "version"};
+constexpr std::string_view kNotMetrics[] = {"scenario", "algorithm", "seed", "version", "runner"};
 
 bool is_metric(const std::string& key) {
   return std::find(std::begin(kNotMetrics), std::end(kNotMetrics), key) == std::end(kNotMetrics);

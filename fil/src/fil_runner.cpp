@@ -167,6 +167,7 @@ class Harness {
     }
     FilOutput out;
     out.run = world_.finish(scenario_);
+    out.run.runner = "fil";
     stats_.cycles = avr_->cycle;
     stats_.frames = decoder_.frames();
     stats_.rejected_frames = decoder_.rejected();

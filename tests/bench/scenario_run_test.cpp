@@ -162,6 +162,12 @@ TEST(ScenarioRun, SameRunTwiceGivesIdenticalBytes) {
   EXPECT_NE(run_native(s).trace_csv, a.trace_csv);  // and the seed matters
 }
 
+TEST(ScenarioRun, SummarySaysTheRunWasNative) {
+  Scenario s = base_scenario(kArmFirst, 2.0);
+  s.humans.push_back(walker(2.5, 0.6));
+  EXPECT_EQ(summary_json(run_native(s)).at("runner"), "native");
+}
+
 TEST(ScenarioRun, TraceAndNoTraceScoreTheSame) {
   Scenario s = base_scenario(kArmFirst, 10.0);
   s.humans.push_back(walker(2.5, 0.6));

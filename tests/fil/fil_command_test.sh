@@ -16,6 +16,7 @@ for f in trace.csv summary.json events.csv; do
   [ -s "$work/good/$f" ] || fail "good run: no $f"
 done
 grep -q '"algorithm": "base-first"' "$work/good/summary.json" || fail "--algorithm not honoured"
+grep -q '"runner": "fil"' "$work/good/summary.json" || fail "summary.json does not say the firmware ran"
 if [ -x "$checker" ]; then
   out=$("$checker" "$work/good" "$scenarios/paper-s1.yaml") || fail "contract: $out"
 fi

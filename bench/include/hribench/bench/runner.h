@@ -23,6 +23,9 @@ struct RunOutput {
   Summary summary;
   std::string trace_csv;  ///< Empty when the run was not traced.
   std::vector<ActuatorEvent> events;
+  /// What ran the controller: "native" (the host build, run_native) or "fil" (the firmware
+  /// ELF on simavr). summary.json carries it, so a result says how it was made.
+  std::string runner = "native";
 };
 
 /// Advances a world model in lockstep with a board, feeding the metrics and the trace.
