@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "command_support.h"
 #include "commands.h"
 #include "hribench/bench/calibration.h"
 #include "hribench/bench/csv.h"
@@ -69,12 +70,7 @@ void calibrate(const CalibrateArgs& args) {
              bench::platform_yaml(fit));
   fmt::print("Wrote:\n  {}\n  {}\n", (dir / "calibration.json").string(),
              (dir / "platform.yaml").string());
-  if (fig.drawn) {
-    fmt::print("  {} (+ .svg, .gp, calibration-data.csv)\n", fig.png.string());
-  } else {
-    fmt::print("  {} and calibration-data.csv (no image)\n", fig.script.string());
-    fmt::print(stderr, "hribench: {}\n", fig.problem);
-  }
+  print_figure_files(fig, ", calibration-data.csv");
 }
 
 void add_calibrate_command(CLI::App& app) {

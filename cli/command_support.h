@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "hribench/bench/gnuplot.h"
 #include "hribench/bench/runner.h"
 #include "hribench/bench/scenario.h"
 
@@ -30,6 +31,10 @@ bench::Scenario load_scenario(const std::string& path, const ScenarioOverrides& 
 
 /// out/<scenario-name>-<algorithm>.
 std::filesystem::path default_run_dir(const bench::Scenario& scenario);
+
+/// Prints "  PNG (+ .svg, .gp`also`)" for a drawn figure; else "  SCRIPT and its data (no
+/// image)" and, on stderr, why gnuplot did not draw it. `also` names extra files, ", a.csv".
+void print_figure_files(const bench::FigureFiles& figure, const std::string& also = "");
 
 /// Prints "DIR: N contacts, min clearance X m, ..." for a finished run.
 void print_run_line(const std::filesystem::path& dir, const bench::RunOutput& run);

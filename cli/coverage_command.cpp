@@ -63,12 +63,7 @@ void coverage(const CoverageArgs& args) {
   fmt::print("\nEvery bearing is seen up to {:.3f} m of clearance.\n",
              j["full_coverage_below_m"].get<double>());
   fmt::print("Wrote:\n  {}\n", (dir / "coverage.json").string());
-  if (fig.drawn) {
-    fmt::print("  {} (+ .svg, .gp, coverage-grid.dat, coverage-ring.csv)\n", fig.png.string());
-  } else {
-    fmt::print("  {} and its data (no image)\n", fig.script.string());
-    fmt::print(stderr, "hribench: {}\n", fig.problem);
-  }
+  print_figure_files(fig, ", coverage-grid.dat, coverage-ring.csv");
 }
 
 void add_coverage_command(CLI::App& app) {

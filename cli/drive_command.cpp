@@ -29,15 +29,6 @@ struct DriveArgs {
   std::string scenario;
 };
 
-void print_figure(const bench::FigureFiles& f) {
-  if (f.drawn) {
-    fmt::print("  {} (+ .svg, .gp)\n", f.png.string());
-  } else {
-    fmt::print("  {} (script and data only)\n", f.script.string());
-    fmt::print(stderr, "hribench: {}\n", f.problem);
-  }
-}
-
 void drive(const DriveArgs& args) {
   // check everything before anything is written
   if (!args.table3 && args.primitive.empty()) {
@@ -97,7 +88,7 @@ void drive(const DriveArgs& args) {
     worst = std::max(worst, std::abs(r.diff_cm));
   }
   fmt::print("largest |diff| {:.2f} cm\nWrote:\n  {}\n", worst, (dir / "table3.csv").string());
-  print_figure(fig);
+  print_figure_files(fig);
 }
 
 void add_drive_command(CLI::App& app) {

@@ -3,6 +3,7 @@ function(hribench_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hribench_bench GTest::gtest_main GTest::gmock)
   target_compile_options(${name} PRIVATE ${HRIBENCH_WARNINGS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30
     PROPERTIES ENVIRONMENT "HRIBENCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()

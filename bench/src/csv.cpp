@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
+
+#include "hribench/bench/files.h"
 
 namespace hribench::bench {
 namespace {
@@ -131,11 +132,9 @@ CsvTable parse_csv(const std::string& text, const std::string& source) {
 }
 
 CsvTable read_csv_file(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw CsvError(path, 0, 0, "cannot read the file");
-  std::ostringstream text;
-  text << f.rdbuf();
-  return parse_csv(text.str(), path);
+  const std::optional<std::string> text = read_file(path);
+  if (!text) throw CsvError(path, 0, 0, "cannot read the file");
+  return parse_csv(*text, path);
 }
 
 }  // namespace hribench::bench

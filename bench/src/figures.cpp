@@ -480,8 +480,8 @@ std::vector<FigureFiles> draw_run_figures(const std::filesystem::path& run_dir,
   out.push_back(draw_figure(
       run_dir / "paths",
       head +
-          fmt::format("set title '{}(a) paths; numbers are steps, {:g} s apart' noenhanced\n", title,
-                      options.step_s) +
+          fmt::format("set title '{}(a) paths; numbers are steps, {:g} s apart' noenhanced\n",
+                      title, options.step_s) +
           paths_panel(p, box, "set key below horizontal maxcols 2 width -2 font ',10'", 9),
       FigureSize{640, paths_height_px(box, 640), 11}));
 
@@ -497,15 +497,15 @@ std::vector<FigureFiles> draw_run_figures(const std::filesystem::path& run_dir,
 
   // (c) arm reaction above, base motion below, one time axis
   const double speed_max = std::ceil(p.top_speed_mps * 12.0) / 10.0;
-  out.push_back(
-      draw_figure(run_dir / "reaction",
-                  head + "set multiplot\n" +
-                      fmt::format("set title '{}(c) arm reaction and base motion' noenhanced\n", title) +
-                      margins(0.14, 0.96, 0.56, 0.82) + step_tics(options.step_s, p.duration_s) +
-                      "set x2label 'step' offset 0,-0.5\n" + arm_strip(p, p.duration_s, false) +
-                      "unset title\nunset x2label\n" + margins(0.14, 0.96, 0.13, 0.52) +
-                      base_strip(p, p.duration_s, speed_max) + "unset multiplot\n",
-                  FigureSize{640, 420, 11}));
+  out.push_back(draw_figure(
+      run_dir / "reaction",
+      head + "set multiplot\n" +
+          fmt::format("set title '{}(c) arm reaction and base motion' noenhanced\n", title) +
+          margins(0.14, 0.96, 0.56, 0.82) + step_tics(options.step_s, p.duration_s) +
+          "set x2label 'step' offset 0,-0.5\n" + arm_strip(p, p.duration_s, false) +
+          "unset title\nunset x2label\n" + margins(0.14, 0.96, 0.13, 0.52) +
+          base_strip(p, p.duration_s, speed_max) + "unset multiplot\n",
+      FigureSize{640, 420, 11}));
   return out;
 }
 
@@ -569,8 +569,9 @@ FigureFiles draw_comparison_figure(const std::filesystem::path& stem, const Scen
   for (int i = 0; i < n; ++i) {
     const RunPlot& p = plots[i];
     const double l = kLeftPx + i * (col_px + kGapPx), r = l + col_px;
-    body += fmt::format("set title \"{}\\nmin clearance {:.3f} m, {} contact(s)\" font ',13' noenhanced\n",
-                        runs[i].algorithm, p.min_clearance_m, p.contacts);
+    body += fmt::format(
+        "set title \"{}\\nmin clearance {:.3f} m, {} contact(s)\" font ',13' noenhanced\n",
+        runs[i].algorithm, p.min_clearance_m, p.contacts);
     body += cell(l, r, paths) + paths_panel(p, shared, "unset key", 9);
     if (i == 0) body += "unset label 99\n";
     body += "unset title\nset xtics autofreq\nset ytics autofreq\n";

@@ -1,12 +1,8 @@
 #include "hribench/bench/outputs.h"
 
-#include <fstream>
 #include <iterator>
-#include <stdexcept>
-#include <system_error>
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include "hribench/bench/version.h"
 
@@ -79,17 +75,6 @@ std::string events_csv(const RunOutput& run) {
     }
   }
   return text;
-}
-
-void write_file_atomic(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + fmt::format(".tmp{}", ::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f.write(text.data(), static_cast<std::streamsize>(text.size()));
-    f.flush();
-    if (!f) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
-  }
-  std::filesystem::rename(tmp, path);
 }
 
 void write_run_dir(const std::filesystem::path& dir, const RunOutput& run) {

@@ -3,12 +3,11 @@
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
-#include <sstream>
 #include <string_view>
 
 #include <fmt/format.h>
 
+#include "hribench/bench/files.h"
 #include "hribench/bench/outputs.h"
 
 namespace hribench::bench {
@@ -147,11 +146,9 @@ std::string results_csv_text(const Sweep& sweep, std::vector<ResultRow> rows) {
 ResultsFile read_results_file(const std::filesystem::path& path, const Sweep& sweep,
                               bool allow_torn_tail) {
   const std::string file = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ResultsError(file, 0, "cannot open the results file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::optional<std::string> read = read_file(path);
+  if (!read) throw ResultsError(file, 0, "cannot open the results file");
+  const std::string& text = *read;
 
   const std::vector<std::string> header = results_header(sweep);
   ResultsFile out;

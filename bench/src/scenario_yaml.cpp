@@ -12,15 +12,15 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <span>
-#include <sstream>
 #include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
+
+#include "hribench/bench/files.h"
 
 namespace hribench::bench {
 
@@ -757,15 +757,15 @@ Scenario load_scenario_file(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw ScenarioError(path, 0, 0, "cannot read the scenario: it is a directory");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  errno = 0;
+  const std::optional<std::string> text = read_file(path);
+  if (!text) {
     throw ScenarioError(path, 0, 0,
-                        fmt::format("cannot open the scenario: {}", std::strerror(errno)));
+                        errno != 0
+                            ? fmt::format("cannot open the scenario: {}", std::strerror(errno))
+                            : std::string("cannot read the scenario"));
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ScenarioError(path, 0, 0, "cannot read the scenario");
-  return parse_scenario_text(text.str(), path);
+  return parse_scenario_text(*text, path);
 }
 
 YAML::Node scenario_to_yaml(const Scenario& scenario) {

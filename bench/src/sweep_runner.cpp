@@ -8,15 +8,14 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
-#include <fstream>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "hribench/bench/files.h"
 #include "hribench/bench/sweep_report.h"
 
 namespace hribench::bench {
@@ -39,13 +38,6 @@ std::vector<size_t> shard_runs(const Sweep& sweep, const Shard& shard) {
     for (size_t a = 0; a < algs; ++a) ids.push_back(r * algs + a);
   }
   return ids;
-}
-
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 /// Writes all of `text` to `fd`; throws on failure.
@@ -194,7 +186,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::vector<Replicate>& replica
   std::vector<ResultRow> rows;
   bool fresh = true;
   if (std::filesystem::exists(expanded)) {
-    if (read_text(expanded) != expanded_text) {
+    if (read_file(expanded) != expanded_text) {
       throw ResultsError(expanded.string(), 0,
                          "this directory holds another sweep, shard or hribench version; "
                          "choose another --out, or delete the directory to start over");

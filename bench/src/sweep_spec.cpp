@@ -2,14 +2,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <optional>
-#include <sstream>
 #include <string_view>
 
 #include <fmt/format.h>
 
+#include "hribench/bench/files.h"
 #include "hribench/bench/scenario_yaml.h"
 #include "hribench/bench/stats.h"
 #include "hribench/bench/sweep.h"
@@ -352,13 +351,11 @@ std::string value_cell(const YAML::Node& value) {
 }
 
 Sweep load_sweep_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path, 0, 0, "cannot open the sweep file");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::optional<std::string> text = read_file(path);
+  if (!text) throw ScenarioError(path, 0, 0, "cannot open the sweep file");
   YAML::Node root;
   try {
-    root = YAML::Load(text.str());
+    root = YAML::Load(*text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(path, e.mark.line + 1, e.mark.column + 1, e.msg);
   }

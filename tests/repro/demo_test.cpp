@@ -12,7 +12,7 @@
 #include "hribench/bench/csv.h"
 #include "hribench/bench/demo.h"
 #include "hribench/bench/scenario_yaml.h"
-#include "repro_test_support.h"
+#include "test_support.h"
 
 namespace hribench::bench {
 namespace {
@@ -23,8 +23,8 @@ constexpr controller::AlgorithmId kBoth[] = {controller::AlgorithmId::kArmFirst,
 class DemoTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    out_ = new std::filesystem::path(repro_test::fresh_dir("demo"));
-    const std::filesystem::path src = repro_test::source_dir() / "scenarios";
+    out_ = new std::filesystem::path(test_support::fresh_dir("demo"));
+    const std::filesystem::path src = test_support::source_dir() / "scenarios";
     scenarios_ = new std::vector<Scenario>{load_scenario_file((src / "paper-s1.yaml").string()),
                                            load_scenario_file((src / "paper-s2.yaml").string())};
     result_ = new DemoResult(run_demo(*scenarios_, {kBoth[0], kBoth[1]}, *out_));
@@ -64,14 +64,14 @@ TEST_F(DemoTest, FiguresAreRealPngAndSvgFromGnuplot) {
   ASSERT_EQ(all.size(), 17u);
   for (const FigureFiles& f : all) {
     EXPECT_TRUE(f.drawn) << f.script << ": " << f.problem;
-    EXPECT_TRUE(repro_test::is_png(f.png)) << f.png;
-    EXPECT_TRUE(repro_test::is_gnuplot_svg(f.svg)) << f.svg;
+    EXPECT_TRUE(test_support::is_png(f.png)) << f.png;
+    EXPECT_TRUE(test_support::is_gnuplot_svg(f.svg)) << f.svg;
   }
 }
 
 void CheckSummaryMarkdownHasOneRowPerRunWithItsMetrics(const std::filesystem::path* out_,
                                                        const DemoResult* result_) {
-  const std::string md = repro_test::read(*out_ / "summary.md");
+  const std::string md = test_support::read(*out_ / "summary.md");
   for (const DemoRun& r : result_->runs) {
     // the row starts with scenario and algorithm and carries the run's minimum clearance
     const std::string row = "| " + r.output.scenario + " | " + r.output.algorithm + " | " +

@@ -11,13 +11,13 @@
 #include "hribench/bench/drive.h"
 #include "hribench/bench/outputs.h"
 #include "hribench/bench/scenario_yaml.h"
-#include "repro_test_support.h"
+#include "test_support.h"
 
 namespace hribench::bench {
 namespace {
 
 std::filesystem::path paper_table3() {
-  return repro_test::source_dir() / "data" / "paper-table3.csv";
+  return test_support::source_dir() / "data" / "paper-table3.csv";
 }
 
 TEST(DriveTable3, EveryRowWithinOnePointFiveCentimetresOfThePaper) {
@@ -120,7 +120,8 @@ TEST(Calibration, PrintedScenarioKeysReproduceTheTable) {
   const SpeedFit f = fit_speed(read_speed_table(paper_table3().string()));
   // the paper's scenario 1 with the printed keys pasted at its end
   const std::string yaml =
-      repro_test::read(repro_test::source_dir() / "scenarios" / "paper-s1.yaml") + platform_yaml(f);
+      test_support::read(test_support::source_dir() / "scenarios" / "paper-s1.yaml") +
+      platform_yaml(f);
   const Scenario s = parse_scenario_text(yaml, "calibrated.yaml");
   EXPECT_NEAR(s.platform.top_speed_mps, f.top_speed_mps(), 1e-4);
   EXPECT_NEAR(s.platform.spin_up_tau_s, f.lag_ms / 1000.0, 1e-4);
@@ -145,7 +146,7 @@ class CalibrationBadInput : public ::testing::TestWithParam<BadTable> {};
 
 TEST_P(CalibrationBadInput, NamesFileLineAndColumn) {
   const BadTable& c = GetParam();
-  const std::filesystem::path dir = repro_test::fresh_dir(std::string("badcsv-") + c.name);
+  const std::filesystem::path dir = test_support::fresh_dir(std::string("badcsv-") + c.name);
   const std::filesystem::path file = dir / "speeds.csv";
   write_file_atomic(file, c.text);
   try {

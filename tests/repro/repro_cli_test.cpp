@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "repro_test_support.h"
+#include "test_support.h"
 
 namespace hribench {
 namespace {
@@ -23,7 +23,7 @@ struct Result {
 
 class ReproCli : public ::testing::Test {
  protected:
-  void SetUp() override { dir_ = repro_test::fresh_dir("cli"); }
+  void SetUp() override { dir_ = test_support::fresh_dir("cli"); }
   void TearDown() override { fs::remove_all(dir_); }
 
   // Runs `hribench ARGS` in the scratch folder; `env` is put before it (e.g. "PATH=/x").
@@ -33,12 +33,12 @@ class ReproCli : public ::testing::Test {
     Result r;
     const int raw = std::system(cmd.c_str());
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = repro_test::read(dir_ / "stdout.txt");
-    r.err = repro_test::read(dir_ / "stderr.txt");
+    r.out = test_support::read(dir_ / "stdout.txt");
+    r.err = test_support::read(dir_ / "stderr.txt");
     return r;
   }
   std::string table3() const {
-    return (repro_test::source_dir() / "data" / "paper-table3.csv").string();
+    return (test_support::source_dir() / "data" / "paper-table3.csv").string();
   }
   fs::path dir_;
 };
@@ -62,8 +62,8 @@ TEST_F(ReproCli, DriveTable3DrawsItsFigureWithGnuplot) {
   const Result r = run("drive --table3 --out t3");
   ASSERT_EQ(r.status, 0) << r.err;
   if (r.err.find("not installed") != std::string::npos) GTEST_SKIP() << "no gnuplot";
-  EXPECT_TRUE(repro_test::is_png(dir_ / "t3" / "table3.png"));
-  EXPECT_TRUE(repro_test::is_gnuplot_svg(dir_ / "t3" / "table3.svg"));
+  EXPECT_TRUE(test_support::is_png(dir_ / "t3" / "table3.png"));
+  EXPECT_TRUE(test_support::is_gnuplot_svg(dir_ / "t3" / "table3.svg"));
 }
 
 TEST_F(ReproCli, DriveOnePrimitivePrintsDistanceAndHeading) {
@@ -88,13 +88,13 @@ TEST_F(ReproCli, BadArgumentsExitTwoAndWriteNothing) {
 }
 
 TEST_F(ReproCli, MalformedCsvNamesFileLineColumnAndWritesNothing) {
-  repro_test::write(dir_ / "bad.csv", "dt_ms,dd_cm,note\n2000,38,ok\n2500,5o.5,typo\n");
+  test_support::write(dir_ / "bad.csv", "dt_ms,dd_cm,note\n2000,38,ok\n2500,5o.5,typo\n");
   const Result r = run("calibrate bad.csv --out x");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("bad.csv:3:6: column 'dd_cm': '5o.5' is not a number"), std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "x"));
-  repro_test::write(dir_ / "cols.csv", "time_ms,dd_cm\n2000,38\n");
+  test_support::write(dir_ / "cols.csv", "time_ms,dd_cm\n2000,38\n");
   const Result c = run("calibrate cols.csv --out x");
   EXPECT_EQ(c.status, 2);
   EXPECT_NE(c.err.find("cols.csv:1:1: no column 'dt_ms'"), std::string::npos) << c.err;
@@ -133,9 +133,9 @@ TEST_F(ReproCli, CoverageJsonAtTheSafeDistance) {
 }
 
 TEST_F(ReproCli, DemoWithoutGnuplotWritesDataAndScriptsAndNamesThem) {
-  const Result r =
-      run("demo --scenarios '" + (repro_test::source_dir() / "scenarios").string() + "' --out demo",
-          kNoGnuplot);
+  const Result r = run(
+      "demo --scenarios '" + (test_support::source_dir() / "scenarios").string() + "' --out demo",
+      kNoGnuplot);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("gnuplot is not installed"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("demo/summary.md"), std::string::npos) << r.out;

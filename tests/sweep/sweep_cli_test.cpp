@@ -16,23 +16,15 @@
 
 #include "hribench/bench/results.h"
 #include "hribench/bench/sweep.h"
+#include "test_support.h"
 
 namespace fs = std::filesystem;
 
 namespace hribench::bench {
 namespace {
 
-fs::path source_dir() {
-  const char* src = std::getenv("HRIBENCH_SOURCE_DIR");
-  return fs::path(src ? src : ".");
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test_support::read;
+using test_support::source_dir;
 
 /// Starts `hribench ARGS...` with stdout and stderr to `log`; returns its pid.
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {

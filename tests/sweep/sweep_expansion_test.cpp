@@ -12,13 +12,13 @@
 #include "hribench/bench/scenario_yaml.h"
 #include "hribench/bench/stats.h"
 #include "hribench/bench/sweep.h"
+#include "test_support.h"
 
 namespace hribench::bench {
 namespace {
 
 std::filesystem::path sweeps_dir() {
-  const char* src = std::getenv("HRIBENCH_SOURCE_DIR");
-  return std::filesystem::path(src ? src : ".") / "sweeps";
+  return test_support::source_dir() / "sweeps";
 }
 
 Sweep parse(const std::string& text) {

@@ -9,14 +9,14 @@
 #include "hribench/bench/sweep.h"
 #include "hribench/bench/sweep_report.h"
 #include "hribench/bench/sweep_runner.h"
+#include "test_support.h"
 
 namespace hribench::bench {
 namespace {
 
 TEST(SweepPhysics, ContactRateRisesWithWalkingSpeedAndIsCertainAtBriskWalk) {
-  const char* src = std::getenv("HRIBENCH_SOURCE_DIR");
-  const Sweep s = load_sweep_file(
-      (std::filesystem::path(src ? src : ".") / "sweeps/walker-speed.yaml").string());
+  const Sweep s =
+      load_sweep_file((test_support::source_dir() / "sweeps/walker-speed.yaml").string());
   ASSERT_EQ(s.vary[1].path, "humans[0].path[0].speed_mps");
   const auto reps = expand_sweep(s);
   std::vector<size_t> ids(s.num_runs());

@@ -16,12 +16,12 @@ namespace hribench::bench {
 /// The metrics of summary.json. Times in s, distances in m; nullopt is JSON null.
 struct Summary {
   double duration_s = 0.0;
-  double min_clearance_m = 0.0;                  ///< Minimum rim-to-body clearance.
-  double min_arm_clearance_m = 0.0;              ///< Minimum arm-tip-to-body clearance.
-  int contacts = 0;                              ///< Episodes with clearance <= 0.
-  double contact_time_s = 0.0;                   ///< Time with clearance <= 0.
-  std::optional<double> first_contact_s;         ///< Start of the first contact; null with none.
-  double time_unsafe_s = 0.0;                    ///< Time with clearance < the safe distance.
+  double min_clearance_m = 0.0;           ///< Minimum rim-to-body clearance.
+  double min_arm_clearance_m = 0.0;       ///< Minimum arm-tip-to-body clearance.
+  int contacts = 0;                       ///< Episodes with clearance <= 0.
+  double contact_time_s = 0.0;            ///< Time with clearance <= 0.
+  std::optional<double> first_contact_s;  ///< Start of the first contact; null with none.
+  double time_unsafe_s = 0.0;             ///< Time with clearance < the safe distance.
   /// Part of time_unsafe_s with the robot at rest: wheels stopped and arm upright
   /// (a person inside the safe distance whom the robot is not answering).
   double time_unsafe_at_rest_s = 0.0;

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hribench/bench/files.h"  // write_file_atomic, which the writers here rest on
 #include "hribench/bench/runner.h"
 
 namespace hribench::bench {
@@ -16,10 +17,6 @@ nlohmann::ordered_json summary_json(const RunOutput& run);
 
 /// events.csv: one row per actuator command change (t_s, actuator, command).
 std::string events_csv(const RunOutput& run);
-
-/// Writes `text` to `path` through a temporary file and a rename, so a reader (or a
-/// killed process) never leaves or sees a torn file.
-void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 
 /// Writes DIR/trace.csv (when traced), DIR/summary.json and DIR/events.csv, creating DIR.
 void write_run_dir(const std::filesystem::path& dir, const RunOutput& run);

@@ -1,6 +1,6 @@
-// Helpers the reproduction tests share: scratch folders, the source tree, file checks.
-#ifndef HRIBENCH_TESTS_REPRO_REPRO_TEST_SUPPORT_H_
-#define HRIBENCH_TESTS_REPRO_REPRO_TEST_SUPPORT_H_
+// Helpers the tests share: scratch folders, the source tree, file checks.
+#ifndef HRIBENCH_TESTS_TEST_SUPPORT_H_
+#define HRIBENCH_TESTS_TEST_SUPPORT_H_
 
 #include <cstdlib>
 #include <filesystem>
@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-namespace hribench::repro_test {
+namespace hribench::test_support {
 
 /// The project's source folder (ctest sets HRIBENCH_SOURCE_DIR), else the working folder.
 inline std::filesystem::path source_dir() {
@@ -55,6 +55,6 @@ inline bool is_gnuplot_svg(const std::filesystem::path& p) {
          s.find("</svg>") != std::string::npos;
 }
 
-}  // namespace hribench::repro_test
+}  // namespace hribench::test_support
 
-#endif  // HRIBENCH_TESTS_REPRO_REPRO_TEST_SUPPORT_H_
+#endif  // HRIBENCH_TESTS_TEST_SUPPORT_H_
