@@ -264,6 +264,20 @@ std::string margins(double l, double r, double b, double t) {
       l, r, b, t);
 }
 
+// One body's path from trace.csv (columns X_COL, Y_COL) with its step markers and labels
+// from steps.csv (rows whose `body` is BODY): three plot elements, no leading comma.
+std::string body_path(const std::string& d, const std::string& x_col, const std::string& y_col,
+                      const std::string& body, const char* colour, const std::string& title,
+                      int label_font_pt) {
+  return fmt::format(
+      "'{0}trace.csv' using '{1}':'{2}' with lines lw 2 lc rgb '{4}' title '{5}', \\\n"
+      "     '{0}steps.csv' using (strcol('body') eq '{3}' ? column('x_m') : NaN):'y_m' "
+      "with points pt 7 ps 0.5 lc rgb '{4}' notitle, \\\n"
+      "     '' using (strcol('body') eq '{3}' ? column('label_x_m') : NaN):'label_y_m':'label' "
+      "with labels center font ',{6}' tc rgb '{4}' notitle",
+      d, x_col, y_col, body, colour, title, label_font_pt);
+}
+
 // Panel (a): paths, markers, safe circles, cones. `key` places the legend.
 std::string paths_panel(const RunPlot& p, const Box2& box, const std::string& key,
                         int label_font_pt) {
@@ -294,24 +308,12 @@ std::string paths_panel(const RunPlot& p, const Box2& box, const std::string& ke
         "lc rgb '{1}' notitle, \\\n",
         d, kConeColour);
   }
-  s += fmt::format(
-      "     '{0}trace.csv' using 'robot_x_m':'robot_y_m' with lines lw 2 lc rgb '{1}' "
-      "title 'robot', \\\n"
-      "     '{0}steps.csv' using (strcol('body') eq 'robot' ? column('x_m') : NaN):'y_m' "
-      "with points pt 7 ps 0.5 lc rgb '{1}' notitle, \\\n"
-      "     '' using (strcol('body') eq 'robot' ? column('label_x_m') : NaN):'label_y_m':'label' "
-      "with labels center font ',{2}' tc rgb '{1}' notitle",
-      d, kRobotColour, label_font_pt);
+  s += "     " +
+       body_path(d, "robot_x_m", "robot_y_m", "robot", kRobotColour, "robot", label_font_pt);
   for (size_t k = 1; k <= p.humans; ++k) {
     const std::string who = p.humans == 1 ? "person" : fmt::format("person {}", k);
-    s += fmt::format(
-        ", \\\n     '{0}trace.csv' using 'h{1}_x_m':'h{1}_y_m' with lines lw 2 lc rgb '{2}' "
-        "title '{3}', \\\n"
-        "     '{0}steps.csv' using (strcol('body') eq 'h{1}' ? column('x_m') : NaN):'y_m' "
-        "with points pt 7 ps 0.5 lc rgb '{2}' notitle, \\\n"
-        "     '' using (strcol('body') eq 'h{1}' ? column('label_x_m') : NaN):'label_y_m':'label' "
-        "with labels center font ',{4}' tc rgb '{2}' notitle",
-        d, k, person_colour(k - 1), who, label_font_pt);
+    s += ", \\\n     " + body_path(d, fmt::format("h{}_x_m", k), fmt::format("h{}_y_m", k),
+                                   fmt::format("h{}", k), person_colour(k - 1), who, label_font_pt);
   }
   s += "\nset size noratio\nset mxtics default\nset mytics default\n";
   return s;
