@@ -25,10 +25,11 @@ find_package(Threads REQUIRED)
 add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(bench)
-add_subdirectory(cli)
 # the Mega 2560 firmware and firmware-in-the-loop, when gcc-avr and simavr are installed
 add_subdirectory(firmware)
 add_subdirectory(fil)
+# the command last: it links every library, and fil_command.cpp only when fil/ is built
+add_subdirectory(cli)
 
 if(HRIBENCH_BUILD_TESTS)
   enable_testing()

@@ -1,8 +1,22 @@
-configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/hribench/bench/version.h)
-# Every source in src/ belongs to the library; the glob lets a new module land in one file.
-file(GLOB HRIBENCH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(hribench_bench STATIC ${HRIBENCH_BENCH_SOURCES})
-target_include_directories(hribench_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(hribench_bench PUBLIC hribench_sim yaml-cpp fmt::fmt nlohmann_json::nlohmann_json)
-target_compile_options(hribench_bench PRIVATE ${HRIBENCH_WARNINGS})
+# The bench: five libraries with one-way dependencies (docs/architecture.md).
+#   io     whole-file reads and atomic writes                      (leaf)
+#   plot   gnuplot runner and the common look of every figure     -> io
+#   core   scenarios, strict YAML, the native board and world driver, metrics, traces,
+#          run directories, CSV                                    -> io, sim, controller
+#   repro  the paper's reproduction: demo, Fig. 7/8, Table III, calibration, coverage,
+#          theory                                                  -> core, plot
+#   sweep  sweep files, expansion, runner, results, statistics, report, merge -> core, plot
+# Each library globs its own src/, so a new module lands in one file.
+function(hribench_bench_library name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  add_library(hribench_${name} STATIC ${sources})
+  target_include_directories(hribench_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_options(hribench_${name} PRIVATE ${HRIBENCH_WARNINGS})
+  target_link_libraries(hribench_${name} ${ARGN})
+endfunction()
+
+add_subdirectory(io)
+add_subdirectory(plot)
+add_subdirectory(core)
+add_subdirectory(repro)
+add_subdirectory(sweep)

@@ -22,6 +22,6 @@ add_library(hribench_fil_shared STATIC EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/fi
 target_include_directories(hribench_fil_shared PUBLIC ${PROJECT_SOURCE_DIR}/fil/include
   PRIVATE ${PROJECT_SOURCE_DIR}/firmware/include)
 target_include_directories(hribench_fil_shared SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIR})
-target_link_libraries(hribench_fil_shared PUBLIC hribench_bench
+target_link_libraries(hribench_fil_shared PUBLIC hribench_core
   PRIVATE ${SIMAVR_SHARED_LIBRARY} ${LIBELF_LIBRARY})
 target_link_libraries(bench_fil_shared PRIVATE hribench_fil_shared benchmark::benchmark)

@@ -4,14 +4,14 @@
 
 #include <benchmark/benchmark.h>
 
-#include "hribench/bench/scenario_yaml.h"
+#include "hribench/core/scenario_yaml.h"
 #include "hribench/fil/fil_runner.h"
 
 namespace hribench::fil {
 namespace {
 
 void BM_Fil(benchmark::State& state) {
-  bench::Scenario s = bench::load_scenario_file(HRIBENCH_SCENARIO_DIR "/paper-s1.yaml");
+  core::Scenario s = core::load_scenario_file(HRIBENCH_SCENARIO_DIR "/paper-s1.yaml");
   s.robot.algorithm = static_cast<controller::AlgorithmId>(state.range(0));
   const bool trace = state.range(1) != 0;
   uint64_t cycles = 0;

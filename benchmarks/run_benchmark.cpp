@@ -1,9 +1,9 @@
 // Real-time factor of a native run: simulated seconds per wall second.
 #include <benchmark/benchmark.h>
 
-#include "hribench/bench/runner.h"
+#include "hribench/core/runner.h"
 
-namespace hribench::bench {
+namespace hribench::core {
 namespace {
 
 // One person walking the paper-like 60 s loop: approach, wait, leave, come back.
@@ -44,6 +44,6 @@ void BM_Run60s(benchmark::State& state) {
 BENCHMARK(BM_Run60s)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
-}  // namespace hribench::bench
+}  // namespace hribench::core
 
 BENCHMARK_MAIN();

@@ -9,11 +9,11 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
-#include "hribench/bench/sweep.h"
-#include "hribench/bench/sweep_report.h"
-#include "hribench/bench/sweep_runner.h"
+#include "hribench/sweep/report.h"
+#include "hribench/sweep/runner.h"
+#include "hribench/sweep/spec.h"
 
-namespace hribench::bench {
+namespace hribench::sweep {
 namespace {
 
 // The 60 s scenario of run_benchmark.cpp (approach, wait, leave, come back), as a sweep:
@@ -103,6 +103,6 @@ void BM_Stats10k(benchmark::State& state) {
 BENCHMARK(BM_Stats10k)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
-}  // namespace hribench::bench
+}  // namespace hribench::sweep
 
 BENCHMARK_MAIN();

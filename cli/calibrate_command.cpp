@@ -8,9 +8,9 @@
 
 #include "command_support.h"
 #include "commands.h"
-#include "hribench/bench/calibration.h"
-#include "hribench/bench/csv.h"
-#include "hribench/bench/outputs.h"
+#include "hribench/core/csv.h"
+#include "hribench/io/files.h"
+#include "hribench/repro/calibration.h"
 
 namespace hribench::cli {
 namespace {
@@ -23,13 +23,13 @@ struct CalibrateArgs {
 
 void calibrate(const CalibrateArgs& args) {
   // read and fit before anything is written
-  std::vector<bench::SpeedSample> samples;
+  std::vector<repro::SpeedSample> samples;
   try {
-    samples = bench::read_speed_table(args.file);
-  } catch (const bench::CsvError& e) {
+    samples = repro::read_speed_table(args.file);
+  } catch (const core::CsvError& e) {
     throw CommandError(kBadInput, e.what());
   }
-  const bench::SpeedFit fit = bench::fit_speed(samples);
+  const repro::SpeedFit fit = repro::fit_speed(samples);
   if (!(fit.speed_cm_per_ms > 0.0)) {
     throw CommandError(kBadInput,
                        fmt::format("{}: the fitted speed is {:.5f} cm/ms: distance must grow "
@@ -38,10 +38,10 @@ void calibrate(const CalibrateArgs& args) {
   }
   const std::filesystem::path dir = args.out.empty() ? "out/calibrate" : args.out;
   std::filesystem::create_directories(dir);
-  nlohmann::ordered_json j = bench::speed_fit_json(fit);
-  bench::write_file_atomic(dir / "calibration.json", j.dump(2) + "\n");
-  bench::write_file_atomic(dir / "platform.yaml", bench::platform_yaml(fit));
-  const bench::FigureFiles fig = bench::draw_calibration_figure(dir / "calibration", samples, fit);
+  nlohmann::ordered_json j = repro::speed_fit_json(fit);
+  io::write_file_atomic(dir / "calibration.json", j.dump(2) + "\n");
+  io::write_file_atomic(dir / "platform.yaml", repro::platform_yaml(fit));
+  const plot::FigureFiles fig = repro::draw_calibration_figure(dir / "calibration", samples, fit);
 
   if (args.json) {
     // stdout holds exactly the JSON object; where the files went is said on stderr
@@ -67,7 +67,7 @@ void calibrate(const CalibrateArgs& args) {
                fit.speed_cm_per_ms * s.dt_ms + fit.intercept_cm, fit.residuals_cm[i]);
   }
   fmt::print("\nScenario keys that run the bench on this fit (paste into a scenario):\n{}\n",
-             bench::platform_yaml(fit));
+             repro::platform_yaml(fit));
   fmt::print("Wrote:\n  {}\n  {}\n", (dir / "calibration.json").string(),
              (dir / "platform.yaml").string());
   print_figure_files(fig, ", calibration-data.csv");

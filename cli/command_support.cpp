@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "hribench/bench/scenario_yaml.h"
 #include "hribench/controller/algorithms.h"
+#include "hribench/core/scenario_yaml.h"
 
 namespace hribench::cli {
 
@@ -21,11 +21,11 @@ void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides) {
                  "Seed of the run's random stream (default: the scenario's)");
 }
 
-bench::Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides) {
-  bench::Scenario scenario;
+core::Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides) {
+  core::Scenario scenario;
   try {
-    scenario = bench::load_scenario_file(path);
-  } catch (const bench::ScenarioError& e) {
+    scenario = core::load_scenario_file(path);
+  } catch (const core::ScenarioError& e) {
     throw CommandError(kBadInput, e.what());
   }
   if (!overrides.algorithm.empty()) {
@@ -45,13 +45,13 @@ bench::Scenario load_scenario(const std::string& path, const ScenarioOverrides& 
   return scenario;
 }
 
-std::filesystem::path default_run_dir(const bench::Scenario& scenario) {
+std::filesystem::path default_run_dir(const core::Scenario& scenario) {
   return std::filesystem::path("out") /
          fmt::format("{}-{}", scenario.name, controller::algorithm_name(scenario.robot.algorithm));
 }
 
-void print_run_line(const std::filesystem::path& dir, const bench::RunOutput& run) {
-  const bench::Summary& s = run.summary;
+void print_run_line(const std::filesystem::path& dir, const core::RunOutput& run) {
+  const core::Summary& s = run.summary;
   fmt::print(
       "{}: {} {} seed {}: min clearance {:.3f} m, {} contact(s), {} arm reaction(s), "
       "{} base move(s), mean latency {}\n",
@@ -60,7 +60,7 @@ void print_run_line(const std::filesystem::path& dir, const bench::RunOutput& ru
       s.reaction_latency_s ? fmt::format("{:.3f} s", *s.reaction_latency_s) : "n/a");
 }
 
-void print_figure_files(const bench::FigureFiles& figure, const std::string& also) {
+void print_figure_files(const plot::FigureFiles& figure, const std::string& also) {
   if (figure.drawn) {
     fmt::print("  {} (+ .svg, .gp{})\n", figure.png.string(), also);
   } else {

@@ -10,9 +10,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "hribench/bench/gnuplot.h"
-#include "hribench/bench/runner.h"
-#include "hribench/bench/scenario.h"
+#include "hribench/core/runner.h"
+#include "hribench/core/scenario.h"
+#include "hribench/plot/gnuplot.h"
 
 namespace hribench::cli {
 
@@ -27,17 +27,17 @@ void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides);
 
 /// Loads and validates a scenario and applies the overrides; a bad file or a bad override
 /// becomes CommandError(kBadInput) before anything is written.
-bench::Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides);
+core::Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides);
 
 /// out/<scenario-name>-<algorithm>.
-std::filesystem::path default_run_dir(const bench::Scenario& scenario);
+std::filesystem::path default_run_dir(const core::Scenario& scenario);
 
 /// Prints "  PNG (+ .svg, .gp`also`)" for a drawn figure; else "  SCRIPT and its data (no
 /// image)" and, on stderr, why gnuplot did not draw it. `also` names extra files, ", a.csv".
-void print_figure_files(const bench::FigureFiles& figure, const std::string& also = "");
+void print_figure_files(const plot::FigureFiles& figure, const std::string& also = "");
 
 /// Prints "DIR: N contacts, min clearance X m, ..." for a finished run.
-void print_run_line(const std::filesystem::path& dir, const bench::RunOutput& run);
+void print_run_line(const std::filesystem::path& dir, const core::RunOutput& run);
 
 }  // namespace hribench::cli
 

@@ -9,8 +9,8 @@
 
 #include "command_support.h"
 #include "commands.h"
-#include "hribench/bench/coverage.h"
-#include "hribench/bench/outputs.h"
+#include "hribench/io/files.h"
+#include "hribench/repro/coverage.h"
 
 namespace hribench::cli {
 namespace {
@@ -29,7 +29,7 @@ void coverage(const CoverageArgs& args) {
     throw CommandError(kBadInput,
                        fmt::format("--radius-m: must be in (0, 2] m, got {}", args.radius_m));
   }
-  bench::Scenario scenario;  // the built-in robot unless a scenario is given
+  core::Scenario scenario;  // the built-in robot unless a scenario is given
   if (!args.scenario.empty()) scenario = load_scenario(args.scenario, {});
   const double d_m = args.clearance_m.value_or(scenario.robot.safe_distance_m);
   if (!(d_m >= 0.0 && d_m <= scenario.sensors.max_range_m)) {
@@ -38,12 +38,12 @@ void coverage(const CoverageArgs& args) {
   }
   const std::filesystem::path dir = args.out.empty() ? "out/coverage" : args.out;
 
-  bench::SensorCoverage cov(scenario.platform, scenario.sensors, args.radius_m);
-  const bench::CoverageRing ring = cov.ring(d_m);
-  const nlohmann::ordered_json j = bench::coverage_json(cov, ring);
+  repro::SensorCoverage cov(scenario.platform, scenario.sensors, args.radius_m);
+  const repro::CoverageRing ring = cov.ring(d_m);
+  const nlohmann::ordered_json j = repro::coverage_json(cov, ring);
   std::filesystem::create_directories(dir);
-  bench::write_file_atomic(dir / "coverage.json", j.dump(2) + "\n");
-  const bench::FigureFiles fig = bench::draw_coverage_figure(dir / "coverage", cov, ring);
+  io::write_file_atomic(dir / "coverage.json", j.dump(2) + "\n");
+  const plot::FigureFiles fig = repro::draw_coverage_figure(dir / "coverage", cov, ring);
 
   if (args.json) {
     fmt::print("{}\n", j.dump(2));

@@ -13,9 +13,9 @@
 
 #include "command_support.h"
 #include "commands.h"
-#include "hribench/bench/demo.h"
-#include "hribench/bench/gnuplot.h"
 #include "hribench/controller/algorithms.h"
+#include "hribench/plot/gnuplot.h"
+#include "hribench/repro/demo.h"
 
 namespace hribench::cli {
 namespace {
@@ -43,8 +43,8 @@ std::filesystem::path find_scenarios_dir(const std::string& given) {
                      "project folder or pass --scenarios DIR");
 }
 
-void print_figures(const std::vector<bench::FigureFiles>& figures, const std::string& indent) {
-  for (const bench::FigureFiles& f : figures) {
+void print_figures(const std::vector<plot::FigureFiles>& figures, const std::string& indent) {
+  for (const plot::FigureFiles& f : figures) {
     if (f.drawn) {
       fmt::print("{}{} (+ .svg, .gp)\n", indent, f.png.string());
     } else {
@@ -55,7 +55,7 @@ void print_figures(const std::vector<bench::FigureFiles>& figures, const std::st
 
 void demo(const DemoArgs& args) {
   const std::filesystem::path dir = find_scenarios_dir(args.scenarios);
-  std::vector<bench::Scenario> scenarios;
+  std::vector<core::Scenario> scenarios;
   for (const char* file : kPaperScenarios) {
     scenarios.push_back(load_scenario((dir / file).string(), {}));
   }
@@ -63,12 +63,12 @@ void demo(const DemoArgs& args) {
   for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
     algorithms.push_back(static_cast<controller::AlgorithmId>(i));
   }
-  const bool gnuplot = bench::gnuplot_available();
-  const bench::DemoResult result = bench::run_demo(scenarios, algorithms, args.out);
+  const bool gnuplot = plot::gnuplot_available();
+  const repro::DemoResult result = repro::run_demo(scenarios, algorithms, args.out);
 
   fmt::print("{}\n", result.summary_table);
   fmt::print("Wrote, under {}:\n", args.out);
-  for (const bench::DemoRun& r : result.runs) {
+  for (const repro::DemoRun& r : result.runs) {
     fmt::print("  {}/: trace.csv, summary.json, events.csv, figure data\n", r.dir.string());
     print_figures(r.figures, "    ");
   }

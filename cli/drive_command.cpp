@@ -12,8 +12,8 @@
 
 #include "command_support.h"
 #include "commands.h"
-#include "hribench/bench/drive.h"
-#include "hribench/bench/outputs.h"
+#include "hribench/io/files.h"
+#include "hribench/repro/drive.h"
 
 namespace hribench::cli {
 namespace {
@@ -36,10 +36,10 @@ void drive(const DriveArgs& args) {
   }
   std::optional<controller::Primitive> primitive;
   if (!args.primitive.empty()) {
-    primitive = bench::find_primitive(args.primitive);
+    primitive = repro::find_primitive(args.primitive);
     if (!primitive) {
       throw CommandError(kBadInput, fmt::format("--primitive: unknown primitive '{}' (Table I: {})",
-                                                args.primitive, bench::primitive_names()));
+                                                args.primitive, repro::primitive_names()));
     }
   }
   if (args.table3 && args.ms) {
@@ -57,7 +57,7 @@ void drive(const DriveArgs& args) {
   if (!args.scenario.empty()) platform = load_scenario(args.scenario, {}).platform;
 
   if (!args.table3) {
-    const bench::DriveResult r = bench::drive_primitive(platform, *primitive, *args.ms / 1000.0);
+    const repro::DriveResult r = repro::drive_primitive(platform, *primitive, *args.ms / 1000.0);
     const auto& row = controller::kPrimitives[static_cast<uint8_t>(*primitive)];
     fmt::print(
         "{} for {:g} ms (wheels {:+d} {:+d} {:+d}): moved {:.2f} cm at heading {:.1f} deg "
@@ -70,11 +70,11 @@ void drive(const DriveArgs& args) {
 
   const controller::Primitive p = primitive.value_or(controller::Primitive::kMinusN);
   const std::filesystem::path dir = args.out.empty() ? "out/table3" : args.out;
-  const std::vector<bench::Table3Result> rows = bench::reproduce_table3(platform, p);
+  const std::vector<repro::Table3Result> rows = repro::reproduce_table3(platform, p);
   std::filesystem::create_directories(dir);
-  bench::write_file_atomic(dir / "table3.csv", bench::table3_csv(rows));
-  const bench::FigureFiles fig =
-      bench::draw_table3_figure(dir / "table3", "table3.csv", platform, p);
+  io::write_file_atomic(dir / "table3.csv", repro::table3_csv(rows));
+  const plot::FigureFiles fig =
+      repro::draw_table3_figure(dir / "table3", "table3.csv", platform, p);
 
   fmt::print("Table III in simulation, primitive {} (top speed {:.4f} m/s, spin-up {:.0f} ms):\n",
              controller::kPrimitives[static_cast<uint8_t>(p)].name, platform.top_speed_mps,
@@ -100,7 +100,7 @@ void add_drive_command(CLI::App& app) {
   cmd->add_flag("--table3", args->table3,
                 "Drive each of Table III's drive times and compare with the paper's distances");
   cmd->add_option("--primitive", args->primitive,
-                  "Table I primitive: " + bench::primitive_names() + " (--table3 default: -N)");
+                  "Table I primitive: " + repro::primitive_names() + " (--table3 default: -N)");
   cmd->add_option("--ms", args->ms, "Drive time, ms (with --primitive)");
   cmd->add_option("--out", args->out, "Output directory of --table3 (default: out/table3)");
   cmd->add_option("--scenario", args->scenario,

@@ -6,13 +6,13 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "hribench/bench/version.h"
+#include "hribench/core/version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "hribench: simulate the paper's omnidirectional robot with its arm and six HC-SR04\n"
       "sensors, run safety algorithms against people walking at it, and score the runs."};
-  app.set_version_flag("--version", hribench::bench::kVersion);
+  app.set_version_flag("--version", hribench::core::kVersion);
   app.require_subcommand(1);
   for (const hribench::cli::CommandEntry& entry : hribench::cli::registered_commands()) {
     entry.add(app);

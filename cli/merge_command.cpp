@@ -7,9 +7,9 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "hribench/bench/merge.h"
-#include "hribench/bench/results.h"
-#include "hribench/bench/scenario_yaml.h"
+#include "hribench/core/scenario_yaml.h"
+#include "hribench/sweep/merge.h"
+#include "hribench/sweep/results.h"
 
 namespace hribench::cli {
 namespace {
@@ -21,12 +21,12 @@ struct MergeArgs {
 
 void run(const MergeArgs& args) {
   std::vector<std::filesystem::path> dirs(args.inputs.begin(), args.inputs.end());
-  bench::MergeOutcome outcome;
+  sweep::MergeOutcome outcome;
   try {
-    outcome = bench::merge_sweep_dirs(dirs, args.out);
-  } catch (const bench::ResultsError& e) {
+    outcome = sweep::merge_sweep_dirs(dirs, args.out);
+  } catch (const sweep::ResultsError& e) {
     throw CommandError(kBadInput, e.what());
-  } catch (const bench::ScenarioError& e) {
+  } catch (const core::ScenarioError& e) {
     throw CommandError(kBadInput, e.what());
   }
   fmt::print("{}: merged {} runs from {} shard(s); see {}/report.md\n", args.out, outcome.runs,

@@ -8,8 +8,8 @@
 
 #include "command_support.h"
 #include "commands.h"
-#include "hribench/bench/outputs.h"
-#include "hribench/bench/runner.h"
+#include "hribench/core/run_dir.h"
+#include "hribench/core/runner.h"
 
 namespace hribench::cli {
 namespace {
@@ -21,11 +21,11 @@ struct RunArgs {
 };
 
 void run(const RunArgs& args) {
-  const bench::Scenario scenario = load_scenario(args.scenario, args.overrides);
+  const core::Scenario scenario = load_scenario(args.scenario, args.overrides);
   const std::filesystem::path dir =
       args.out.empty() ? default_run_dir(scenario) : std::filesystem::path(args.out);
-  const bench::RunOutput result = bench::run_native(scenario);
-  bench::write_run_dir(dir, result);
+  const core::RunOutput result = core::run_native(scenario);
+  core::write_run_dir(dir, result);
   print_run_line(dir, result);
 }
 

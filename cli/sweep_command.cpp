@@ -9,10 +9,10 @@
 #include <unistd.h>
 
 #include "commands.h"
-#include "hribench/bench/results.h"
-#include "hribench/bench/scenario_yaml.h"
-#include "hribench/bench/sweep.h"
-#include "hribench/bench/sweep_runner.h"
+#include "hribench/core/scenario_yaml.h"
+#include "hribench/sweep/results.h"
+#include "hribench/sweep/runner.h"
+#include "hribench/sweep/spec.h"
 
 namespace hribench::cli {
 namespace {
@@ -39,20 +39,20 @@ struct SweepArgs {
 
 void run(const SweepArgs& args) {
   // everything is read and checked before anything is written
-  const auto shard = bench::parse_shard(args.shard);
+  const auto shard = sweep::parse_shard(args.shard);
   if (!shard) {
     throw CommandError(kBadInput,
                        fmt::format("--shard: expected K/N with 1 <= K <= N, got '{}'", args.shard));
   }
-  bench::Sweep sweep;
-  std::vector<bench::Replicate> replicates;
+  sweep::Sweep sweep;
+  std::vector<sweep::Replicate> replicates;
   try {
-    sweep = bench::load_sweep_file(args.sweep);
-    replicates = bench::expand_sweep(sweep);
-  } catch (const bench::ScenarioError& e) {
+    sweep = sweep::load_sweep_file(args.sweep);
+    replicates = sweep::expand_sweep(sweep);
+  } catch (const core::ScenarioError& e) {
     throw CommandError(kBadInput, e.what());
   }
-  bench::SweepOptions options;
+  sweep::SweepOptions options;
   options.out_dir = args.out.empty() ? std::filesystem::path("out") / ("sweep-" + sweep.name)
                                      : std::filesystem::path(args.out);
   options.jobs = args.jobs;
@@ -63,10 +63,10 @@ void run(const SweepArgs& args) {
 
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  bench::SweepOutcome outcome;
+  sweep::SweepOutcome outcome;
   try {
-    outcome = bench::run_sweep(sweep, replicates, options);
-  } catch (const bench::ResultsError& e) {
+    outcome = sweep::run_sweep(sweep, replicates, options);
+  } catch (const sweep::ResultsError& e) {
     throw CommandError(kBadInput, e.what());
   }
   std::signal(SIGINT, SIG_DFL);

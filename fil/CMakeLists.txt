@@ -17,11 +17,5 @@ target_include_directories(hribench_fil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
   PRIVATE ${PROJECT_SOURCE_DIR}/firmware/include)
 # simavr's headers are C; SYSTEM keeps their warnings out of ours
 target_include_directories(hribench_fil SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIR})
-target_link_libraries(hribench_fil PUBLIC hribench_bench PRIVATE ${SIMAVR_LIBRARY} ${LIBELF_LIBRARY})
+target_link_libraries(hribench_fil PUBLIC hribench_core PRIVATE ${SIMAVR_LIBRARY} ${LIBELF_LIBRARY})
 target_compile_options(hribench_fil PRIVATE ${HRIBENCH_WARNINGS})
-
-# `hribench fil`, attached to the command-line tool from here because it needs libsimavr
-target_sources(hribench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fil_command.cpp)
-target_include_directories(hribench PRIVATE ${PROJECT_SOURCE_DIR}/cli)
-target_link_libraries(hribench PRIVATE hribench_fil)
-

@@ -130,7 +130,7 @@ bool same_pose(ctl::ArmPose a, ctl::ArmPose b) {
 
 class Harness {
  public:
-  Harness(const bench::Scenario& scenario, const std::string& elf_path, const FilOptions& options)
+  Harness(const core::Scenario& scenario, const std::string& elf_path, const FilOptions& options)
       : scenario_(scenario),
         options_(options),
         model_(scenario.world_model()),
@@ -493,12 +493,12 @@ class Harness {
     if (error_.empty()) error_ = message;
   }
 
-  const bench::Scenario& scenario_;
+  const core::Scenario& scenario_;
   const FilOptions options_;
   std::string error_;
   std::string elf_path_;
   const sim::WorldModel model_;
-  bench::WorldDriver world_;
+  core::WorldDriver world_;
   avr_t* avr_ = nullptr;
   std::vector<std::unique_ptr<PinRef>> refs_;
   avr_irq_t* uart_in_ = nullptr;
@@ -532,7 +532,7 @@ class Harness {
 
 }  // namespace
 
-FilOutput run_fil(const bench::Scenario& scenario, const std::string& elf_path,
+FilOutput run_fil(const core::Scenario& scenario, const std::string& elf_path,
                   const FilOptions& options) {
   Harness harness(scenario, elf_path, options);
   return harness.run();

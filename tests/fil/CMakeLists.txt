@@ -1,6 +1,4 @@
 # Tests of the telemetry protocol, the firmware build and firmware-in-the-loop runs.
-hribench_test(telemetry_test telemetry_test.cpp)
-hribench_test(native_timing_test native_timing_test.cpp)
 
 if(NOT HRIBENCH_HAVE_FIL)
   message(STATUS "hribench: firmware-in-the-loop tests skipped (no firmware or libsimavr)")

@@ -13,10 +13,10 @@
 
 #include <gtest/gtest.h>
 
-#include "hribench/bench/outputs.h"
-#include "hribench/bench/runner.h"
-#include "hribench/bench/scenario_yaml.h"
+#include "hribench/core/runner.h"
+#include "hribench/core/scenario_yaml.h"
 #include "hribench/fil/fil_runner.h"
+#include "hribench/io/files.h"
 
 namespace hribench::fil {
 namespace {
@@ -57,8 +57,8 @@ std::string case_name(const testing::TestParamInfo<Case>& info) {
 }
 
 // "arm 117/52" or "base 0/100/-100": what an event commands, without its time
-std::string command(const bench::ActuatorEvent& e) {
-  if (e.kind == bench::ActuatorEvent::Kind::kArm) {
+std::string command(const core::ActuatorEvent& e) {
+  if (e.kind == core::ActuatorEvent::Kind::kArm) {
     return "arm " + std::to_string(e.arm.servo1_deg) + "/" + std::to_string(e.arm.servo2_deg);
   }
   return "base " + std::to_string(e.drive[0]) + "/" + std::to_string(e.drive[1]) + "/" +
@@ -66,10 +66,10 @@ std::string command(const bench::ActuatorEvent& e) {
 }
 
 // runs `s` both ways and applies every check of the referee
-void referee(const bench::Scenario& s) {
-  const bench::RunOutput native = bench::run_native(s, false);
+void referee(const core::Scenario& s) {
+  const core::RunOutput native = core::run_native(s, false);
   const FilOutput fil = run_fil(s, HRIBENCH_FIRMWARE_ELF, {.trace = false});
-  const bench::Summary &n = native.summary, &f = fil.run.summary;
+  const core::Summary &n = native.summary, &f = fil.run.summary;
 
   // the four requirements
   ASSERT_EQ(native.events.size(), fil.run.events.size());
@@ -105,7 +105,7 @@ void referee(const bench::Scenario& s) {
 class Referee : public testing::TestWithParam<Case> {};
 
 TEST_P(Referee, NativeAndFirmwareInTheLoopAgree) {
-  bench::Scenario s = bench::load_scenario_file(GetParam().file);
+  core::Scenario s = core::load_scenario_file(GetParam().file);
   s.robot.algorithm = GetParam().algorithm;
   referee(s);
 }
@@ -114,7 +114,7 @@ TEST(RefereeWithImperfectSensors, NoiseAndDropoutDrawTheSameNumbersInBoth) {
   // the run's random stream is drawn three times per ping, in ping order: with the same
   // pings, native and firmware runs see the same noisy and dropped readings
   for (uint8_t a = 0; a < controller::kNumAlgorithms; ++a) {
-    bench::Scenario s = bench::load_scenario_file(HRIBENCH_SCENARIO_DIR "/paper-s1.yaml");
+    core::Scenario s = core::load_scenario_file(HRIBENCH_SCENARIO_DIR "/paper-s1.yaml");
     s.robot.algorithm = static_cast<controller::AlgorithmId>(a);
     s.sensors.noise_sd_m = 0.01;
     s.sensors.dropout_prob = 0.1;

@@ -10,23 +10,23 @@
 
 #include <gtest/gtest.h>
 
-#include "hribench/bench/runner.h"
+#include "hribench/core/runner.h"
 #include "hribench/fil/fil_runner.h"
 
 namespace hribench::fil {
 namespace {
 
 namespace ctl = controller;
-using bench::ActuatorEvent;
+using core::ActuatorEvent;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 const std::string kElf = HRIBENCH_FIRMWARE_ELF;
 
 // A robot at the origin and one person standing `clearance_m` from the rim straight in
 // front of sensor k (0-based), so only sensor k sees anyone.
-bench::Scenario person_at_sensor(int k, double clearance_m, ctl::AlgorithmId algorithm,
-                                 double duration_s) {
-  bench::Scenario s;
+core::Scenario person_at_sensor(int k, double clearance_m, ctl::AlgorithmId algorithm,
+                                double duration_s) {
+  core::Scenario s;
   s.name = "fil-test";
   s.duration_s = duration_s;
   s.robot.algorithm = algorithm;
@@ -37,12 +37,14 @@ bench::Scenario person_at_sensor(int k, double clearance_m, ctl::AlgorithmId alg
 }
 
 // the first event of `kind` that is not the start-up command (upright arm, wheels stopped)
-const ActuatorEvent* first_reaction(const bench::RunOutput& r, ActuatorEvent::Kind kind) {
-  for (const ActuatorEvent& e : r.events) {
+const core::ActuatorEvent* first_reaction(const core::RunOutput& r,
+                                          core::ActuatorEvent::Kind kind) {
+  for (const core::ActuatorEvent& e : r.events) {
     if (e.kind != kind) continue;
-    if (kind == ActuatorEvent::Kind::kArm && e.arm.servo1_deg == 90 && e.arm.servo2_deg == 90)
+    if (kind == core::ActuatorEvent::Kind::kArm && e.arm.servo1_deg == 90 && e.arm.servo2_deg == 90)
       continue;
-    if (kind == ActuatorEvent::Kind::kBase && e.drive[0] == 0 && e.drive[1] == 0 && e.drive[2] == 0)
+    if (kind == core::ActuatorEvent::Kind::kBase && e.drive[0] == 0 && e.drive[1] == 0 &&
+        e.drive[2] == 0)
       continue;
     return &e;
   }
@@ -55,7 +57,7 @@ TEST(FilRunner, EachSensorsEchoReachesTheFirmwareAndTheArmTiltsAwayFromIt) {
   for (int k = 0; k < ctl::kNumSensors; ++k) {
     const auto out =
         run_fil(person_at_sensor(k, 0.3, ctl::AlgorithmId::kArmFirst, 0.6), kElf, {.trace = false});
-    const ActuatorEvent* arm = first_reaction(out.run, ActuatorEvent::Kind::kArm);
+    const core::ActuatorEvent* arm = first_reaction(out.run, core::ActuatorEvent::Kind::kArm);
     ASSERT_NE(arm, nullptr) << "sensor " << k + 1;
     EXPECT_EQ(arm->arm.servo1_deg, ctl::kArmGeometric[k].servo1_deg) << "sensor " << k + 1;
     EXPECT_EQ(arm->arm.servo2_deg, ctl::kArmGeometric[k].servo2_deg) << "sensor " << k + 1;
@@ -71,19 +73,19 @@ TEST(FilRunner, EachSensorDrivesTheBaseAwayThroughTheL293dInputs) {
   for (int k = 0; k < ctl::kNumSensors; ++k) {
     const auto out = run_fil(person_at_sensor(k, 0.3, ctl::AlgorithmId::kBaseFirst, 0.3), kElf,
                              {.trace = false});
-    const ActuatorEvent* base = first_reaction(out.run, ActuatorEvent::Kind::kBase);
+    const core::ActuatorEvent* base = first_reaction(out.run, core::ActuatorEvent::Kind::kBase);
     ASSERT_NE(base, nullptr) << "sensor " << k + 1;
     int8_t want[ctl::kNumWheels];
     ctl::primitive_drive(ctl::kAwayFromSensor[k], want);
     for (int i = 0; i < ctl::kNumWheels; ++i) {
       EXPECT_EQ(base->drive[i], want[i]) << "sensor " << k + 1 << " wheel " << i + 1;
     }
-    EXPECT_EQ(first_reaction(out.run, ActuatorEvent::Kind::kArm), nullptr);
+    EXPECT_EQ(first_reaction(out.run, core::ActuatorEvent::Kind::kArm), nullptr);
   }
 }
 
 TEST(FilRunner, TheScenariosConfigurationTravelsOverSerial) {
-  bench::Scenario s = person_at_sensor(1, 0.3, ctl::AlgorithmId::kBaseFirst, 1.0);
+  core::Scenario s = person_at_sensor(1, 0.3, ctl::AlgorithmId::kBaseFirst, 1.0);
   s.robot.arm_hold_s = 0.35;
   s.robot.base_hold_s = 0.25;
   const auto out = run_fil(s, kElf, {.trace = false});
@@ -106,7 +108,7 @@ TEST(FilRunner, TheScenariosConfigurationTravelsOverSerial) {
 TEST(FilRunner, WithoutAConfigurationTheFirmwareRunsItsDefaultsAfterTheTimeout) {
   // the scenario asks for base-first, but nobody tells the firmware: after 1 s it runs its
   // documented default, arm-first with 50 cm, so the arm answers first
-  const bench::Scenario s = person_at_sensor(0, 0.3, ctl::AlgorithmId::kBaseFirst, 0.6);
+  const core::Scenario s = person_at_sensor(0, 0.3, ctl::AlgorithmId::kBaseFirst, 0.6);
   const auto out = run_fil(s, kElf, {.trace = false, .send_config = false});
   EXPECT_FALSE(out.stats.config_from_host);
   EXPECT_EQ(out.stats.config.algorithm, ctl::AlgorithmId::kArmFirst);
@@ -115,11 +117,11 @@ TEST(FilRunner, WithoutAConfigurationTheFirmwareRunsItsDefaultsAfterTheTimeout) 
   EXPECT_EQ(out.stats.config.params.base_hold_ms, 500);
   EXPECT_EQ(out.stats.config.params.arm_mapping, ctl::ArmMapping::kGeometric);
   EXPECT_GE(out.stats.boot_s, ctl::telemetry::kConfigTimeoutMs / 1000.0);
-  EXPECT_NE(first_reaction(out.run, ActuatorEvent::Kind::kArm), nullptr);
+  EXPECT_NE(first_reaction(out.run, core::ActuatorEvent::Kind::kArm), nullptr);
 }
 
 TEST(FilRunner, TheSameRunGivesTheSameBytes) {
-  const bench::Scenario s = person_at_sensor(2, 0.2, ctl::AlgorithmId::kArmFirst, 2.0);
+  const core::Scenario s = person_at_sensor(2, 0.2, ctl::AlgorithmId::kArmFirst, 2.0);
   const auto a = run_fil(s, kElf), b = run_fil(s, kElf);
   EXPECT_FALSE(a.run.trace_csv.empty());
   EXPECT_EQ(a.run.trace_csv, b.run.trace_csv);
@@ -127,7 +129,7 @@ TEST(FilRunner, TheSameRunGivesTheSameBytes) {
 }
 
 TEST(FilRunner, AMissingFirmwareFileIsAClearError) {
-  const bench::Scenario s = person_at_sensor(0, 1.0, ctl::AlgorithmId::kArmFirst, 0.1);
+  const core::Scenario s = person_at_sensor(0, 1.0, ctl::AlgorithmId::kArmFirst, 0.1);
   try {
     run_fil(s, "no-such-firmware.elf");
     FAIL() << "no error";
@@ -139,7 +141,7 @@ TEST(FilRunner, AMissingFirmwareFileIsAClearError) {
 TEST(FilRunner, AFileThatIsNotAnElfIsAClearError) {
   const auto path = std::filesystem::temp_directory_path() / "hribench-not-an-elf.txt";
   std::ofstream(path) << "this is not firmware\n";
-  const bench::Scenario s = person_at_sensor(0, 1.0, ctl::AlgorithmId::kArmFirst, 0.1);
+  const core::Scenario s = person_at_sensor(0, 1.0, ctl::AlgorithmId::kArmFirst, 0.1);
   EXPECT_THROW(run_fil(s, path.string()), FilError);
   std::filesystem::remove(path);
 }

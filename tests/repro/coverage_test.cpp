@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "hribench/bench/coverage.h"
+#include "hribench/repro/coverage.h"
 
-namespace hribench::bench {
+namespace hribench::repro {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -99,4 +99,4 @@ TEST_F(Coverage, JsonCarriesTheRequiredKeys) {
 }
 
 }  // namespace
-}  // namespace hribench::bench
+}  // namespace hribench::repro

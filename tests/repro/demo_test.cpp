@@ -9,12 +9,12 @@
 
 #include <gtest/gtest.h>
 
-#include "hribench/bench/csv.h"
-#include "hribench/bench/demo.h"
-#include "hribench/bench/scenario_yaml.h"
+#include "hribench/core/csv.h"
+#include "hribench/core/scenario_yaml.h"
+#include "hribench/repro/demo.h"
 #include "test_support.h"
 
-namespace hribench::bench {
+namespace hribench::repro {
 namespace {
 
 constexpr controller::AlgorithmId kBoth[] = {controller::AlgorithmId::kArmFirst,
@@ -25,17 +25,18 @@ class DemoTest : public ::testing::Test {
   static void SetUpTestSuite() {
     out_ = new std::filesystem::path(test_support::fresh_dir("demo"));
     const std::filesystem::path src = test_support::source_dir() / "scenarios";
-    scenarios_ = new std::vector<Scenario>{load_scenario_file((src / "paper-s1.yaml").string()),
-                                           load_scenario_file((src / "paper-s2.yaml").string())};
+    scenarios_ =
+        new std::vector<core::Scenario>{core::load_scenario_file((src / "paper-s1.yaml").string()),
+                                        core::load_scenario_file((src / "paper-s2.yaml").string())};
     result_ = new DemoResult(run_demo(*scenarios_, {kBoth[0], kBoth[1]}, *out_));
   }
   static void TearDownTestSuite() { std::filesystem::remove_all(*out_); }
   static std::filesystem::path* out_;
-  static std::vector<Scenario>* scenarios_;
+  static std::vector<core::Scenario>* scenarios_;
   static DemoResult* result_;
 };
 std::filesystem::path* DemoTest::out_ = nullptr;
-std::vector<Scenario>* DemoTest::scenarios_ = nullptr;
+std::vector<core::Scenario>* DemoTest::scenarios_ = nullptr;
 DemoResult* DemoTest::result_ = nullptr;
 
 void CheckWritesEveryRunDirectoryWithItsDataFiles(const std::filesystem::path* out_,
@@ -55,14 +56,14 @@ void CheckWritesEveryRunDirectoryWithItsDataFiles(const std::filesystem::path* o
 }
 
 TEST_F(DemoTest, FiguresAreRealPngAndSvgFromGnuplot) {
-  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
-  std::vector<FigureFiles> all = result_->comparisons;
+  if (!plot::gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
+  std::vector<plot::FigureFiles> all = result_->comparisons;
   for (const DemoRun& r : result_->runs) all.insert(all.end(), r.figures.begin(), r.figures.end());
   all.push_back(result_->table3_figure);
   all.push_back(result_->coverage_figure);
   all.push_back(result_->theory.figure);
   ASSERT_EQ(all.size(), 17u);
-  for (const FigureFiles& f : all) {
+  for (const plot::FigureFiles& f : all) {
     EXPECT_TRUE(f.drawn) << f.script << ": " << f.problem;
     EXPECT_TRUE(test_support::is_png(f.png)) << f.png;
     EXPECT_TRUE(test_support::is_gnuplot_svg(f.svg)) << f.svg;
@@ -82,7 +83,8 @@ void CheckSummaryMarkdownHasOneRowPerRunWithItsMetrics(const std::filesystem::pa
 
 void CheckStepMarkersStartWhereThePersonStarts(const std::filesystem::path* out_) {
   // scenarios/paper-s1.yaml: the person starts at (1.13, 0.65), the robot at the origin
-  const CsvTable steps = read_csv_file((*out_ / "paper-s1-arm-first" / "steps.csv").string());
+  const core::CsvTable steps =
+      core::read_csv_file((*out_ / "paper-s1-arm-first" / "steps.csv").string());
   const size_t body = steps.require("body"), label = steps.require("label"),
                x = steps.require("x_m"), y = steps.require("y_m");
   bool person = false, robot = false;
@@ -106,7 +108,7 @@ void CheckFiredConeIsTheSensorThePersonWalkedInto(const std::filesystem::path* o
   const std::pair<const char*, int> cases[] = {{"paper-s1-arm-first", 1},
                                                {"paper-s2-base-first", 2}};
   for (const auto& [dir, sensor] : cases) {
-    const CsvTable cones = read_csv_file((*out_ / dir / "cones.csv").string());
+    const core::CsvTable cones = core::read_csv_file((*out_ / dir / "cones.csv").string());
     const size_t s = cones.require("sensor"), fired = cones.require("fired");
     ASSERT_FALSE(cones.rows.empty()) << dir;
     for (size_t i = 0; i < cones.rows.size(); ++i) {
@@ -118,7 +120,7 @@ void CheckFiredConeIsTheSensorThePersonWalkedInto(const std::filesystem::path* o
 void CheckMotionCsvAgreesWithTheSummary(const DemoResult* result_) {
   // the arm column rises once per arm reaction, and the base is driven when it moves
   for (const DemoRun& r : result_->runs) {
-    const CsvTable m = read_csv_file((r.dir / "motion.csv").string());
+    const core::CsvTable m = core::read_csv_file((r.dir / "motion.csv").string());
     const size_t arm = m.require("arm_reacting"), speed = m.require("base_speed_mps");
     int rises = 0;
     double fastest = 0.0;
@@ -152,4 +154,4 @@ TEST_F(DemoTest, WritesRunDirectoriesSummaryAndFigureData) {
 }
 
 }  // namespace
-}  // namespace hribench::bench
+}  // namespace hribench::repro

@@ -6,14 +6,14 @@
 
 #include <gtest/gtest.h>
 
-#include "hribench/bench/calibration.h"
-#include "hribench/bench/csv.h"
-#include "hribench/bench/drive.h"
-#include "hribench/bench/outputs.h"
-#include "hribench/bench/scenario_yaml.h"
+#include "hribench/core/csv.h"
+#include "hribench/core/scenario_yaml.h"
+#include "hribench/io/files.h"
+#include "hribench/repro/calibration.h"
+#include "hribench/repro/drive.h"
 #include "test_support.h"
 
-namespace hribench::bench {
+namespace hribench::repro {
 namespace {
 
 std::filesystem::path paper_table3() {
@@ -32,7 +32,7 @@ TEST(DriveTable3, EveryRowWithinOnePointFiveCentimetresOfThePaper) {
 }
 
 TEST(DriveTable3, BuiltInTableMatchesThePapersCsv) {
-  const CsvTable t = read_csv_file(paper_table3().string());
+  const core::CsvTable t = core::read_csv_file(paper_table3().string());
   ASSERT_EQ(t.rows.size(), kPaperTable3.size());
   for (size_t i = 0; i < t.rows.size(); ++i) {
     EXPECT_EQ(t.number(i, t.require("test")), kPaperTable3[i].test);
@@ -58,7 +58,7 @@ TEST(DrivePrimitive, MovesAlongTableOneHeadingAtTheLaggedTopSpeed) {
 
 TEST(DriveTable3, CsvHasTheContractColumns) {
   const auto rows = reproduce_table3(sim::PlatformSpec{}, controller::Primitive::kMinusN);
-  const CsvTable t = parse_csv(table3_csv(rows), "table3.csv");
+  const core::CsvTable t = core::parse_csv(table3_csv(rows), "table3.csv");
   const std::vector<std::string> want = {"test", "dt_ms", "paper_dd_cm", "sim_dd_cm", "diff_cm"};
   EXPECT_EQ(t.header, want);
   EXPECT_EQ(t.rows.size(), 12u);
@@ -122,7 +122,7 @@ TEST(Calibration, PrintedScenarioKeysReproduceTheTable) {
   const std::string yaml =
       test_support::read(test_support::source_dir() / "scenarios" / "paper-s1.yaml") +
       platform_yaml(f);
-  const Scenario s = parse_scenario_text(yaml, "calibrated.yaml");
+  const core::Scenario s = core::parse_scenario_text(yaml, "calibrated.yaml");
   EXPECT_NEAR(s.platform.top_speed_mps, f.top_speed_mps(), 1e-4);
   EXPECT_NEAR(s.platform.spin_up_tau_s, f.lag_ms / 1000.0, 1e-4);
   for (const auto& r : reproduce_table3(s.platform, controller::Primitive::kPlusM)) {
@@ -148,11 +148,11 @@ TEST_P(CalibrationBadInput, NamesFileLineAndColumn) {
   const BadTable& c = GetParam();
   const std::filesystem::path dir = test_support::fresh_dir(std::string("badcsv-") + c.name);
   const std::filesystem::path file = dir / "speeds.csv";
-  write_file_atomic(file, c.text);
+  io::write_file_atomic(file, c.text);
   try {
     read_speed_table(file.string());
     FAIL() << "no error for " << c.name;
-  } catch (const CsvError& e) {
+  } catch (const core::CsvError& e) {
     const std::string msg = e.what();
     EXPECT_EQ(msg.rfind(file.string() + c.where, 0), 0u) << msg;
     EXPECT_NE(msg.find(c.says), std::string::npos) << msg;
@@ -176,4 +176,4 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
-}  // namespace hribench::bench
+}  // namespace hribench::repro

@@ -4,13 +4,13 @@
 
 #include <gtest/gtest.h>
 
-#include "hribench/bench/theory.h"
+#include "hribench/repro/theory.h"
 
-namespace hribench::bench {
+namespace hribench::repro {
 namespace {
 
-Scenario with(controller::AlgorithmId a) {
-  Scenario s;
+core::Scenario with(controller::AlgorithmId a) {
+  core::Scenario s;
   s.robot.algorithm = a;
   return s;
 }
@@ -64,7 +64,7 @@ TEST(TheoryModel, PersonFarFasterThanTheBaseClosesTheSafeDistanceAlmostUnopposed
 }
 
 TEST(TheoryVersusSimulation, SimulatedRunsLieInsideThePredictedBands) {
-  const std::vector<TheoryRow> rows = compare_head_on(Scenario{}, {0.1, 0.18, 0.4, 1.2}, 3);
+  const std::vector<TheoryRow> rows = compare_head_on(core::Scenario{}, {0.1, 0.18, 0.4, 1.2}, 3);
   ASSERT_EQ(rows.size(), 2u * 4u * 3u);
   for (const TheoryRow& r : rows) {
     EXPECT_TRUE(r.agrees) << controller::algorithm_name(r.algorithm) << " v " << r.v_mps
@@ -75,4 +75,4 @@ TEST(TheoryVersusSimulation, SimulatedRunsLieInsideThePredictedBands) {
 }
 
 }  // namespace
-}  // namespace hribench::bench
+}  // namespace hribench::repro

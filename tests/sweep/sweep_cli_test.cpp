@@ -14,13 +14,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "hribench/bench/results.h"
-#include "hribench/bench/sweep.h"
+#include "hribench/sweep/results.h"
+#include "hribench/sweep/spec.h"
 #include "test_support.h"
 
 namespace fs = std::filesystem;
 
-namespace hribench::bench {
+namespace hribench::sweep {
 namespace {
 
 using test_support::read;
@@ -171,4 +171,4 @@ TEST_F(SweepCli, BadSweepExitsTwoNamingFileLineColumnAndWritesNothing) {
 }
 
 }  // namespace
-}  // namespace hribench::bench
+}  // namespace hribench::sweep

@@ -9,12 +9,12 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "hribench/bench/scenario_yaml.h"
-#include "hribench/bench/stats.h"
-#include "hribench/bench/sweep.h"
+#include "hribench/core/scenario_yaml.h"
+#include "hribench/sweep/spec.h"
+#include "hribench/sweep/stats.h"
 #include "test_support.h"
 
-namespace hribench::bench {
+namespace hribench::sweep {
 namespace {
 
 std::filesystem::path sweeps_dir() {
@@ -26,14 +26,14 @@ Sweep parse(const std::string& text) {
 }
 
 /// The ScenarioError that parsing and expanding `text` throws.
-ScenarioError error_of(const std::string& text) {
+core::ScenarioError error_of(const std::string& text) {
   try {
     expand_sweep(parse(text));
-  } catch (const ScenarioError& e) {
+  } catch (const core::ScenarioError& e) {
     return e;
   }
   ADD_FAILURE() << "no error for:\n" << text;
-  return ScenarioError("", 0, 0, "");
+  return core::ScenarioError("", 0, 0, "");
 }
 
 const char* kHeader =
@@ -128,9 +128,9 @@ TEST(SweepExpansion, KeysTheBaseLeavesAtTheirDefaultCanBeVaried) {
 TEST(SweepExpansion, NoAlgorithmsMeansTheBaseScenariosOwn) {
   const Sweep s = parse("name: t\nbase: ../scenarios/paper-s2.yaml\n");
   ASSERT_EQ(s.algorithms.size(), 1u);
-  EXPECT_EQ(
-      s.algorithms[0],
-      load_scenario_file((sweeps_dir() / "../scenarios/paper-s2.yaml").string()).robot.algorithm);
+  EXPECT_EQ(s.algorithms[0],
+            core::load_scenario_file((sweeps_dir() / "../scenarios/paper-s2.yaml").string())
+                .robot.algorithm);
   EXPECT_EQ(s.num_runs(), 1u);
 }
 
@@ -173,10 +173,10 @@ TEST(SweepExpansion, ShardsSplitReplicatesDisjointlyAndCompletely) {
 // --- errors name the sweep file, line and column ---
 
 TEST(SweepErrors, PathTheSchemaLacksIsReportedAtTheKey) {
-  const ScenarioError e = error_of(std::string(kHeader) +
-                                   "vary:\n"
-                                   "  sensors.dropout_prob: {grid: [0.1]}\n"
-                                   "  sensors.no_such_key: {grid: [1]}\n");
+  const core::ScenarioError e = error_of(std::string(kHeader) +
+                                         "vary:\n"
+                                         "  sensors.dropout_prob: {grid: [0.1]}\n"
+                                         "  sensors.no_such_key: {grid: [1]}\n");
   EXPECT_EQ(e.file(), "test.yaml");
   EXPECT_EQ(e.line(), 8);
   EXPECT_EQ(e.column(), 3);
@@ -185,14 +185,14 @@ TEST(SweepErrors, PathTheSchemaLacksIsReportedAtTheKey) {
 
 TEST(SweepErrors, NameThatCannotNameAFolderIsReportedAtTheName) {
   // the name becomes out/sweep-<name> and figure titles: no slashes, quotes or spaces
-  const ScenarioError e = error_of("name: \"a/b'c\"\n" + std::string(kHeader).substr(8));
+  const core::ScenarioError e = error_of("name: \"a/b'c\"\n" + std::string(kHeader).substr(8));
   EXPECT_EQ(e.line(), 1);
   EXPECT_EQ(e.column(), 7);
   EXPECT_NE(e.message().find("name must be"), std::string::npos) << e.what();
 }
 
 TEST(SweepErrors, IndexPastTheEndOfAListIsReportedAtTheKey) {
-  const ScenarioError e =
+  const core::ScenarioError e =
       error_of(std::string(kHeader) + "vary:\n  humans[1].radius_m: {grid: [0.3]}\n");
   EXPECT_EQ(e.line(), 7);
   EXPECT_EQ(e.column(), 3);
@@ -201,9 +201,9 @@ TEST(SweepErrors, IndexPastTheEndOfAListIsReportedAtTheKey) {
 
 TEST(SweepErrors, ValueTheScenarioRejectsIsReportedAtTheValue) {
   // a negative walking speed, the third grid value
-  const ScenarioError e = error_of(std::string(kHeader) +
-                                   "vary:\n"
-                                   "  humans[0].path[0].speed_mps: {grid: [0.1, 0.3, -1]}\n");
+  const core::ScenarioError e = error_of(std::string(kHeader) +
+                                         "vary:\n"
+                                         "  humans[0].path[0].speed_mps: {grid: [0.1, 0.3, -1]}\n");
   EXPECT_EQ(e.line(), 7);
   EXPECT_EQ(e.column(), 50);
   EXPECT_NE(e.message().find("speed_mps"), std::string::npos) << e.what();
@@ -221,10 +221,10 @@ TEST(SweepErrors, MalformedEntriesAreReportedWhereTheyAre) {
             7);
   EXPECT_EQ(error_of(std::string(kHeader) + "vary:\n  humans[0.start: {grid: [1]}\n").line(), 7);
   EXPECT_EQ(error_of(std::string(kHeader) + "vary:\n  seed: {grid: [1, 2]}\n").line(), 7);
-  const ScenarioError unknown = error_of(std::string(kHeader) + "repeats: 3\n");
+  const core::ScenarioError unknown = error_of(std::string(kHeader) + "repeats: 3\n");
   EXPECT_EQ(unknown.line(), 6);
   EXPECT_EQ(unknown.column(), 1);
-  const ScenarioError alg =
+  const core::ScenarioError alg =
       error_of("name: t\nbase: ../scenarios/paper-s1.yaml\nalgorithms: [arm-first, wall-hugger]\n");
   EXPECT_EQ(alg.line(), 3);
   EXPECT_EQ(alg.column(), 25);
@@ -233,7 +233,7 @@ TEST(SweepErrors, MalformedEntriesAreReportedWhereTheyAre) {
 }
 
 TEST(SweepErrors, ErrorsInTheBaseScenarioNameTheBaseFile) {
-  const ScenarioError e = error_of(
+  const core::ScenarioError e = error_of(
       "name: t\n"
       "scenario:\n"
       "  name: inline\n"
@@ -245,4 +245,4 @@ TEST(SweepErrors, ErrorsInTheBaseScenarioNameTheBaseFile) {
 }
 
 }  // namespace
-}  // namespace hribench::bench
+}  // namespace hribench::sweep

@@ -6,12 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include "hribench/bench/sweep.h"
-#include "hribench/bench/sweep_report.h"
-#include "hribench/bench/sweep_runner.h"
+#include "hribench/sweep/report.h"
+#include "hribench/sweep/runner.h"
+#include "hribench/sweep/spec.h"
 #include "test_support.h"
 
-namespace hribench::bench {
+namespace hribench::sweep {
 namespace {
 
 TEST(SweepPhysics, ContactRateRisesWithWalkingSpeedAndIsCertainAtBriskWalk) {
@@ -41,4 +41,4 @@ TEST(SweepPhysics, ContactRateRisesWithWalkingSpeedAndIsCertainAtBriskWalk) {
 }
 
 }  // namespace
-}  // namespace hribench::bench
+}  // namespace hribench::sweep

@@ -9,15 +9,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "hribench/bench/merge.h"
-#include "hribench/bench/results.h"
-#include "hribench/bench/sweep.h"
-#include "hribench/bench/sweep_runner.h"
+#include "hribench/sweep/merge.h"
+#include "hribench/sweep/results.h"
+#include "hribench/sweep/runner.h"
+#include "hribench/sweep/spec.h"
 #include "test_support.h"
 
 namespace fs = std::filesystem;
 
-namespace hribench::bench {
+namespace hribench::sweep {
 namespace {
 
 using test_support::read;
@@ -81,7 +81,7 @@ TEST_F(SweepRun, RowsMatchSingleRunsOfTheSameScenario) {
   const ResultsFile f = read_results_file(root_ / "j2/results.csv", sweep_, false);
   ASSERT_EQ(f.rows.size(), 36u);
   // run 13 is replicate 6 (point 1) under base-first; rerun it alone
-  const RunOutput alone = run_one(sweep_, replicates_, 13);
+  const core::RunOutput alone = run_one(sweep_, replicates_, 13);
   EXPECT_EQ(alone.algorithm, "base-first");
   EXPECT_EQ(f.rows[13].cells, make_result_row(sweep_, 13, replicates_[6], alone).cells);
   EXPECT_EQ(f.rows[13].cells[1], "1");
@@ -166,4 +166,4 @@ TEST_F(SweepRun, ADirectoryOfAnotherSweepOrShardIsRefused) {
 }
 
 }  // namespace
-}  // namespace hribench::bench
+}  // namespace hribench::sweep

@@ -5,12 +5,12 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "hribench/bench/results.h"
-#include "hribench/bench/stats.h"
-#include "hribench/bench/sweep.h"
-#include "hribench/bench/sweep_report.h"
+#include "hribench/sweep/report.h"
+#include "hribench/sweep/results.h"
+#include "hribench/sweep/spec.h"
+#include "hribench/sweep/stats.h"
 
-namespace hribench::bench {
+namespace hribench::sweep {
 namespace {
 
 TEST(Wilson, MatchesHandComputedIntervals) {
@@ -107,7 +107,7 @@ std::vector<ResultRow> tiny_rows(const Sweep& s) {
   std::vector<ResultRow> rows;
   for (size_t rep = 0; rep < 4; ++rep) {
     for (size_t a = 0; a < 2; ++a) {
-      RunOutput out;
+      core::RunOutput out;
       out.summary.contacts = contacts[a][rep];
       out.summary.min_clearance_m = clearance[a][rep];
       if (a == 0 && rep < 2) out.summary.reaction_latency_s = 0.25 * static_cast<double>(rep + 1);
@@ -191,4 +191,4 @@ TEST(SweepStats, RowOrderDoesNotChangeTheEstimates) {
 }
 
 }  // namespace
-}  // namespace hribench::bench
+}  // namespace hribench::sweep

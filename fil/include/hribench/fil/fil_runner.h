@@ -14,9 +14,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "hribench/bench/runner.h"
-#include "hribench/bench/scenario.h"
 #include "hribench/controller/telemetry.h"
+#include "hribench/core/runner.h"
+#include "hribench/core/scenario.h"
 
 namespace hribench::fil {
 
@@ -44,7 +44,7 @@ struct FilStats {
 
 /// A finished firmware-in-the-loop run.
 struct FilOutput {
-  bench::RunOutput run;  ///< Same content as run_native's.
+  core::RunOutput run;  ///< Same content as run_native's.
   FilStats stats;
 };
 
@@ -60,7 +60,7 @@ struct FilOptions {
 /// lights its run LED, and stops after scenario.duration_s. Throws FilError when the ELF
 /// cannot be loaded or the firmware misbehaves (never starts, rejects the configuration,
 /// crashes); nothing is written.
-FilOutput run_fil(const bench::Scenario& scenario, const std::string& elf_path,
+FilOutput run_fil(const core::Scenario& scenario, const std::string& elf_path,
                   const FilOptions& options = {});
 
 /// AVR clock of the Mega 2560, Hz.

@@ -1,0 +1,53 @@
+// A scenario: everything a run needs besides the algorithm's code. Defaults live here and
+// only here; the YAML keys are the field names (docs/scenarios.md lists them all).
+#ifndef HRIBENCH_CORE_SCENARIO_H_
+#define HRIBENCH_CORE_SCENARIO_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hribench/controller/algorithms.h"
+#include "hribench/sim/world_model.h"
+
+namespace hribench::core {
+
+/// The `robot:` section.
+struct RobotSpec {
+  sim::Vec2 start{0.0, 0.0};  ///< start: [x, y], m.
+  double heading_deg = 0.0;   ///< heading_deg: initial heading, deg CCW from +x.
+  controller::AlgorithmId algorithm = controller::AlgorithmId::kArmFirst;  ///< algorithm.
+  double safe_distance_m = 0.5;  ///< safe_distance_m: paper's 50 cm; (0, 4].
+  controller::ArmMapping arm_mapping = controller::ArmMapping::kGeometric;  ///< arm_mapping.
+  double arm_hold_s = 0.2;   ///< arm_hold_s: wait after a new arm pose (Params::arm_hold_ms).
+  double base_hold_s = 0.5;  ///< base_hold_s: base drive before re-measure (base_hold_ms).
+
+  /// Field-by-field equality.
+  bool operator==(const RobotSpec&) const = default;
+};
+
+/// A parsed scenario. Validated: every value is in range and the start is free.
+struct Scenario {
+  std::string name;                    ///< name: used in output directory names.
+  double duration_s = 0.0;             ///< duration_s: simulated time, s; > 0, at most 3600.
+  uint64_t seed = 1;                   ///< seed: the run's random stream.
+  double log_period_s = 0.01;          ///< log_period_s: trace row period, s.
+  RobotSpec robot;                     ///< robot:
+  std::vector<sim::HumanSpec> humans;  ///< humans: at least one.
+  std::vector<sim::Box> obstacles;     ///< obstacles: optional.
+  sim::SonarSpec sensors;              ///< sensors: noise, dropout, temperature, geometry.
+  sim::PlatformSpec platform;          ///< platform: base, motors and arm constants.
+  std::string source;                  ///< File the scenario came from ("" when built in code).
+
+  /// Controller parameters implied by the robot section.
+  controller::Params params() const;
+  /// The const world the simulator runs on.
+  sim::WorldModel world_model() const;
+
+  /// Field-by-field equality.
+  bool operator==(const Scenario&) const = default;
+};
+
+}  // namespace hribench::core
+
+#endif  // HRIBENCH_CORE_SCENARIO_H_

@@ -1,0 +1,55 @@
+// Scenario files: strict YAML in, Scenario out, and back.
+//
+// Strict means: an unknown key, a wrong type, a missing required key or an impossible value
+// is an error that names the file, line and column (1-based) of the offending node.
+#ifndef HRIBENCH_CORE_SCENARIO_YAML_H_
+#define HRIBENCH_CORE_SCENARIO_YAML_H_
+
+#include <stdexcept>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "hribench/core/scenario.h"
+
+namespace hribench::core {
+
+/// A bad scenario. what() is "FILE:LINE:COLUMN: MESSAGE" (":LINE:COLUMN" left out when the
+/// node has no position, e.g. a node built in code).
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(std::string file, int line, int column, std::string message);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }      ///< 1-based; 0 when unknown.
+  int column() const { return column_; }  ///< 1-based; 0 when unknown.
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_, column_;
+  std::string message_;
+};
+
+/// Whether `name` may name a scenario or sweep: 1 to 128 of A-Z a-z 0-9 . _ - and not "."
+/// or "..". Names become output folders and figure titles, so nothing else is allowed.
+bool is_valid_name(const std::string& name);
+
+/// Reads and validates a scenario file. Throws ScenarioError.
+Scenario load_scenario_file(const std::string& path);
+
+/// Validates a parsed YAML document; `source` names it in errors. Throws ScenarioError.
+Scenario parse_scenario(const YAML::Node& root, const std::string& source);
+
+/// Parses YAML text; `source` names it in errors. Throws ScenarioError.
+Scenario parse_scenario_text(const std::string& text, const std::string& source);
+
+/// Every key of the scenario, defaults included, in the schema's order; parse_scenario of
+/// the result gives back an equal scenario.
+YAML::Node scenario_to_yaml(const Scenario& scenario);
+
+/// scenario_to_yaml() as YAML text (block style, numbers in shortest round-trip form).
+std::string scenario_to_yaml_text(const Scenario& scenario);
+
+}  // namespace hribench::core
+
+#endif  // HRIBENCH_CORE_SCENARIO_YAML_H_

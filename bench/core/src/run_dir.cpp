@@ -1,0 +1,88 @@
+#include "hribench/core/run_dir.h"
+#include "hribench/io/files.h"
+
+#include <iterator>
+
+#include <fmt/format.h>
+
+#include "hribench/core/version.h"
+
+namespace hribench::core {
+namespace {
+
+nlohmann::ordered_json nullable(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+const char* primitive_of(const int8_t drive[controller::kNumWheels]) {
+  for (const auto& p : controller::kPrimitives) {
+    bool same = true;
+    for (int i = 0; i < controller::kNumWheels; ++i) {
+      same = same && drive[i] == p.wheel[i] * controller::kFullDrive;
+    }
+    if (same) return p.name;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+nlohmann::ordered_json summary_json(const RunOutput& run) {
+  const Summary& s = run.summary;
+  nlohmann::ordered_json j;
+  j["scenario"] = run.scenario;
+  j["algorithm"] = run.algorithm;
+  j["seed"] = run.seed;
+  j["duration_s"] = s.duration_s;
+  j["min_clearance_m"] = s.min_clearance_m;
+  j["min_arm_clearance_m"] = s.min_arm_clearance_m;
+  j["contacts"] = s.contacts;
+  j["contact_time_s"] = s.contact_time_s;
+  j["first_contact_s"] = nullable(s.first_contact_s);
+  j["time_unsafe_s"] = s.time_unsafe_s;
+  j["reaction_latency_s"] = nullable(s.reaction_latency_s);
+  j["max_reaction_latency_s"] = nullable(s.max_reaction_latency_s);
+  j["unanswered_intrusions"] = s.unanswered_intrusions;
+  j["arm_reactions"] = s.arm_reactions;
+  j["base_moves"] = s.base_moves;
+  j["base_travel_m"] = s.base_travel_m;
+  j["pings"] = s.pings;
+  j["missed_pings"] = s.missed_pings;
+  j["obstacle_contacts"] = s.obstacle_contacts;
+  j["version"] = kVersion;
+  // beyond the contract
+  j["runner"] = run.runner;
+  j["safe_distance_m"] = run.safe_distance_m;
+  j["intrusions"] = s.intrusions;
+  j["time_unsafe_at_rest_s"] = s.time_unsafe_at_rest_s;
+  j["loops"] = s.loops;
+  j["mean_loop_s"] = s.mean_loop_s;
+  return j;
+}
+
+std::string events_csv(const RunOutput& run) {
+  std::string text = "t_s,actuator,command\n";
+  auto out = std::back_inserter(text);
+  for (const ActuatorEvent& e : run.events) {
+    const double t_s = static_cast<double>(e.t_us) * 1e-6;
+    if (e.kind == ActuatorEvent::Kind::kArm) {
+      fmt::format_to(out, "{:.6f},arm,{}/{}\n", t_s, e.arm.servo1_deg, e.arm.servo2_deg);
+    } else if (const char* name = primitive_of(e.drive)) {
+      fmt::format_to(out, "{:.6f},base,{}\n", t_s, name);
+    } else if (e.drive[0] == 0 && e.drive[1] == 0 && e.drive[2] == 0) {
+      fmt::format_to(out, "{:.6f},base,stop\n", t_s);
+    } else {
+      fmt::format_to(out, "{:.6f},base,{}/{}/{}\n", t_s, e.drive[0], e.drive[1], e.drive[2]);
+    }
+  }
+  return text;
+}
+
+void write_run_dir(const std::filesystem::path& dir, const RunOutput& run) {
+  std::filesystem::create_directories(dir);
+  if (!run.trace_csv.empty()) io::write_file_atomic(dir / "trace.csv", run.trace_csv);
+  io::write_file_atomic(dir / "events.csv", events_csv(run));
+  io::write_file_atomic(dir / "summary.json", summary_json(run).dump(2) + "\n");
+}
+
+}  // namespace hribench::core

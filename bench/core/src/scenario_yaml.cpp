@@ -1,0 +1,781 @@
+// Strict YAML scenario loader and writer.
+//
+// Every section is described once, by a table of fields (key, member, valid range,
+// required); the same table drives reading, the unknown-key check, the messages and writing.
+// Cross-field rules (min_range_m < max_range_m, free start positions, ...) follow the tables.
+#include "hribench/core/scenario_yaml.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "hribench/io/files.h"
+
+namespace hribench::core {
+
+ScenarioError::ScenarioError(std::string file, int line, int column, std::string message)
+    : std::runtime_error(line > 0 ? fmt::format("{}:{}:{}: {}", file, line, column, message)
+                                  : fmt::format("{}: {}", file, message)),
+      file_(std::move(file)),
+      line_(line),
+      column_(column),
+      message_(std::move(message)) {}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Valid interval of a number; each end open or closed, infinite ends allowed.
+struct Range {
+  double lo = -kInf;
+  double hi = kInf;
+  bool lo_open = false;
+  bool hi_open = false;
+};
+constexpr Range kAnyFinite{};
+/// (0, hi]
+constexpr Range positive_up_to(double hi) {
+  return {0.0, hi, true, false};
+}
+/// [lo, hi]
+constexpr Range closed(double lo, double hi) {
+  return {lo, hi, false, false};
+}
+/// (lo, hi)
+constexpr Range open(double lo, double hi) {
+  return {lo, hi, true, true};
+}
+
+/// Shortest text that reads back as the same double.
+std::string format_number(double v) {
+  return fmt::format("{}", v);
+}
+
+/// Optimal-string-alignment edit distance, for "did you mean" hints.
+size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+/// "(expected: a, b, c)" plus "; did you mean 'b'?" when one name is close to `got`.
+std::string expected_list(std::string_view got, std::span<const std::string_view> names) {
+  std::string list;
+  std::string_view best;
+  size_t best_d = std::numeric_limits<size_t>::max();
+  for (const auto name : names) {
+    if (!list.empty()) list += ", ";
+    list += name;
+    const size_t d = edit_distance(got, name);
+    if (d < best_d) {
+      best_d = d;
+      best = name;
+    }
+  }
+  std::string out = fmt::format("(expected: {})", list);
+  // close: one edit, or at most half the length of the shorter name
+  if (best_d <= 1 || 2 * best_d <= std::min(got.size(), best.size())) {
+    out += fmt::format("; did you mean '{}'?", best);
+  }
+  return out;
+}
+
+/// Whether a scalar was written as a string: quoted, or tagged !!str.
+bool is_string_scalar(const YAML::Node& n) {
+  return n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str";
+}
+
+/// What a node holds, for "got ..." in messages.
+std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Sequence:
+      return fmt::format("a list of {}", n.size());
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Scalar:
+      return is_string_scalar(n) ? fmt::format("the string \"{}\"", n.Scalar())
+                                 : fmt::format("'{}'", n.Scalar());
+    default:
+      return "nothing";
+  }
+}
+
+/// A value to read: its node, the key it came under (where a null value is reported) and
+/// its name in messages ("speed_mps", "start[1]").
+struct Value {
+  YAML::Node node;
+  YAML::Node key;
+  std::string name;
+  /// The node an error about this value points at.
+  const YAML::Node& where() const { return node.IsNull() ? key : node; }
+};
+
+/// One key of a map.
+struct Entry {
+  std::string key;
+  Value value;
+};
+
+/// The keys of one map, checked against the allowed names.
+struct Entries {
+  YAML::Node map;  ///< The map, or the key of an empty/absent section.
+  std::vector<Entry> items;
+  const Entry* find(std::string_view key) const {
+    for (const auto& e : items) {
+      if (e.key == key) return &e;
+    }
+    return nullptr;
+  }
+};
+
+template <class S>
+class Field;
+
+/// A struct's schema: how it is called in messages and its fields in schema order.
+template <class S>
+struct Section {
+  const char* what;  ///< E.g. "a path leg", used as "unknown key 'x' in a path leg".
+  std::span<const Field<S>> fields;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const;
+
+  /// Checks that v is a map (null counts as empty) of allowed, unique, scalar keys.
+  Entries entries(const Value& v, const char* what, std::span<const std::string_view> keys) const;
+  /// Reads the fields of `section` present in `e` into `out`; a missing required one fails.
+  template <class S>
+  void read_entries(const Entries& e, const Section<S>& section, S& out) const;
+  /// entries() and read_entries() for a struct that is exactly its table.
+  template <class S>
+  void read_fields(const Value& v, const Section<S>& section, S& out) const;
+
+  void read(const Value& v, const Range& range, double& out) const;
+  void read(const Value& v, const Range& range, uint64_t& out) const;
+  void read(const Value& v, const Range& range, std::string& out) const;
+  void read(const Value& v, const Range& range, sim::Vec2& out) const;
+  void read(const Value& v, const Range& range, controller::AlgorithmId& out) const;
+  void read(const Value& v, const Range& range, controller::ArmMapping& out) const;
+  void read(const Value& v, const Range& range, sim::Leg& out) const;
+  void read(const Value& v, const Range& range, sim::Box& out) const;
+  void read(const Value& v, const Range& range, sim::HumanSpec& out) const;
+  void read(const Value& v, const Range& range, RobotSpec& out) const;
+  void read(const Value& v, const Range& range, sim::SonarSpec& out) const;
+  void read(const Value& v, const Range& range, sim::PlatformSpec& out) const;
+  /// A list of items; null reads as empty.
+  template <class T>
+  void read(const Value& v, const Range& range, std::vector<T>& out) const;
+
+ private:
+  /// A scalar's text; fails with "`name` must be `kind`" for anything else.
+  const std::string& scalar(const Value& v, const char* kind) const;
+  /// One of `names`, as an index.
+  size_t choose(const Value& v, std::span<const std::string_view> names, const char* what) const;
+
+  std::string source_;
+};
+
+YAML::Node to_node(double v);
+YAML::Node to_node(uint64_t v);
+YAML::Node to_node(const std::string& v);
+YAML::Node to_node(const sim::Vec2& v);
+YAML::Node to_node(controller::AlgorithmId v);
+YAML::Node to_node(controller::ArmMapping v);
+YAML::Node to_node(const sim::Leg& v);
+YAML::Node to_node(const sim::Box& v);
+YAML::Node to_node(const sim::HumanSpec& v);
+YAML::Node to_node(const RobotSpec& v);
+YAML::Node to_node(const sim::SonarSpec& v);
+YAML::Node to_node(const sim::PlatformSpec& v);
+template <class T>
+YAML::Node to_node(const std::vector<T>& v);
+
+/// The class of a pointer to member.
+template <class M>
+struct MemberOf;
+template <class C, class T>
+struct MemberOf<T C::*> {
+  using Class = C;
+};
+
+/// One key of a section: the member it fills, its valid range (numbers only), whether it
+/// must be present, and how to read and write it.
+template <class S>
+class Field {
+ public:
+  using ReadFn = void (*)(const Reader&, const Value&, const Range&, S&);
+  using WriteFn = YAML::Node (*)(const S&);
+
+  constexpr Field(const char* key, Range range, bool required, ReadFn read, WriteFn write)
+      : key_(key), range_(range), required_(required), read_(read), write_(write) {}
+
+  std::string_view key() const { return key_; }
+  bool required() const { return required_; }
+  void read(const Reader& r, const Value& v, S& out) const { read_(r, v, range_, out); }
+  YAML::Node write(const S& s) const { return write_(s); }
+
+ private:
+  const char* key_;
+  Range range_;
+  bool required_;
+  ReadFn read_;
+  WriteFn write_;
+};
+
+enum Presence : bool { kOptional = false, kRequired = true };
+
+/// The field for member M under `key`.
+template <auto M>
+constexpr Field<typename MemberOf<decltype(M)>::Class> field(const char* key,
+                                                             Range range = kAnyFinite,
+                                                             Presence presence = kOptional) {
+  using S = typename MemberOf<decltype(M)>::Class;
+  return Field<S>(
+      key, range, presence,
+      [](const Reader& r, const Value& v, const Range& rg, S& s) { r.read(v, rg, s.*M); },
+      [](const S& s) { return to_node(s.*M); });
+}
+
+// The schema. Ranges reject what is physically impossible (and a few values no run could
+// use, e.g. a run longer than an hour); docs/scenarios.md lists the same ranges.
+
+const Field<RobotSpec> kRobotFields[] = {
+    field<&RobotSpec::start>("start", kAnyFinite, kRequired),
+    field<&RobotSpec::heading_deg>("heading_deg", closed(-360.0, 360.0)),
+    field<&RobotSpec::algorithm>("algorithm", kAnyFinite, kRequired),
+    field<&RobotSpec::safe_distance_m>("safe_distance_m", positive_up_to(4.0)),
+    field<&RobotSpec::arm_mapping>("arm_mapping"),
+    field<&RobotSpec::arm_hold_s>("arm_hold_s", closed(0.0, 60.0)),
+    field<&RobotSpec::base_hold_s>("base_hold_s", closed(0.0, 60.0)),
+};
+
+const Field<sim::Leg> kGoLegFields[] = {
+    field<&sim::Leg::target>("go", kAnyFinite, kRequired),
+    field<&sim::Leg::speed_mps>("speed_mps", positive_up_to(10.0), kRequired),
+};
+const Field<sim::Leg> kWaitLegFields[] = {
+    field<&sim::Leg::wait_s>("wait_s", closed(0.0, kInf), kRequired),
+};
+constexpr std::string_view kLegKeys[] = {"go", "speed_mps", "wait_s"};
+constexpr const char* kLegWhat = "a path leg";
+
+const Field<sim::HumanSpec> kHumanFields[] = {
+    field<&sim::HumanSpec::start>("start", kAnyFinite, kRequired),
+    field<&sim::HumanSpec::radius_m>("radius_m", positive_up_to(2.0)),
+    field<&sim::HumanSpec::path>("path"),
+};
+
+const Field<sim::SonarSpec> kSonarFields[] = {
+    field<&sim::SonarSpec::ring_radius_m>("ring_radius_m", positive_up_to(5.0)),
+    field<&sim::SonarSpec::cone_deg>("cone_deg", open(0.0, 180.0)),
+    field<&sim::SonarSpec::min_range_m>("min_range_m", closed(0.0, 100.0)),
+    field<&sim::SonarSpec::max_range_m>("max_range_m", positive_up_to(100.0)),
+    field<&sim::SonarSpec::resolution_m>("resolution_m", positive_up_to(1.0)),
+    field<&sim::SonarSpec::temperature_c>("temperature_c", {-273.15, 1000.0, true, false}),
+    field<&sim::SonarSpec::noise_sd_m>("noise_sd_m", closed(0.0, 10.0)),
+    field<&sim::SonarSpec::dropout_prob>("dropout_prob", closed(0.0, 1.0)),
+    field<&sim::SonarSpec::no_echo_s>("no_echo_s", positive_up_to(1.0)),
+    field<&sim::SonarSpec::trigger_s>("trigger_s", positive_up_to(0.1)),
+    field<&sim::SonarSpec::burst_s>("burst_s", closed(0.0, 0.1)),
+};
+
+const Field<sim::PlatformSpec> kPlatformFields[] = {
+    field<&sim::PlatformSpec::base_radius_m>("base_radius_m", positive_up_to(5.0)),
+    field<&sim::PlatformSpec::wheel_radius_m>("wheel_radius_m", positive_up_to(5.0)),
+    field<&sim::PlatformSpec::top_speed_mps>("top_speed_mps", positive_up_to(10.0)),
+    field<&sim::PlatformSpec::spin_up_tau_s>("spin_up_tau_s", closed(0.0, 60.0)),
+    field<&sim::PlatformSpec::spin_down_tau_s>("spin_down_tau_s", closed(0.0, 60.0)),
+    field<&sim::PlatformSpec::arm_length_m>("arm_length_m", positive_up_to(5.0)),
+    field<&sim::PlatformSpec::footprint_radius_m>("footprint_radius_m", positive_up_to(5.0)),
+    field<&sim::PlatformSpec::servo_speed_dps>("servo_speed_dps", positive_up_to(100000.0)),
+};
+
+const Field<Scenario> kScenarioFields[] = {
+    field<&Scenario::name>("name", kAnyFinite, kRequired),
+    field<&Scenario::duration_s>("duration_s", positive_up_to(3600.0), kRequired),
+    field<&Scenario::seed>("seed"),
+    field<&Scenario::log_period_s>("log_period_s", positive_up_to(3600.0)),
+    field<&Scenario::robot>("robot", kAnyFinite, kRequired),
+    field<&Scenario::humans>("humans", kAnyFinite, kRequired),
+    field<&Scenario::obstacles>("obstacles"),
+    field<&Scenario::sensors>("sensors"),
+    field<&Scenario::platform>("platform"),
+};
+
+const Section<RobotSpec> kRobot{"robot", kRobotFields};
+const Section<sim::Leg> kGoLeg{kLegWhat, kGoLegFields};
+const Section<sim::Leg> kWaitLeg{kLegWhat, kWaitLegFields};
+const Section<sim::HumanSpec> kHuman{"a person", kHumanFields};
+const Section<sim::SonarSpec> kSonar{"sensors", kSonarFields};
+const Section<sim::PlatformSpec> kPlatform{"platform", kPlatformFields};
+const Section<Scenario> kScenario{"the scenario", kScenarioFields};
+
+/// Names of the arm mappings, in the order of controller::ArmMapping.
+constexpr std::string_view kArmMappingNames[] = {"geometric", "paper"};
+
+/// Names of the registered algorithms, in the order of controller::AlgorithmId.
+std::vector<std::string_view> algorithm_names() {
+  std::vector<std::string_view> names;
+  for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
+    names.emplace_back(controller::algorithm_name(static_cast<controller::AlgorithmId>(i)));
+  }
+  return names;
+}
+
+template <class S>
+std::vector<std::string_view> keys_of(const Section<S>& section) {
+  std::vector<std::string_view> keys;
+  for (const auto& f : section.fields) keys.push_back(f.key());
+  return keys;
+}
+
+template <class S>
+YAML::Node write_fields(const Section<S>& section, const S& s) {
+  YAML::Node map(YAML::NodeType::Map);
+  for (const auto& f : section.fields) map[std::string(f.key())] = f.write(s);
+  return map;
+}
+
+// --- reading --------------------------------------------------------------------------
+
+void Reader::fail(const YAML::Node& at, const std::string& message) const {
+  const YAML::Mark mark = at.IsDefined() ? at.Mark() : YAML::Mark::null_mark();
+  if (mark.line < 0) throw ScenarioError(source_, 0, 0, message);
+  throw ScenarioError(source_, mark.line + 1, mark.column + 1, message);
+}
+
+Entries Reader::entries(const Value& v, const char* what,
+                        std::span<const std::string_view> keys) const {
+  Entries e{v.where(), {}};
+  if (v.node.IsNull()) return e;
+  if (!v.node.IsMap()) {
+    fail(v.where(), fmt::format("{} must be a map, got {}", v.name, describe(v.node)));
+  }
+  for (auto it = v.node.begin(); it != v.node.end(); ++it) {
+    const YAML::Node key = it->first;  // a copy: `it->` returns a temporary proxy
+    if (!key.IsScalar()) {
+      fail(key, fmt::format("a key in {} must be a name, got {}", what, describe(key)));
+    }
+    const std::string& name = key.Scalar();
+    if (std::find(keys.begin(), keys.end(), name) == keys.end()) {
+      fail(key, fmt::format("unknown key '{}' in {} {}", name, what, expected_list(name, keys)));
+    }
+    if (const Entry* first = e.find(name)) {
+      fail(key, fmt::format("duplicate key '{}' in {} (first at line {})", name, what,
+                            first->value.key.Mark().line + 1));
+    }
+    e.items.push_back({name, {it->second, key, name}});
+  }
+  return e;
+}
+
+template <class S>
+void Reader::read_entries(const Entries& e, const Section<S>& section, S& out) const {
+  for (const auto& f : section.fields) {
+    if (const Entry* entry = e.find(f.key())) {
+      f.read(*this, entry->value, out);
+    } else if (f.required()) {
+      fail(e.map, fmt::format("missing required key '{}' in {}", f.key(), section.what));
+    }
+  }
+}
+
+template <class S>
+void Reader::read_fields(const Value& v, const Section<S>& section, S& out) const {
+  const std::vector<std::string_view> keys = keys_of(section);
+  read_entries(entries(v, section.what, keys), section, out);
+}
+
+const std::string& Reader::scalar(const Value& v, const char* kind) const {
+  if (!v.node.IsScalar()) {
+    fail(v.where(), fmt::format("{} must be {}, got {}", v.name, kind, describe(v.node)));
+  }
+  return v.node.Scalar();
+}
+
+void Reader::read(const Value& v, const Range& range, double& out) const {
+  const std::string& text = scalar(v, "a number");
+  if (is_string_scalar(v.node)) {
+    fail(v.node, fmt::format("{} must be a number, got {}", v.name, describe(v.node)));
+  }
+  // YAML's own spellings of infinity and NaN, then plain decimal or exponent notation
+  std::string lower(text);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (lower == ".inf" || lower == "+.inf" || lower == "-.inf" || lower == ".nan") {
+    fail(v.node, fmt::format("{} must be a finite number, got {}", v.name, text));
+  }
+  std::string_view digits(text);
+  if (digits.size() > 1 && digits[0] == '+') digits.remove_prefix(1);
+  double x = 0.0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), x);
+  if (ec == std::errc::result_out_of_range) {
+    fail(v.node, fmt::format("{} is out of the range of a double: {}", v.name, text));
+  }
+  if (ec != std::errc() || end != digits.data() + digits.size() || digits[0] == '+') {
+    fail(v.node, fmt::format("{} must be a number, got '{}'", v.name, text));
+  }
+  if (!std::isfinite(x))
+    fail(v.node, fmt::format("{} must be a finite number, got {}", v.name, text));
+  // report the violated end of the range
+  if (x < range.lo || (range.lo_open && x == range.lo)) {
+    fail(v.node, fmt::format("{} must be {} {}, got {}", v.name,
+                             range.lo_open ? ">" : ">=", format_number(range.lo), text));
+  }
+  if (x > range.hi || (range.hi_open && x == range.hi)) {
+    fail(v.node, fmt::format("{} must be {} {}, got {}", v.name,
+                             range.hi_open ? "<" : "<=", format_number(range.hi), text));
+  }
+  out = x;
+}
+
+void Reader::read(const Value& v, const Range&, uint64_t& out) const {
+  const std::string& text = scalar(v, "a non-negative integer");
+  std::string_view digits(text);
+  if (digits.size() > 1 && digits[0] == '+') digits.remove_prefix(1);
+  const bool all_digits = !digits.empty() && std::all_of(digits.begin(), digits.end(), [](char c) {
+    return c >= '0' && c <= '9';
+  });
+  if (is_string_scalar(v.node) || !all_digits) {
+    fail(v.node,
+         fmt::format("{} must be a non-negative integer, got {}", v.name, describe(v.node)));
+  }
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), out);
+  if (ec != std::errc()) {
+    fail(v.node, fmt::format("{} must be at most {}, got {}", v.name,
+                             std::numeric_limits<uint64_t>::max(), text));
+  }
+}
+
+void Reader::read(const Value& v, const Range&, std::string& out) const {
+  out = scalar(v, "a string");
+}
+
+void Reader::read(const Value& v, const Range& range, sim::Vec2& out) const {
+  if (!v.node.IsSequence() || v.node.size() != 2) {
+    fail(v.where(),
+         fmt::format("{} must be a list of 2 numbers [x, y], got {}", v.name, describe(v.node)));
+  }
+  for (int i = 0; i < 2; ++i) {
+    const YAML::Node& item = v.node[static_cast<size_t>(i)];
+    read({item, item, fmt::format("{}[{}]", v.name, i)}, range, out[i]);
+  }
+}
+
+size_t Reader::choose(const Value& v, std::span<const std::string_view> names,
+                      const char* what) const {
+  const std::string& text = scalar(v, "a name");
+  const auto it = std::find(names.begin(), names.end(), text);
+  if (it == names.end()) {
+    fail(v.node, fmt::format("unknown {} '{}' {}", what, text, expected_list(text, names)));
+  }
+  return static_cast<size_t>(it - names.begin());
+}
+
+void Reader::read(const Value& v, const Range&, controller::AlgorithmId& out) const {
+  const std::string& text = scalar(v, "an algorithm name");
+  if (!controller::find_algorithm(text.c_str(), &out)) {
+    const std::vector<std::string_view> names = algorithm_names();
+    fail(v.node, fmt::format("unknown algorithm '{}' {}", text, expected_list(text, names)));
+  }
+}
+
+void Reader::read(const Value& v, const Range&, controller::ArmMapping& out) const {
+  out = static_cast<controller::ArmMapping>(choose(v, kArmMappingNames, "arm_mapping"));
+}
+
+void Reader::read(const Value& v, const Range&, sim::Leg& out) const {
+  // a leg is exactly {go, speed_mps} or {wait_s}
+  const Entries e = entries(v, kLegWhat, kLegKeys);
+  const Entry* go = e.find("go");
+  const Entry* speed = e.find("speed_mps");
+  const Entry* wait = e.find("wait_s");
+  if (wait != nullptr && (go != nullptr || speed != nullptr)) {
+    fail((go != nullptr ? go : speed)->value.key,
+         "a path leg is either {go, speed_mps} or {wait_s}, not both");
+  }
+  if (wait == nullptr && go == nullptr) {
+    fail(e.map, speed != nullptr
+                    ? "missing required key 'go' in a path leg (speed_mps goes with go)"
+                    : "a path leg needs either go and speed_mps, or wait_s");
+  }
+  out = sim::Leg{};
+  out.is_wait = wait != nullptr;
+  read_entries(e, out.is_wait ? kWaitLeg : kGoLeg, out);
+}
+
+void Reader::read(const Value& v, const Range&, sim::Box& out) const {
+  constexpr std::string_view kKeys[] = {"box"};
+  const Entries e = entries(v, "an obstacle", kKeys);
+  const Entry* box = e.find("box");
+  if (box == nullptr) fail(e.map, "missing required key 'box' in an obstacle");
+  const Value& b = box->value;
+  if (!b.node.IsSequence() || b.node.size() != 2) {
+    fail(b.where(), fmt::format("box must be a list of 2 corners [[xmin, ymin], [xmax, ymax]], "
+                                "got {}",
+                                describe(b.node)));
+  }
+  const YAML::Node lo = b.node[0], hi = b.node[1];
+  read({lo, lo, "box[0]"}, kAnyFinite, out.min);
+  read({hi, hi, "box[1]"}, kAnyFinite, out.max);
+  for (int i = 0; i < 2; ++i) {
+    if (!(out.min[i] < out.max[i])) {
+      const char* axis = i == 0 ? "x" : "y";
+      fail(b.node, fmt::format("box needs {0}min < {0}max, got {0}min {1} and {0}max {2}", axis,
+                               format_number(out.min[i]), format_number(out.max[i])));
+    }
+  }
+}
+
+void Reader::read(const Value& v, const Range&, sim::HumanSpec& out) const {
+  read_fields(v, kHuman, out);
+}
+void Reader::read(const Value& v, const Range&, RobotSpec& out) const {
+  read_fields(v, kRobot, out);
+}
+void Reader::read(const Value& v, const Range&, sim::SonarSpec& out) const {
+  read_fields(v, kSonar, out);
+}
+void Reader::read(const Value& v, const Range&, sim::PlatformSpec& out) const {
+  read_fields(v, kPlatform, out);
+}
+
+template <class T>
+void Reader::read(const Value& v, const Range& range, std::vector<T>& out) const {
+  out.clear();
+  if (v.node.IsNull()) return;
+  if (!v.node.IsSequence())
+    fail(v.where(), fmt::format("{} must be a list, got {}", v.name, describe(v.node)));
+  for (size_t i = 0; i < v.node.size(); ++i) {
+    const YAML::Node item = v.node[i];
+    read({item, item, fmt::format("{}[{}]", v.name, i)}, range, out.emplace_back());
+  }
+}
+
+// --- writing --------------------------------------------------------------------------
+
+YAML::Node to_node(double v) {
+  return YAML::Node(format_number(v));
+}
+YAML::Node to_node(uint64_t v) {
+  return YAML::Node(fmt::format("{}", v));
+}
+YAML::Node to_node(const std::string& v) {
+  return YAML::Node(v);
+}
+YAML::Node to_node(const sim::Vec2& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  n.push_back(to_node(v.x()));
+  n.push_back(to_node(v.y()));
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
+}
+YAML::Node to_node(controller::AlgorithmId v) {
+  return YAML::Node(std::string(controller::algorithm_name(v)));
+}
+YAML::Node to_node(controller::ArmMapping v) {
+  return YAML::Node(std::string(kArmMappingNames[static_cast<size_t>(v)]));
+}
+YAML::Node to_node(const sim::Leg& v) {
+  return write_fields(v.is_wait ? kWaitLeg : kGoLeg, v);
+}
+YAML::Node to_node(const sim::Box& v) {
+  YAML::Node corners(YAML::NodeType::Sequence);
+  corners.push_back(to_node(v.min));
+  corners.push_back(to_node(v.max));
+  corners.SetStyle(YAML::EmitterStyle::Flow);
+  YAML::Node n(YAML::NodeType::Map);
+  n["box"] = corners;
+  return n;
+}
+YAML::Node to_node(const sim::HumanSpec& v) {
+  return write_fields(kHuman, v);
+}
+YAML::Node to_node(const RobotSpec& v) {
+  return write_fields(kRobot, v);
+}
+YAML::Node to_node(const sim::SonarSpec& v) {
+  return write_fields(kSonar, v);
+}
+YAML::Node to_node(const sim::PlatformSpec& v) {
+  return write_fields(kPlatform, v);
+}
+template <class T>
+YAML::Node to_node(const std::vector<T>& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  for (const auto& item : v) n.push_back(to_node(item));
+  return n;
+}
+
+// --- rules across fields --------------------------------------------------------------
+
+// Cross-field errors point into the document by key. yaml-cpp's Node::operator= rebinds the
+// node it refers to (it would edit the document), so these helpers only copy-construct.
+
+/// The value under `key` when `map` is a map holding it (its key when the value is null).
+std::optional<YAML::Node> find(const YAML::Node& map, std::string_view key) {
+  if (!map.IsMap()) return std::nullopt;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == key) {
+      return it->second.IsNull() ? it->first : it->second;
+    }
+  }
+  return std::nullopt;
+}
+
+/// The first of `keys` present in `section` of root; else the section; else the root.
+YAML::Node locate(const YAML::Node& root, std::string_view section,
+                  std::initializer_list<std::string_view> keys = {}) {
+  const auto sec = find(root, section);
+  if (!sec) return root;
+  for (const auto key : keys) {
+    if (auto n = find(*sec, key)) return *n;
+  }
+  return *sec;
+}
+
+std::string box_text(const sim::Box& b) {
+  return fmt::format("[[{}, {}], [{}, {}]]", format_number(b.min.x()), format_number(b.min.y()),
+                     format_number(b.max.x()), format_number(b.max.y()));
+}
+
+/// Fails, naming `who`, when a disc at c of radius r overlaps an obstacle.
+void check_free(const Reader& r, const Scenario& s, const YAML::Node& root, const YAML::Node& at,
+                const std::string& who, const sim::Vec2& c, double radius_m) {
+  for (size_t i = 0; i < s.obstacles.size(); ++i) {
+    if (!sim::disc_overlaps_box(s.obstacles[i], c, radius_m)) continue;
+    const YAML::Node list = locate(root, "obstacles");
+    const int line = list.IsSequence() ? list[i].Mark().line + 1 : 0;
+    r.fail(at, fmt::format("{} starts inside obstacle {}{}: a disc of radius {} m at [{}, {}] "
+                           "overlaps box {}",
+                           who, i + 1, line > 0 ? fmt::format(" (line {})", line) : "",
+                           format_number(radius_m), format_number(c.x()), format_number(c.y()),
+                           box_text(s.obstacles[i])));
+  }
+}
+
+void check_rules(const Reader& r, const YAML::Node& root, const Scenario& s) {
+  if (!is_valid_name(s.name)) {
+    r.fail(locate(root, "name"),
+           fmt::format("name must be 1 to 128 of the characters A-Z a-z 0-9 . _ - (it names "
+                       "output directories), got '{}'",
+                       s.name));
+  }
+  if (s.humans.empty()) r.fail(locate(root, "humans"), "humans must list at least one person");
+  if (!(s.sensors.min_range_m < s.sensors.max_range_m)) {
+    r.fail(locate(root, "sensors", {"max_range_m", "min_range_m"}),
+           fmt::format("min_range_m ({}) must be less than max_range_m ({})",
+                       format_number(s.sensors.min_range_m), format_number(s.sensors.max_range_m)));
+  }
+  if (s.platform.footprint_radius_m > s.platform.arm_length_m) {
+    r.fail(locate(root, "platform", {"footprint_radius_m", "arm_length_m"}),
+           fmt::format("footprint_radius_m ({}) must not exceed arm_length_m ({}): no tilt of "
+                       "the arm could take its tip beyond the footprint",
+                       format_number(s.platform.footprint_radius_m),
+                       format_number(s.platform.arm_length_m)));
+  }
+  // starts must be free of obstacles; people may overlap the robot (the run records contact)
+  check_free(r, s, root, locate(root, "robot", {"start"}), "the robot", s.robot.start,
+             s.platform.base_radius_m);
+  const YAML::Node humans = locate(root, "humans");
+  for (size_t i = 0; i < s.humans.size(); ++i) {
+    const YAML::Node person = humans[i];
+    check_free(r, s, root, find(person, "start").value_or(person), fmt::format("person {}", i + 1),
+               s.humans[i].start, s.humans[i].radius_m);
+  }
+}
+
+}  // namespace
+
+bool is_valid_name(const std::string& name) {
+  if (name.empty() || name == "." || name == ".." || name.size() > 128) return false;
+  return std::all_of(name.begin(), name.end(), [](unsigned char c) {
+    return std::isalnum(c) != 0 || c == '.' || c == '_' || c == '-';
+  });
+}
+
+Scenario parse_scenario(const YAML::Node& root, const std::string& source) {
+  const Reader reader(source);
+  if (!root.IsDefined() || root.IsNull()) reader.fail(root, "the scenario is empty");
+  if (!root.IsMap())
+    reader.fail(root, fmt::format("a scenario must be a map, got {}", describe(root)));
+  Scenario s;
+  try {
+    reader.read_fields({root, root, "the scenario"}, kScenario, s);
+    check_rules(reader, root, s);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp should not throw on a map we walk ourselves; keep its position if it does
+    throw ScenarioError(source, e.mark.line + 1, e.mark.column + 1, e.msg);
+  }
+  s.source = source;
+  return s;
+}
+
+Scenario parse_scenario_text(const std::string& text, const std::string& source) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    throw ScenarioError(source, e.mark.line + 1, e.mark.column + 1,
+                        fmt::format("YAML syntax error: {}", e.msg));
+  }
+  if (docs.empty()) throw ScenarioError(source, 0, 0, "the scenario is empty");
+  if (docs.size() > 1) {
+    const YAML::Mark m = docs[1].Mark();
+    throw ScenarioError(source, m.line + 1, m.column + 1,
+                        "a scenario file holds one YAML document, found a second one");
+  }
+  return parse_scenario(docs[0], source);
+}
+
+Scenario load_scenario_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ScenarioError(path, 0, 0, "cannot read the scenario: it is a directory");
+  }
+  errno = 0;
+  const std::optional<std::string> text = io::read_file(path);
+  if (!text) {
+    throw ScenarioError(path, 0, 0,
+                        errno != 0
+                            ? fmt::format("cannot open the scenario: {}", std::strerror(errno))
+                            : std::string("cannot read the scenario"));
+  }
+  return parse_scenario_text(*text, path);
+}
+
+YAML::Node scenario_to_yaml(const Scenario& scenario) {
+  return write_fields(kScenario, scenario);
+}
+
+std::string scenario_to_yaml_text(const Scenario& scenario) {
+  YAML::Emitter out;
+  out << scenario_to_yaml(scenario);
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace hribench::core

@@ -1,0 +1,1 @@
+hribench_bench_library(io PRIVATE fmt::fmt)

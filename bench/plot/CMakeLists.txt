@@ -1,0 +1,1 @@
+hribench_bench_library(plot PRIVATE hribench_io fmt::fmt)

@@ -1,0 +1,159 @@
+#include "hribench/repro/calibration.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <Eigen/Dense>
+
+#include "hribench/core/csv.h"
+#include "hribench/io/files.h"
+
+namespace hribench::repro {
+
+std::vector<SpeedSample> read_speed_table(const std::string& path) {
+  const core::CsvTable table = core::read_csv_file(path);
+  const std::string why = "needed to fit the speed (columns dt_ms, dd_cm; others are ignored)";
+  const size_t dt_col = table.require("dt_ms", why);
+  const size_t dd_col = table.require("dd_cm", why);
+  std::vector<SpeedSample> out;
+  for (size_t i = 0; i < table.rows.size(); ++i) {
+    SpeedSample s{table.number(i, dt_col), table.number(i, dd_col), table.lines[i]};
+    if (s.dt_ms <= 0.0) {
+      throw core::CsvError(path, s.line, table.columns[i][dt_col],
+                           fmt::format("dt_ms must be > 0, got {}", s.dt_ms));
+    }
+    if (s.dd_cm < 0.0) {
+      throw core::CsvError(path, s.line, table.columns[i][dd_col],
+                           fmt::format("dd_cm must be >= 0, got {}", s.dd_cm));
+    }
+    out.push_back(s);
+  }
+  if (out.size() < 2) {
+    throw core::CsvError(
+        path, 0, 0,
+        fmt::format("need at least two rows of data to fit a line, found {}", out.size()));
+  }
+  const auto [lo, hi] = std::minmax_element(
+      out.begin(), out.end(), [](const auto& a, const auto& b) { return a.dt_ms < b.dt_ms; });
+  if (lo->dt_ms == hi->dt_ms) {
+    throw core::CsvError(path, 0, 0,
+                         fmt::format("every row has dt_ms = {}: need two different drive times to "
+                                     "separate speed from lag",
+                                     lo->dt_ms));
+  }
+  return out;
+}
+
+SpeedFit fit_speed(const std::vector<SpeedSample>& samples) {
+  SpeedFit f;
+  f.n = static_cast<int>(samples.size());
+  Eigen::MatrixXd a(f.n, 2);
+  Eigen::VectorXd b(f.n);
+  double ratio_sum = 0.0;
+  for (int i = 0; i < f.n; ++i) {
+    a(i, 0) = samples[i].dt_ms;
+    a(i, 1) = 1.0;
+    b(i) = samples[i].dd_cm;
+    ratio_sum += samples[i].dd_cm / samples[i].dt_ms;
+  }
+  const Eigen::Vector2d x = a.colPivHouseholderQr().solve(b);
+  f.speed_cm_per_ms = x(0);
+  f.intercept_cm = x(1);
+  f.lag_ms = f.speed_cm_per_ms != 0.0 ? -f.intercept_cm / f.speed_cm_per_ms : 0.0;
+  f.mean_ratio_cm_per_ms = ratio_sum / f.n;
+
+  // residuals and goodness of fit
+  const Eigen::VectorXd r = b - a * x;
+  f.residuals_cm.assign(r.data(), r.data() + r.size());
+  f.rms_residual_cm = std::sqrt(r.squaredNorm() / f.n);
+  f.max_abs_residual_cm = r.cwiseAbs().maxCoeff();
+  const double ss_tot = (b.array() - b.mean()).square().sum();
+  f.r_squared = ss_tot > 0.0 ? 1.0 - r.squaredNorm() / ss_tot : 1.0;
+  return f;
+}
+
+nlohmann::ordered_json speed_fit_json(const SpeedFit& fit) {
+  nlohmann::ordered_json j;
+  j["speed_cm_per_ms"] = fit.speed_cm_per_ms;
+  j["intercept_cm"] = fit.intercept_cm;
+  j["lag_ms"] = fit.lag_ms;
+  j["mean_ratio_cm_per_ms"] = fit.mean_ratio_cm_per_ms;
+  j["rms_residual_cm"] = fit.rms_residual_cm;
+  j["n"] = fit.n;
+  j["max_abs_residual_cm"] = fit.max_abs_residual_cm;
+  j["r_squared"] = fit.r_squared;
+  j["residuals_cm"] = fit.residuals_cm;
+  j["platform"] = {{"top_speed_mps", fit.top_speed_mps()}, {"spin_up_tau_s", fit.spin_up_tau_s()}};
+  return j;
+}
+
+std::string platform_yaml(const SpeedFit& fit) {
+  return fmt::format(
+      "platform:\n"
+      "  top_speed_mps: {:.4f}   # least-squares slope, {:.5f} cm/ms\n"
+      "  spin_up_tau_s: {:.4f}   # lag = -intercept / slope, {:.1f} ms{}\n",
+      fit.top_speed_mps(), fit.speed_cm_per_ms, fit.spin_up_tau_s(), fit.lag_ms,
+      fit.lag_ms < 0.0 ? " (negative: clamped to 0)" : "");
+}
+
+plot::FigureFiles draw_calibration_figure(const std::filesystem::path& stem,
+                                          const std::vector<SpeedSample>& samples,
+                                          const SpeedFit& fit) {
+  const std::string name = stem.filename().string();
+  std::string data = "dt_ms,dd_cm,fit_cm,residual_cm\n";
+  double dt_max = 0.0;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const auto& s = samples[i];
+    data += fmt::format("{},{},{:.4f},{:.4f}\n", s.dt_ms, s.dd_cm,
+                        fit.speed_cm_per_ms * s.dt_ms + fit.intercept_cm, fit.residuals_cm[i]);
+    dt_max = std::max(dt_max, s.dt_ms);
+  }
+  std::filesystem::create_directories(stem.parent_path().empty() ? "." : stem.parent_path());
+  io::write_file_atomic(stem.string() + "-data.csv", data);
+
+  const double x_max = dt_max * 1.08;
+  const double r_max = std::max(0.5, fit.max_abs_residual_cm * 1.3);
+  const std::string body = fmt::format(
+      R"(set datafile separator ','
+v = {v}; b = {b}; m = {m}
+set multiplot
+# data and fits
+set origin 0, 0.34
+set size 1, 0.66
+set lmargin 10; set rmargin 3
+set xrange [0:{xmax}]
+set yrange [0:*]
+set format x ''
+set ylabel 'distance travelled (cm)'
+set grid
+set key top left box opaque font ',10'
+set title 'Base speed from drive time: {n} runs'
+plot v*x + b with lines lw 2 lc rgb '#1f77b4' \
+       title sprintf('least squares: %.5f cm/ms × (Δt − %.0f ms)', v, -b/v), \
+     m*x with lines dt 2 lw 1.5 lc rgb '#7f7f7f' \
+       title sprintf('mean of ratios: %.4f cm/ms × Δt', m), \
+     '{name}-data.csv' using 'dt_ms':'dd_cm' with points pt 7 ps 1 lc rgb '#d62728' \
+       title 'measured'
+# residuals
+set origin 0, 0
+set size 1, 0.36
+unset title
+set format x '%g'
+set xlabel 'drive time Δt (ms)'
+set ylabel 'residual (cm)'
+set yrange [-{rmax}:{rmax}]
+set ytics {rstep}
+set key off
+plot 0 with lines lc rgb '#1f77b4' notitle, \
+     '{name}-data.csv' using 'dt_ms':'residual_cm' with impulses lw 2 lc rgb '#d62728' notitle, \
+     '' using 'dt_ms':'residual_cm' with points pt 7 ps 1 lc rgb '#d62728' notitle
+unset multiplot
+)",
+      fmt::arg("v", fit.speed_cm_per_ms), fmt::arg("b", fit.intercept_cm),
+      fmt::arg("m", fit.mean_ratio_cm_per_ms), fmt::arg("xmax", x_max), fmt::arg("n", fit.n),
+      fmt::arg("name", name), fmt::arg("rmax", r_max), fmt::arg("rstep", r_max > 2.0 ? 1.0 : 0.5));
+  return plot::draw_figure(stem, body, plot::FigureSize{640, 560, 11});
+}
+
+}  // namespace hribench::repro

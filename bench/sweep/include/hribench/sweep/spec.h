@@ -1,0 +1,152 @@
+// Sweep files: a base scenario, the algorithms to compare, and what varies.
+//
+//   name: approach-speed
+//   base: ../scenarios/paper-s1.yaml     # relative to the sweep file (or `scenario:` inline)
+//   algorithms: [arm-first, base-first]
+//   runs_per_point: 20
+//   seed: 1
+//   vary:
+//     humans[0].path[0].speed_mps: {grid: [0.1, 0.3, 0.6, 1.2]}
+//     sensors.dropout_prob: {uniform: [0.0, 0.1]}
+//     humans[0].start: {around: [2.0, 0.0], radius_m: 0.3}
+//
+// The grid points are the Cartesian product of the `grid` entries (the first entry varies
+// slowest). Each point is repeated runs_per_point times; a repetition draws its `uniform`
+// and `around` values from its own stream, and every algorithm runs the same drawn scenario
+// with the same seed (a paired comparison). docs/sweeps.md is the user's guide.
+#ifndef HRIBENCH_SWEEP_SPEC_H_
+#define HRIBENCH_SWEEP_SPEC_H_
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "hribench/controller/algorithms.h"
+#include "hribench/core/scenario.h"
+
+namespace hribench::sweep {
+
+/// A position in the sweep file, 1-based; 0 when unknown.
+struct FileMark {
+  int line = 0;    ///< 1-based line.
+  int column = 0;  ///< 1-based column.
+};
+
+/// How a varied path takes its values.
+enum class VaryKind {
+  kGrid,     ///< {grid: [v1, v2, ...]}: one grid axis; any values the key accepts.
+  kUniform,  ///< {uniform: [lo, hi]}: a number drawn uniformly per repetition.
+  kAround,   ///< {around: [x, y], radius_m: r}: a point drawn uniformly in a disc.
+};
+
+/// One entry of `vary:`.
+struct VarySpec {
+  std::string path;  ///< Scenario path as written, e.g. "humans[0].start".
+  VaryKind kind = VaryKind::kGrid;
+  std::vector<YAML::Node> grid;      ///< kGrid: the values, in order.
+  double lo = 0.0;                   ///< kUniform: lower end.
+  double hi = 0.0;                   ///< kUniform: upper end (>= lo).
+  double center_x = 0.0;             ///< kAround: disc centre x, m.
+  double center_y = 0.0;             ///< kAround: disc centre y, m.
+  double radius_m = 0.0;             ///< kAround: disc radius, m (> 0).
+  FileMark key_mark;                 ///< Where the path is written.
+  FileMark value_mark;               ///< Where its value map is written.
+  std::vector<FileMark> grid_marks;  ///< kGrid: where each value is written.
+};
+
+/// A parsed and validated sweep (the base scenario is valid; the varied values are checked
+/// by expand_sweep).
+struct Sweep {
+  std::string name;          ///< name: titles the report.
+  std::string source;        ///< The sweep file, as given (names it in errors).
+  std::string base;          ///< base: as written; empty when the scenario is inline.
+  core::Scenario scenario;   ///< The base scenario.
+  YAML::Node scenario_node;  ///< scenario_to_yaml(scenario): every key, defaults included.
+  std::vector<controller::AlgorithmId> algorithms;  ///< algorithms: default the base's.
+  int runs_per_point = 1;      ///< runs_per_point: repetitions of each grid point, >= 1.
+  uint64_t seed = 1;           ///< seed: the root of every run seed and every drawn value.
+  std::vector<VarySpec> vary;  ///< vary: in file order.
+
+  /// Grid points: the product of the grid sizes (1 without grid entries).
+  size_t num_points() const;
+  /// (point, repetition) pairs: num_points() * runs_per_point.
+  size_t num_replicates() const;
+  /// Runs: num_replicates() * the number of algorithms.
+  size_t num_runs() const;
+  /// Index of each grid entry's value at a point (one per vary entry; 0 for random kinds).
+  std::vector<size_t> grid_indices(size_t point_id) const;
+};
+
+/// Reads a sweep file; `base:` is resolved against the file's folder. Errors (in the sweep
+/// or in its base scenario) are ScenarioError naming the file, line and column.
+Sweep load_sweep_file(const std::string& path);
+
+/// Reads a parsed sweep document; `source` names it in errors and `base_dir` resolves
+/// `base:`. Throws ScenarioError.
+Sweep parse_sweep(const YAML::Node& root, const std::string& source,
+                  const std::filesystem::path& base_dir);
+
+/// The seed of every run of replicate `replicate` (= point_id * runs_per_point +
+/// repetition): derive_seed(sweep seed, replicate), the same for every algorithm.
+uint64_t replicate_seed(uint64_t sweep_seed, size_t replicate);
+
+/// One (grid point, repetition) pair: the scenario every algorithm of the pair runs.
+struct Replicate {
+  size_t point_id = 0;              ///< Grid point.
+  size_t repetition = 0;            ///< 0 .. runs_per_point-1.
+  uint64_t seed = 0;                ///< replicate_seed(); also the scenario's seed.
+  std::vector<std::string> values;  ///< One results.csv cell per vary entry.
+  core::Scenario scenario;          ///< Validated; algorithm left at the base's.
+};
+
+/// Every replicate, in order, each scenario validated by parse_scenario. A path that the
+/// schema lacks, an index past the end of a list or a value the scenario rejects is a
+/// ScenarioError at the offending `vary` key or value of the sweep file.
+std::vector<Replicate> expand_sweep(const Sweep& sweep);
+
+/// run_id = replicate * algorithms + algorithm index: the replicate of a run.
+inline size_t run_replicate(const Sweep& sweep, size_t run_id) {
+  return run_id / sweep.algorithms.size();
+}
+/// The index into sweep.algorithms of a run.
+inline size_t run_algorithm(const Sweep& sweep, size_t run_id) {
+  return run_id % sweep.algorithms.size();
+}
+
+/// A slice of a sweep: shard `index` (1-based) of `count`. Shard K of N runs the replicates
+/// [floor((K-1) R / N), floor(K R / N)) of the R replicates, every algorithm of each, so the
+/// pairs of a paired comparison never straddle two shards. {1, 1} is the whole sweep.
+struct Shard {
+  size_t index = 1;  ///< K, 1 .. count.
+  size_t count = 1;  ///< N, >= 1.
+
+  /// First replicate of the shard.
+  size_t first_replicate(size_t replicates) const { return (index - 1) * replicates / count; }
+  /// One past the last replicate of the shard.
+  size_t end_replicate(size_t replicates) const { return index * replicates / count; }
+  /// Whether this is the whole sweep.
+  bool whole() const { return count == 1; }
+  /// Field-by-field equality.
+  bool operator==(const Shard&) const = default;
+};
+
+/// Parses "K/N" (1 <= K <= N); nullopt when malformed.
+std::optional<Shard> parse_shard(const std::string& text);
+
+/// sweep.expanded.yaml: the sweep with the base scenario inline and every default written
+/// out, plus an `expanded:` section (version, counts, the grid points, and the shard when
+/// `shard` is not the whole sweep) that readers ignore. It is itself a sweep file that
+/// reproduces the same runs.
+std::string sweep_expanded_yaml(const Sweep& sweep, const Shard& shard = {});
+
+/// A results.csv cell for a YAML value: a scalar's text, a list as "[a, b]".
+std::string value_cell(const YAML::Node& value);
+
+}  // namespace hribench::sweep
+
+#endif  // HRIBENCH_SWEEP_SPEC_H_

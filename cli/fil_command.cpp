@@ -1,0 +1,65 @@
+// hribench fil FIRMWARE.elf SCENARIO.yaml [--algorithm NAME] [--seed N] [--out DIR]
+//
+// Runs the firmware binary on simavr against the scenario's world and writes the same
+// trace.csv, summary.json and events.csv as `hribench run`. Lives in fil/ because it needs
+// libsimavr; fil/CMakeLists.txt attaches it to the hribench executable.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "command_support.h"
+#include "commands.h"
+#include "hribench/core/run_dir.h"
+#include "hribench/fil/fil_runner.h"
+
+namespace hribench::cli {
+namespace {
+
+struct FilArgs {
+  std::string firmware;
+  std::string scenario;
+  ScenarioOverrides overrides;
+  std::string out;
+};
+
+void run_fil_command(const FilArgs& args) {
+  // everything is checked and the run finished before the output directory is touched
+  const core::Scenario scenario = load_scenario(args.scenario, args.overrides);
+  const std::filesystem::path dir =
+      args.out.empty() ? std::filesystem::path(default_run_dir(scenario).string() + "-fil")
+                       : std::filesystem::path(args.out);
+  fil::FilOutput result;
+  try {
+    result = fil::run_fil(scenario, args.firmware);
+  } catch (const fil::FilError& e) {
+    throw CommandError(kBadInput, e.what());
+  }
+  core::write_run_dir(dir, result.run);
+  print_run_line(dir, result.run);
+  const fil::FilStats& s = result.stats;
+  fmt::print(
+      "  firmware: boot {:.3f} s, {} telemetry frames ({} rejected, {} dropped), {} echo "
+      "mismatches\n",
+      s.boot_s, s.frames, s.rejected_frames, s.dropped_frames, s.ping_mismatches);
+}
+
+void add_fil_command(CLI::App& app) {
+  auto args = std::make_shared<FilArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "fil",
+      "Run the firmware ELF in the loop on simavr; write the same files as `run` (docs/fil.md)");
+  cmd->add_option("firmware", args->firmware,
+                  "Firmware ELF (the build writes firmware/mega2560/hribench-firmware.elf)")
+      ->required();
+  cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
+  add_override_options(*cmd, args->overrides);
+  cmd->add_option("--out", args->out, "Output directory (default: out/<scenario>-<algorithm>-fil)");
+  cmd->callback([args] { run_fil_command(*args); });
+}
+
+const CommandRegistration kRegistration{40, add_fil_command};
+
+}  // namespace
+}  // namespace hribench::cli

@@ -1,0 +1,2 @@
+hribench_test(algorithm_test algorithm_test.cpp)
+hribench_test(telemetry_test telemetry_test.cpp)

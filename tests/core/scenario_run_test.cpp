@@ -1,0 +1,217 @@
+// Whole runs with outcomes a person can reason about.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "hribench/core/run_dir.h"
+#include "hribench/core/runner.h"
+
+namespace hribench::core {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+Scenario base_scenario(controller::AlgorithmId algorithm, double duration_s) {
+  Scenario s;
+  s.name = "test";
+  s.duration_s = duration_s;
+  s.robot.algorithm = algorithm;
+  return s;
+}
+
+// A person standing with `clearance_m` of rim-to-body clearance in front of sensor k.
+sim::HumanSpec standing_in_front_of(int k, double clearance_m) {
+  sim::HumanSpec h;
+  h.start = (0.25 + clearance_m + h.radius_m) * sim::unit(controller::kSensorBearingDeg[k] * kDeg);
+  return h;
+}
+
+// A person walking from x = from_m on the x axis straight through the robot's start.
+sim::HumanSpec walker(double from_m, double speed_mps) {
+  sim::HumanSpec h;
+  h.start = {from_m, 0.0};
+  sim::Leg leg;
+  leg.target = {-5.0, 0.0};
+  leg.speed_mps = speed_mps;
+  h.path.push_back(leg);
+  return h;
+}
+
+constexpr controller::AlgorithmId kArmFirst = controller::AlgorithmId::kArmFirst;
+constexpr controller::AlgorithmId kBaseFirst = controller::AlgorithmId::kBaseFirst;
+
+TEST(ScenarioRun, PersonStandingOutsideTheSafeDistanceCausesNoMotion) {
+  for (auto algorithm : {kArmFirst, kBaseFirst}) {
+    Scenario s = base_scenario(algorithm, 10.0);
+    s.humans.push_back(standing_in_front_of(0, 0.8));
+    const RunOutput r = run_native(s, false);
+    EXPECT_EQ(r.summary.arm_reactions, 0);
+    EXPECT_EQ(r.summary.base_moves, 0);
+    EXPECT_EQ(r.summary.base_travel_m, 0.0);
+    EXPECT_EQ(r.summary.intrusions, 0);
+    EXPECT_GT(r.summary.pings, 100);  // it was looking all along
+  }
+}
+
+TEST(ScenarioRun, PersonStandingInsideIsAnsweredArmFirstUnderAlgorithmOne) {
+  for (int k = 0; k < 6; ++k) {
+    Scenario s = base_scenario(kArmFirst, 5.0);
+    s.humans.push_back(standing_in_front_of(k, 0.3));
+    const RunOutput r = run_native(s, false);
+    ASSERT_GE(r.events.size(), 2u) << "sensor " << k + 1;
+    EXPECT_EQ(r.events[0].kind, ActuatorEvent::Kind::kArm) << "sensor " << k + 1;
+    EXPECT_EQ(r.events[1].kind, ActuatorEvent::Kind::kBase) << "sensor " << k + 1;
+    EXPECT_EQ(r.summary.unanswered_intrusions, 0);
+    EXPECT_GE(r.summary.min_clearance_m, 0.29);
+  }
+}
+
+TEST(ScenarioRun, PersonStandingInsideIsAnsweredBaseFirstUnderAlgorithmTwo) {
+  for (int k = 0; k < 6; ++k) {
+    Scenario s = base_scenario(kBaseFirst, 5.0);
+    s.humans.push_back(standing_in_front_of(k, 0.3));
+    const RunOutput r = run_native(s, false);
+    ASSERT_GE(r.events.size(), 1u) << "sensor " << k + 1;
+    EXPECT_EQ(r.events[0].kind, ActuatorEvent::Kind::kBase) << "sensor " << k + 1;
+  }
+}
+
+TEST(ScenarioRun, BaseMovesStraightAwayFromTheStimulatedSensorAndStopsOnceClear) {
+  for (auto algorithm : {kArmFirst, kBaseFirst}) {
+    for (int k = 0; k < 6; ++k) {
+      Scenario s = base_scenario(algorithm, 5.0);
+      s.humans.push_back(standing_in_front_of(k, 0.3));
+      const RunOutput r = run_native(s, true);
+      // last trace row: robot position
+      const std::string& csv = r.trace_csv;
+      const size_t last = csv.rfind('\n', csv.size() - 2);
+      double t, x, y;
+      ASSERT_EQ(std::sscanf(csv.c_str() + last + 1, "%lf,%lf,%lf", &t, &x, &y), 3);
+      const double moved_deg = std::atan2(y, x) / kDeg;
+      const double away_deg = controller::kSensorBearingDeg[k] + 180.0;
+      EXPECT_NEAR(std::remainder(moved_deg - away_deg, 360.0), 0.0, 0.01) << "sensor " << k + 1;
+      // it escaped to the safe distance and stopped there: once clear, the base rests
+      EXPECT_GT(std::hypot(x, y), 0.2) << "sensor " << k + 1;
+      EXPECT_LT(std::hypot(x, y), 0.45) << "sensor " << k + 1;
+    }
+  }
+}
+
+TEST(ScenarioRun, WalkerAtOnePointTwoMetresPerSecondReachesTheRobot) {
+  // the robot's top speed is 0.2045 m/s: a person six times faster must reach it
+  for (auto algorithm : {kArmFirst, kBaseFirst}) {
+    Scenario s = base_scenario(algorithm, 8.0);
+    s.humans.push_back(walker(3.0, 1.2));
+    const RunOutput r = run_native(s, false);
+    EXPECT_GE(r.summary.contacts, 1);
+    ASSERT_TRUE(r.summary.first_contact_s);
+    // no earlier than walking the 2.55 m gap at 1.2 m/s
+    EXPECT_GE(*r.summary.first_contact_s, 2.55 / 1.2 - 0.01);
+    EXPECT_LT(r.summary.min_clearance_m, 0.0);
+  }
+}
+
+TEST(ScenarioRun, SlowWalkerAtOneDecimetrePerSecondNeverReachesTheRobot) {
+  // at half the robot's top speed the robot always gets away. Walking along sensor 1's
+  // axis the person is seen at the safe distance; walking head-on (0 deg, the gap between
+  // sensors 1 and 6) only once the body reaches into a cone, about 7 cm from the rim
+  for (auto algorithm : {kArmFirst, kBaseFirst}) {
+    for (double bearing_deg : {30.0, 0.0}) {
+      Scenario s = base_scenario(algorithm, 30.0);
+      sim::HumanSpec h = walker(1.5, 0.1);
+      h.start = 1.5 * sim::unit(bearing_deg * kDeg);
+      h.path[0].target = -5.0 * sim::unit(bearing_deg * kDeg);
+      s.humans.push_back(h);
+      const RunOutput r = run_native(s, false);
+      EXPECT_EQ(r.summary.contacts, 0) << bearing_deg;
+      EXPECT_GT(r.summary.min_clearance_m, bearing_deg == 30.0 ? 0.4 : 0.0) << bearing_deg;
+      EXPECT_GT(r.summary.base_travel_m, 1.0);  // it had to keep moving away
+    }
+  }
+}
+
+TEST(ScenarioRun, PersonStandingInTheBlindGapBehindIsNeverAnswered) {
+  // straight behind (180 deg) lies between the cones of sensors 3 and 4; a body 0.75 m
+  // from the centre there reaches into neither, though it is 0.3 m from the rim
+  for (auto algorithm : {kArmFirst, kBaseFirst}) {
+    Scenario s = base_scenario(algorithm, 10.0);
+    sim::HumanSpec h = walker(-2.0, 0.5);
+    h.path[0].target = {-0.75, 0.0};  // arrives at t = 2.5 s
+    s.humans.push_back(h);
+    const RunOutput r = run_native(s, false);
+    EXPECT_EQ(r.summary.arm_reactions + r.summary.base_moves, 0);
+    EXPECT_EQ(r.summary.unanswered_intrusions, 1);
+    EXPECT_NEAR(r.summary.time_unsafe_s, 10.0 - (2.0 - 0.95) / 0.5, 0.01);
+    EXPECT_EQ(r.summary.time_unsafe_at_rest_s, r.summary.time_unsafe_s);
+    EXPECT_NEAR(r.summary.min_clearance_m, 0.3, 1e-9);
+  }
+}
+
+TEST(ScenarioRun, SameRunTwiceGivesIdenticalBytes) {
+  Scenario s = base_scenario(kBaseFirst, 10.0);
+  s.humans.push_back(walker(2.5, 0.6));
+  s.sensors.noise_sd_m = 0.02;
+  s.sensors.dropout_prob = 0.1;
+  const RunOutput a = run_native(s), b = run_native(s);
+  EXPECT_EQ(a.trace_csv, b.trace_csv);
+  EXPECT_EQ(summary_json(a).dump(), summary_json(b).dump());
+  s.seed = 2;
+  EXPECT_NE(run_native(s).trace_csv, a.trace_csv);  // and the seed matters
+}
+
+TEST(ScenarioRun, SummarySaysTheRunWasNative) {
+  Scenario s = base_scenario(kArmFirst, 2.0);
+  s.humans.push_back(walker(2.5, 0.6));
+  EXPECT_EQ(summary_json(run_native(s)).at("runner"), "native");
+}
+
+TEST(ScenarioRun, TraceAndNoTraceScoreTheSame) {
+  Scenario s = base_scenario(kArmFirst, 10.0);
+  s.humans.push_back(walker(2.5, 0.6));
+  EXPECT_EQ(summary_json(run_native(s, true)).dump(), summary_json(run_native(s, false)).dump());
+}
+
+TEST(ScenarioRun, RobotBackedAgainstAWallMovesAwayFromItAndNeverEntersIt) {
+  // the paper's algorithms answer "a human or an object": a wall 5 cm behind the rim is an
+  // intrusion on sensors 3 and 4, answered by moving forward, until it is beyond 0.5 m
+  for (auto algorithm : {kArmFirst, kBaseFirst}) {
+    Scenario s = base_scenario(algorithm, 10.0);
+    s.obstacles.push_back({{-0.40, -2.0}, {-0.30, 2.0}});
+    s.humans.push_back(standing_in_front_of(0, 3.0));
+    const RunOutput r = run_native(s, true);
+    double t, x, y;
+    const size_t last = r.trace_csv.rfind('\n', r.trace_csv.size() - 2);
+    ASSERT_EQ(std::sscanf(r.trace_csv.c_str() + last + 1, "%lf,%lf,%lf", &t, &x, &y), 3);
+    EXPECT_GT(x - 0.25 - (-0.30), 0.45);  // rim to wall, about the safe distance
+    EXPECT_GE(r.summary.base_moves, 1);
+    EXPECT_EQ(r.summary.contacts, 0);
+  }
+}
+
+TEST(ScenarioRun, PersonPinningTheRobotToAWallMakesContact) {
+  // a wall 5 cm behind, a person walking in along sensor 1's axis at 0.3 m/s: wherever
+  // the robot turns it meets the wall or the person
+  Scenario s = base_scenario(kBaseFirst, 15.0);
+  s.obstacles.push_back({{-0.40, -3.0}, {-0.30, 3.0}});
+  s.obstacles.push_back({{-0.40, -0.40}, {3.0, -0.30}});
+  sim::HumanSpec h = walker(1.5, 0.3);
+  h.path[0].target = {0.0, 0.0};
+  s.humans.push_back(h);
+  const RunOutput r = run_native(s, false);
+  EXPECT_GE(r.summary.contacts, 1);
+  EXPECT_GE(r.summary.obstacle_contacts, 1);
+}
+
+TEST(ScenarioRun, TraceHasOneRowPerLogPeriodIncludingBothEnds) {
+  Scenario s = base_scenario(kArmFirst, 2.0);
+  s.humans.push_back(standing_in_front_of(0, 2.0));
+  const RunOutput r = run_native(s);
+  const auto rows = std::count(r.trace_csv.begin(), r.trace_csv.end(), '\n');
+  EXPECT_EQ(rows, 1 + 201);
+}
+
+}  // namespace
+}  // namespace hribench::core
