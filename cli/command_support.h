@@ -10,8 +10,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "hribench/core/runner.h"
 #include "hribench/core/scenario.h"
+#include "hribench/core/world_driver.h"
 #include "hribench/plot/gnuplot.h"
 
 namespace hribench::cli {

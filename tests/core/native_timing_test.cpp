@@ -1,11 +1,12 @@
 // The native board's timing model, calibrated on the firmware (docs/timing.md): loop
-// periods and servo frames a person can work out by hand from bench::kFirmwareCosts.
+// periods and servo frames a person can work out by hand from core::kFirmwareCosts.
 #include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "hribench/controller/telemetry.h"
+#include "hribench/core/native_board.h"
 #include "hribench/core/runner.h"
 
 namespace hribench::core {

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "hribench/core/runner.h"
+#include "hribench/core/world_driver.h"
 #include "hribench/fil/fil_runner.h"
 
 namespace hribench::fil {

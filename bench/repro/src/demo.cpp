@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "hribench/core/run_dir.h"
+#include "hribench/core/runner.h"
 #include "hribench/io/files.h"
 
 namespace hribench::repro {

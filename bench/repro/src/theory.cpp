@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "hribench/core/native_board.h"
 #include "hribench/core/runner.h"
 #include "hribench/io/files.h"
 #include "hribench/sim/sonar.h"

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "hribench/core/runner.h"
 #include "hribench/io/files.h"
 #include "hribench/sweep/report.h"
 

@@ -5,7 +5,7 @@
 // six HC-SR04 (the echo line rises after the burst and falls after the round trip computed
 // by sim::ping at the trigger), three L293D channels (direction inputs and enables become
 // wheel commands), two servos (pulse widths become servo targets) and UART0 (telemetry in,
-// the start-up configuration out). The world is driven through bench::WorldDriver, so the
+// the start-up configuration out). The world is driven through core::WorldDriver, so the
 // trace, summary and events are scored exactly as a native run's (docs/fil.md).
 #ifndef HRIBENCH_FIL_FIL_RUNNER_H_
 #define HRIBENCH_FIL_FIL_RUNNER_H_
@@ -15,8 +15,8 @@
 #include <string>
 
 #include "hribench/controller/telemetry.h"
-#include "hribench/core/runner.h"
 #include "hribench/core/scenario.h"
+#include "hribench/core/world_driver.h"
 
 namespace hribench::fil {
 

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "hribench/core/runner.h"
+#include "hribench/core/world_driver.h"
 #include "hribench/io/files.h"  // write_file_atomic, which the writers here rest on
 
 namespace hribench::core {

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "hribench/core/runner.h"
 #include "hribench/core/scenario.h"
+#include "hribench/core/world_driver.h"
 #include "hribench/plot/gnuplot.h"
 
 namespace hribench::repro {

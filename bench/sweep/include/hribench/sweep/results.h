@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "hribench/core/runner.h"
+#include "hribench/core/world_driver.h"
 #include "hribench/sweep/spec.h"
 
 namespace hribench::sweep {

@@ -1,0 +1,84 @@
+// The native board: the controller's Board port on the simulated world, as the firmware's
+// MegaBoard is the port on the real Mega (ArduPilot's HAL and SITL). Every call that takes
+// time on a Mega advances the world by that time (FirmwareCosts), and arm poses reach the
+// servos on the firmware's 50 Hz frames.
+#ifndef HRIBENCH_CORE_NATIVE_BOARD_H_
+#define HRIBENCH_CORE_NATIVE_BOARD_H_
+
+#include <cstdint>
+#include <deque>
+
+#include "hribench/controller/board.h"
+#include "hribench/core/world_driver.h"
+
+namespace hribench::core {
+
+/// CPU time the Mega's firmware spends in and around each Board call, beyond what the
+/// sonar and the waits take: building and queueing the call's telemetry frame (about
+/// 200 us at 16 MHz), converting an echo to a range, the algorithm's own glue. `*_setup_us`
+/// is charged before the call takes effect (trigger, pin write), the rest after it.
+/// Measured on the firmware ELF in firmware-in-the-loop (docs/timing.md); the native board
+/// charges them to simulated time so native and firmware runs keep the same loop period
+/// and the same instants of actuation. All in us.
+struct FirmwareCosts {
+  int64_t ping_setup_us = 25;         ///< From the call to the trigger's rising edge.
+  int64_t ping_finish_us = 238;       ///< From the echo's fall to the return: no echo.
+  int64_t ping_finish_echo_us = 263;  ///< The same with an echo (range conversion).
+  int64_t wheels_setup_us = 95;       ///< set_wheels: up to the direction-pin write.
+  int64_t wheels_us = 236;            ///< set_wheels: after it (the Wheels frame).
+  int64_t arm_setup_us = 43;          ///< set_arm: up to the new pulse widths.
+  int64_t arm_us = 218;               ///< set_arm: after them (the Arm frame).
+  int64_t state_setup_us = 20;        ///< report_state: before the State frame.
+  int64_t state_us = 215;             ///< report_state: the State frame.
+  int64_t loop_us = 190;              ///< Between two loop() passes: the Loop frame.
+  /// Servo frame, us: Timer1 at 50 Hz, started with the run LED (world t = 0), so frames
+  /// start at whole multiples of it.
+  int64_t servo_frame_us = 20000;
+  /// Where in each frame the firmware writes new pulse widths, us: after the longest
+  /// pulse. A pose set before that point rides the next frame, else the one after; the
+  /// servos know it when that frame's pulse ends (docs/timing.md).
+  int64_t servo_latch_us = 3000;
+};
+
+/// The costs of the shipped firmware (firmware/), as measured.
+constexpr FirmwareCosts kFirmwareCosts{};
+
+/// The controller's Board on the simulated world. Each call that takes time on a Mega
+/// advances the world by that time (`costs`), and a new arm pose reaches the servos as it
+/// does from the firmware's Timer1: at the end of the first 50 Hz pulse of the new width.
+class NativeBoard final : public controller::Board {
+ public:
+  /// `world` must outlive the board.
+  explicit NativeBoard(WorldDriver& world, const FirmwareCosts& costs = kFirmwareCosts)
+      : world_(world), costs_(costs) {}
+
+  uint32_t now_us() override { return static_cast<uint32_t>(world_.now_us()); }
+  /// Triggers sensor `sensor`; the world moves through the burst, the round trip and the
+  /// firmware's conversion. Returns the echo pulse, us (0: the run ended).
+  uint32_t ping_echo_us(uint8_t sensor) override;
+  void set_wheels(const int8_t drive[controller::kNumWheels]) override;
+  /// Queues the pose for the next servo frame that can still carry it.
+  void set_arm(controller::ArmPose pose) override;
+  void wait_ms(uint16_t ms) override { advance(int64_t{ms} * 1000); }
+  void report_state(controller::Phase phase, uint8_t sensor) override;
+  bool running() override { return !world_.finished(); }
+
+  /// Advances the world by dt_us, handing the servos each pose when its pulse ends.
+  void advance(int64_t dt_us);
+
+ private:
+  struct PendingPose {
+    int64_t latch_us;  ///< Frame start that latches the pose.
+    int64_t apply_us;  ///< End of that frame's pulse: the servos act on it.
+    controller::ArmPose pose;
+  };
+
+  WorldDriver& world_;
+  const FirmwareCosts& costs_;
+  std::deque<PendingPose> pending_;
+  controller::ArmPose latched_ = controller::kArmUpright;
+};
+
+}  // namespace hribench::core
+
+#endif  // HRIBENCH_CORE_NATIVE_BOARD_H_

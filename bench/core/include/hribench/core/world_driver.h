@@ -1,0 +1,82 @@
+// The world driver: advances the simulated world in lockstep with a board's calls and feeds
+// the metrics and the trace. The native board (native_board.h) and firmware-in-the-loop
+// (fil/) both drive the world through one, so they are scored and logged the same way.
+#ifndef HRIBENCH_CORE_WORLD_DRIVER_H_
+#define HRIBENCH_CORE_WORLD_DRIVER_H_
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hribench/core/metrics.h"
+#include "hribench/core/scenario.h"
+#include "hribench/core/trace.h"
+#include "hribench/sim/world.h"
+
+namespace hribench::core {
+
+/// What a run produced.
+struct RunOutput {
+  std::string scenario;   ///< Scenario name.
+  std::string algorithm;  ///< Algorithm name.
+  uint64_t seed = 1;
+  double safe_distance_m = 0.5;
+  Summary summary;
+  std::string trace_csv;  ///< Empty when the run was not traced.
+  std::vector<ActuatorEvent> events;
+  /// What ran the controller: "native" (the host build, run_native) or "fil" (the firmware
+  /// ELF on simavr). summary.json carries it, so a result says how it was made.
+  std::string runner = "native";
+};
+
+/// Advances a world model in lockstep with a board, feeding the metrics and the trace.
+/// The native board and firmware-in-the-loop both drive the world through one of these,
+/// so they are scored and logged the same way.
+class WorldDriver {
+ public:
+  /// `model` must outlive the driver. With `trace` off no trace text is built.
+  WorldDriver(const Scenario& scenario, const sim::WorldModel& model, bool trace);
+
+  /// Advances to t_us (clamped to the end of the run). Physics steps lie on the global
+  /// max_step grid, so where a ping or a wait ends never changes the steps in between,
+  /// and the trace rows (multiples of the log period) always fall on a step boundary.
+  void advance_to(int64_t t_us);
+
+  /// Advances by dt_us.
+  void advance(int64_t dt_us) { advance_to(state_.t_us + dt_us); }
+
+  int64_t now_us() const { return state_.t_us; }
+  int64_t end_us() const { return end_us_; }
+  bool finished() const { return state_.t_us >= end_us_; }
+
+  const sim::WorldModel& model() const { return model_; }
+  sim::WorldState& state() { return state_; }
+  Metrics& metrics() { return metrics_; }
+
+  /// Sets the latest reading of sensor k (nullopt: no echo), as logged in trace.csv.
+  void set_reading(int k, std::optional<double> range_m) { readings_[k] = range_m; }
+
+  /// Commands the wheels and tells the metrics.
+  void command_wheels(const int8_t drive[controller::kNumWheels]);
+  /// Commands the arm servos and tells the metrics.
+  void command_arm(controller::ArmPose pose);
+
+  /// Ends the run and collects its outputs.
+  RunOutput finish(const Scenario& scenario);
+
+ private:
+  void log_row();
+
+  const sim::WorldModel& model_;
+  sim::WorldState state_;
+  Metrics metrics_;
+  std::optional<TraceWriter> trace_;
+  std::array<std::optional<double>, controller::kNumSensors> readings_{};
+  int64_t end_us_, step_us_, log_us_, next_log_us_;
+};
+
+}  // namespace hribench::core
+
+#endif  // HRIBENCH_CORE_WORLD_DRIVER_H_
