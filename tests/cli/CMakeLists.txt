@@ -1,5 +1,35 @@
+# The hribench command end to end, as a user runs it: exit status, what it prints and the
+# files it writes.
+
 # every shipped scenario, both algorithms, against the output contract checker
 add_test(NAME scenarios_keep_output_contract
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_scenarios.sh $<TARGET_FILE:hribench>
           ${PROJECT_SOURCE_DIR}/scenarios ${HRIBENCH_CHECK_OUTPUTS} ${CMAKE_CURRENT_BINARY_DIR}/scenario_runs)
 set_tests_properties(scenarios_keep_output_contract PROPERTIES SKIP_RETURN_CODE 77)
+
+# the reproduction commands: demo, figures, drive, calibrate, coverage, theory
+hribench_test(repro_cli_test repro_cli_test.cpp)
+target_compile_definitions(repro_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>")
+add_dependencies(repro_cli_test hribench)
+
+# sweep: kill and resume, bad input
+hribench_test(sweep_cli_test sweep_cli_test.cpp)
+target_compile_definitions(sweep_cli_test PRIVATE HRIBENCH_BINARY="$<TARGET_FILE:hribench>")
+add_dependencies(sweep_cli_test hribench)
+
+# a single-node Slurm on localhost runs the sweep as a job array (needs slurmctld, slurmd,
+# slurm-client and munge; fails rather than skips without them)
+add_test(NAME slurm_job_array_matches_unsharded_sweep
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_array_test.sh $<TARGET_FILE:hribench>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_job_array_matches_unsharded_sweep PROPERTIES
+  TIMEOUT 240 RUN_SERIAL TRUE LABELS slurm)
+
+# fil: good input writes a run directory that keeps the output contract, bad input exits
+# non-zero and writes nothing (only when the firmware and simavr are built)
+if(HRIBENCH_HAVE_FIL)
+  add_test(NAME fil_command_outputs_and_bad_input
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fil_command_test.sh $<TARGET_FILE:hribench>
+            ${HRIBENCH_FIRMWARE_ELF} ${PROJECT_SOURCE_DIR}/scenarios ${HRIBENCH_CHECK_OUTPUTS}
+            ${CMAKE_CURRENT_BINARY_DIR}/fil_command_runs)
+endif()

@@ -1,4 +1,5 @@
-# Tests of the telemetry protocol, the firmware build and firmware-in-the-loop runs.
+# Tests of the firmware build and firmware-in-the-loop runs (the fil command is run in
+# tests/cli).
 
 if(NOT HRIBENCH_HAVE_FIL)
   message(STATUS "hribench: firmware-in-the-loop tests skipped (no firmware or libsimavr)")
@@ -13,13 +14,6 @@ foreach(t fil_runner_test fil_referee_test)
                                           HRIBENCH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
   add_dependencies(${t} firmware)
 endforeach()
-
-# the command: good input writes a run directory that keeps the output contract, bad input
-# exits non-zero and writes nothing
-add_test(NAME fil_command_outputs_and_bad_input
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fil_command_test.sh $<TARGET_FILE:hribench>
-          ${HRIBENCH_FIRMWARE_ELF} ${PROJECT_SOURCE_DIR}/scenarios ${HRIBENCH_CHECK_OUTPUTS}
-          ${CMAKE_CURRENT_BINARY_DIR}/fil_command_runs)
 
 # the firmware's size guard: the real ELF fits the ATmega2560, and the same check fails
 # when the limits are set below its size
