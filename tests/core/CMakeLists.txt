@@ -1,3 +1,5 @@
 hribench_test(scenario_run_test scenario_run_test.cpp)
 hribench_test(scenario_yaml_test scenario_yaml_test.cpp)
 hribench_test(native_timing_test native_timing_test.cpp)
+hribench_test(metrics_test metrics_test.cpp)
+hribench_test(run_dir_test run_dir_test.cpp)
