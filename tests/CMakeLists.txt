@@ -1,5 +1,6 @@
 # Tests mirror the sources: tests/<library>/ holds the tests of <library>/ (bench/<library>/
-# for the bench), tests/cli the command's end-to-end tests. Each folder keeps its own list.
+# for the bench), tests/cli the command's end-to-end tests. Each folder keeps its own list,
+# and its name is a ctest label on each of its tests (ctest -L core; docs/testing.md).
 include(GoogleTest)
 function(hribench_test name)
   add_executable(${name} ${ARGN})
@@ -14,10 +15,9 @@ endfunction()
 set(HRIBENCH_CHECK_OUTPUTS "${PROJECT_SOURCE_DIR}/../shared/tools/check-outputs" CACHE FILEPATH
     "The output-contract checker (shared/tools/check-outputs)")
 
-add_subdirectory(controller)
-add_subdirectory(sim)
-add_subdirectory(core)
-add_subdirectory(repro)
-add_subdirectory(sweep)
-add_subdirectory(fil)
-add_subdirectory(cli)
+# in the sources' order, from the controller up to the command
+foreach(folder controller sim core repro sweep fil cli)
+  add_subdirectory(${folder})
+  # every test of the folder, discovered GoogleTest cases included, carries its name
+  set_property(DIRECTORY ${folder} PROPERTY LABELS ${folder})
+endforeach()

@@ -33,3 +33,15 @@ if(HRIBENCH_HAVE_FIL)
             ${HRIBENCH_FIRMWARE_ELF} ${PROJECT_SOURCE_DIR}/scenarios ${HRIBENCH_CHECK_OUTPUTS}
             ${CMAKE_CURRENT_BINARY_DIR}/fil_command_runs)
 endif()
+
+# the golden record: every shipped scenario under both algorithms, byte for byte, against
+# golden/runs.csv (docs/testing.md says when to refresh it with scripts/refresh-golden)
+add_test(NAME golden_runs_match_the_record
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh check $<TARGET_FILE:hribench>
+          ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_SOURCE_DIR}/golden/runs.csv
+          ${CMAKE_CURRENT_BINARY_DIR}/golden_runs)
+# and the check fails when it must: altered hash, changed byte, new or removed scenario
+add_test(NAME golden_check_catches_every_change
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden_selftest.sh ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh
+          ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_SOURCE_DIR}/golden/runs.csv
+          ${CMAKE_CURRENT_BINARY_DIR}/golden_selftest)
