@@ -8,7 +8,6 @@
 
 #include "command_support.h"
 #include "commands.h"
-#include "hribench/core/csv.h"
 #include "hribench/io/files.h"
 #include "hribench/repro/calibration.h"
 
@@ -23,12 +22,7 @@ struct CalibrateArgs {
 
 void calibrate(const CalibrateArgs& args) {
   // read and fit before anything is written
-  std::vector<repro::SpeedSample> samples;
-  try {
-    samples = repro::read_speed_table(args.file);
-  } catch (const core::CsvError& e) {
-    throw CommandError(kBadInput, e.what());
-  }
+  const std::vector<repro::SpeedSample> samples = repro::read_speed_table(args.file);
   const repro::SpeedFit fit = repro::fit_speed(samples);
   if (!(fit.speed_cm_per_ms > 0.0)) {
     throw CommandError(kBadInput,

@@ -22,22 +22,14 @@ void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides) {
 }
 
 core::Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides) {
-  core::Scenario scenario;
-  try {
-    scenario = core::load_scenario_file(path);
-  } catch (const core::ScenarioError& e) {
-    throw CommandError(kBadInput, e.what());
-  }
+  core::Scenario scenario = core::load_scenario_file(path);
   if (!overrides.algorithm.empty()) {
     controller::AlgorithmId id;
     if (!controller::find_algorithm(overrides.algorithm.c_str(), &id)) {
-      std::string known;
-      for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
-        known += fmt::format("{}{}", i ? ", " : "",
-                             controller::algorithm_name(static_cast<controller::AlgorithmId>(i)));
-      }
-      throw CommandError(kBadInput, fmt::format("--algorithm: unknown algorithm '{}' (known: {})",
-                                                overrides.algorithm, known));
+      const std::vector<std::string_view> names = core::algorithm_names();
+      throw CommandError(kBadInput,
+                         fmt::format("--algorithm: unknown algorithm '{}' {}", overrides.algorithm,
+                                     core::expected_list(overrides.algorithm, names)));
     }
     scenario.robot.algorithm = id;
   }

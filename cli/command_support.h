@@ -25,8 +25,9 @@ struct ScenarioOverrides {
 /// Adds --algorithm NAME and --seed N to a subcommand.
 void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides);
 
-/// Loads and validates a scenario and applies the overrides; a bad file or a bad override
-/// becomes CommandError(kBadInput) before anything is written.
+/// Loads and validates a scenario and applies the overrides. A bad file throws
+/// core::ScenarioError and a bad override CommandError(kBadInput), before anything is
+/// written.
 core::Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides);
 
 /// out/<scenario-name>-<algorithm>.

@@ -1,6 +1,8 @@
 // The `hribench` subcommands. Each *_command.cpp defines one static CommandRegistration;
 // main() adds every registered command to the app in `order`. A command runs from its
-// callback and reports failure by throwing CommandError.
+// callback and reports failure by throwing CommandError; bad input found by the libraries
+// (core::InputError: a scenario, sweep, CSV, results file or firmware) is left to main(),
+// which reports every such error alike: "hribench: FILE:LINE:COLUMN: MESSAGE", status 2.
 #ifndef HRIBENCH_CLI_COMMANDS_H_
 #define HRIBENCH_CLI_COMMANDS_H_
 
@@ -23,7 +25,7 @@ class CommandError : public std::runtime_error {
   int status_;
 };
 
-/// Exit status for bad input (scenario errors, bad arguments).
+/// Exit status for bad input (core::InputError, bad arguments).
 constexpr int kBadInput = 2;
 
 /// Adds one subcommand (its options and callback) to the app.

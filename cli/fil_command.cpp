@@ -30,12 +30,7 @@ void run_fil_command(const FilArgs& args) {
   const std::filesystem::path dir =
       args.out.empty() ? std::filesystem::path(default_run_dir(scenario).string() + "-fil")
                        : std::filesystem::path(args.out);
-  fil::FilOutput result;
-  try {
-    result = fil::run_fil(scenario, args.firmware);
-  } catch (const fil::FilError& e) {
-    throw CommandError(kBadInput, e.what());
-  }
+  const fil::FilOutput result = fil::run_fil(scenario, args.firmware);
   core::write_run_dir(dir, result.run);
   print_run_line(dir, result.run);
   const fil::FilStats& s = result.stats;

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "hribench/core/input_error.h"
 #include "hribench/core/version.h"
 
 int main(int argc, char** argv) {
@@ -32,6 +33,12 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     fmt::print(stderr, "hribench: {}\n", e.what());
     return e.status();
+  } catch (const hribench::core::InputError& e) {
+    // every bad input of every command (scenario, sweep, CSV, results, firmware) ends here,
+    // thrown before the command wrote anything
+    std::fflush(stdout);
+    fmt::print(stderr, "hribench: {}\n", e.what());
+    return hribench::cli::kBadInput;
   } catch (const std::exception& e) {
     std::fflush(stdout);
     fmt::print(stderr, "hribench: error: {}\n", e.what());

@@ -7,9 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
-#include "hribench/core/scenario_yaml.h"
 #include "hribench/sweep/merge.h"
-#include "hribench/sweep/results.h"
 
 namespace hribench::cli {
 namespace {
@@ -21,14 +19,7 @@ struct MergeArgs {
 
 void run(const MergeArgs& args) {
   std::vector<std::filesystem::path> dirs(args.inputs.begin(), args.inputs.end());
-  sweep::MergeOutcome outcome;
-  try {
-    outcome = sweep::merge_sweep_dirs(dirs, args.out);
-  } catch (const sweep::ResultsError& e) {
-    throw CommandError(kBadInput, e.what());
-  } catch (const core::ScenarioError& e) {
-    throw CommandError(kBadInput, e.what());
-  }
+  const sweep::MergeOutcome outcome = sweep::merge_sweep_dirs(dirs, args.out);
   fmt::print("{}: merged {} runs from {} shard(s); see {}/report.md\n", args.out, outcome.runs,
              outcome.inputs, args.out);
 }

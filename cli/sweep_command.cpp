@@ -9,10 +9,8 @@
 #include <unistd.h>
 
 #include "commands.h"
-#include "hribench/core/scenario_yaml.h"
-#include "hribench/sweep/results.h"
+#include "hribench/sweep/expansion.h"
 #include "hribench/sweep/runner.h"
-#include "hribench/sweep/spec.h"
 
 namespace hribench::cli {
 namespace {
@@ -44,14 +42,8 @@ void run(const SweepArgs& args) {
     throw CommandError(kBadInput,
                        fmt::format("--shard: expected K/N with 1 <= K <= N, got '{}'", args.shard));
   }
-  sweep::Sweep sweep;
-  std::vector<sweep::Replicate> replicates;
-  try {
-    sweep = sweep::load_sweep_file(args.sweep);
-    replicates = sweep::expand_sweep(sweep);
-  } catch (const core::ScenarioError& e) {
-    throw CommandError(kBadInput, e.what());
-  }
+  const sweep::Sweep sweep = sweep::load_sweep_file(args.sweep);
+  const std::vector<sweep::Replicate> replicates = sweep::expand_sweep(sweep);
   sweep::SweepOptions options;
   options.out_dir = args.out.empty() ? std::filesystem::path("out") / ("sweep-" + sweep.name)
                                      : std::filesystem::path(args.out);
@@ -63,12 +55,7 @@ void run(const SweepArgs& args) {
 
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  sweep::SweepOutcome outcome;
-  try {
-    outcome = sweep::run_sweep(sweep, replicates, options);
-  } catch (const sweep::ResultsError& e) {
-    throw CommandError(kBadInput, e.what());
-  }
+  const sweep::SweepOutcome outcome = sweep::run_sweep(sweep, replicates, options);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 

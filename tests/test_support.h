@@ -9,6 +9,7 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace hribench::test_support {
@@ -53,6 +54,24 @@ inline bool is_gnuplot_svg(const std::filesystem::path& p) {
   const std::string s = read(p);
   return s.find("<svg") != std::string::npos && s.find("Gnuplot") != std::string::npos &&
          s.find("</svg>") != std::string::npos;
+}
+
+/// How a command ended and what it printed.
+struct CommandResult {
+  int status = -1;       ///< Exit status; -1 when it did not exit normally.
+  std::string out, err;  ///< stdout and stderr.
+};
+
+/// Runs the shell command line `command` in `dir`, its stdout and stderr to stdout.txt and
+/// stderr.txt there.
+inline CommandResult run_in(const std::filesystem::path& dir, const std::string& command) {
+  const std::string line = "cd '" + dir.string() + "' && " + command + " >stdout.txt 2>stderr.txt";
+  CommandResult r;
+  const int raw = std::system(line.c_str());
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = read(dir / "stdout.txt");
+  r.err = read(dir / "stderr.txt");
+  return r;
 }
 
 }  // namespace hribench::test_support

@@ -1,7 +1,5 @@
 // The reproduction commands as a user runs them: exit status, what they print, what they
 // write, and what they do without gnuplot.
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -16,10 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+using Result = test_support::CommandResult;
 
 class ReproCli : public ::testing::Test {
  protected:
@@ -28,14 +23,7 @@ class ReproCli : public ::testing::Test {
 
   // Runs `hribench ARGS` in the scratch folder; `env` is put before it (e.g. "PATH=/x").
   Result run(const std::string& args, const std::string& env = "") {
-    const std::string cmd = "cd '" + dir_.string() + "' && " + env + " '" HRIBENCH_EXE "' " + args +
-                            " >stdout.txt 2>stderr.txt";
-    Result r;
-    const int raw = std::system(cmd.c_str());
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    r.out = test_support::read(dir_ / "stdout.txt");
-    r.err = test_support::read(dir_ / "stderr.txt");
-    return r;
+    return test_support::run_in(dir_, env + " '" HRIBENCH_EXE "' " + args);
   }
   std::string table3() const {
     return (test_support::source_dir() / "data" / "paper-table3.csv").string();

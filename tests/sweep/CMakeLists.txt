@@ -1,5 +1,6 @@
 # Tests of sweeps, statistics, shards, merge and the Slurm job array.
 hribench_test(sweep_expansion_test sweep_expansion_test.cpp)
+hribench_test(input_messages_test input_messages_test.cpp)
 hribench_test(sweep_stats_test sweep_stats_test.cpp)
 hribench_test(sweep_run_test sweep_run_test.cpp)
 hribench_test(sweep_physics_test sweep_physics_test.cpp)

@@ -14,8 +14,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "hribench/sweep/expansion.h"
 #include "hribench/sweep/results.h"
-#include "hribench/sweep/spec.h"
 #include "test_support.h"
 
 namespace fs = std::filesystem;

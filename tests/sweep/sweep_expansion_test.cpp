@@ -10,7 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "hribench/core/scenario_yaml.h"
-#include "hribench/sweep/spec.h"
+#include "hribench/sweep/expansion.h"
 #include "hribench/sweep/stats.h"
 #include "test_support.h"
 

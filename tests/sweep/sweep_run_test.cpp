@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "hribench/sweep/expansion.h"
 #include "hribench/sweep/merge.h"
 #include "hribench/sweep/results.h"
 #include "hribench/sweep/runner.h"
-#include "hribench/sweep/spec.h"
 #include "test_support.h"
 
 namespace fs = std::filesystem;

@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "hribench/sweep/expansion.h"
 #include "hribench/sweep/report.h"
 #include "hribench/sweep/results.h"
-#include "hribench/sweep/spec.h"
 #include "hribench/sweep/stats.h"
 
 namespace hribench::sweep {

@@ -32,18 +32,7 @@ void split(const std::string& line, std::vector<std::string>& fields, std::vecto
   }
 }
 
-std::string where(const std::string& source, int line, int column) {
-  if (line <= 0) return source;
-  return column > 0 ? fmt::format("{}:{}:{}", source, line, column)
-                    : fmt::format("{}:{}", source, line);
-}
-
 }  // namespace
-
-CsvError::CsvError(const std::string& source, int line, int column, const std::string& message)
-    : std::runtime_error(where(source, line, column) + ": " + message),
-      line_(line),
-      column_(column) {}
 
 std::optional<size_t> CsvTable::find(const std::string& name) const {
   for (size_t i = 0; i < header.size(); ++i) {

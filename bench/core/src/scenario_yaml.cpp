@@ -5,14 +5,6 @@
 // Cross-field rules (min_range_m < max_range_m, free start positions, ...) follow the tables.
 #include "hribench/core/scenario_yaml.h"
 
-#include <algorithm>
-#include <cctype>
-#include <cerrno>
-#include <charconv>
-#include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <limits>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -20,134 +12,12 @@
 
 #include <fmt/format.h>
 
-#include "hribench/io/files.h"
-
 namespace hribench::core {
-
-ScenarioError::ScenarioError(std::string file, int line, int column, std::string message)
-    : std::runtime_error(line > 0 ? fmt::format("{}:{}:{}: {}", file, line, column, message)
-                                  : fmt::format("{}: {}", file, message)),
-      file_(std::move(file)),
-      line_(line),
-      column_(column),
-      message_(std::move(message)) {}
-
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-/// Valid interval of a number; each end open or closed, infinite ends allowed.
-struct Range {
-  double lo = -kInf;
-  double hi = kInf;
-  bool lo_open = false;
-  bool hi_open = false;
-};
-constexpr Range kAnyFinite{};
-/// (0, hi]
-constexpr Range positive_up_to(double hi) {
-  return {0.0, hi, true, false};
-}
-/// [lo, hi]
-constexpr Range closed(double lo, double hi) {
-  return {lo, hi, false, false};
-}
-/// (lo, hi)
-constexpr Range open(double lo, double hi) {
-  return {lo, hi, true, true};
-}
-
-/// Shortest text that reads back as the same double.
-std::string format_number(double v) {
-  return fmt::format("{}", v);
-}
-
-/// Optimal-string-alignment edit distance, for "did you mean" hints.
-size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
-  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    }
-  }
-  return d[a.size()][b.size()];
-}
-
-/// "(expected: a, b, c)" plus "; did you mean 'b'?" when one name is close to `got`.
-std::string expected_list(std::string_view got, std::span<const std::string_view> names) {
-  std::string list;
-  std::string_view best;
-  size_t best_d = std::numeric_limits<size_t>::max();
-  for (const auto name : names) {
-    if (!list.empty()) list += ", ";
-    list += name;
-    const size_t d = edit_distance(got, name);
-    if (d < best_d) {
-      best_d = d;
-      best = name;
-    }
-  }
-  std::string out = fmt::format("(expected: {})", list);
-  // close: one edit, or at most half the length of the shorter name
-  if (best_d <= 1 || 2 * best_d <= std::min(got.size(), best.size())) {
-    out += fmt::format("; did you mean '{}'?", best);
-  }
-  return out;
-}
-
-/// Whether a scalar was written as a string: quoted, or tagged !!str.
-bool is_string_scalar(const YAML::Node& n) {
-  return n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str";
-}
-
-/// What a node holds, for "got ..." in messages.
-std::string describe(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Sequence:
-      return fmt::format("a list of {}", n.size());
-    case YAML::NodeType::Map:
-      return "a map";
-    case YAML::NodeType::Scalar:
-      return is_string_scalar(n) ? fmt::format("the string \"{}\"", n.Scalar())
-                                 : fmt::format("'{}'", n.Scalar());
-    default:
-      return "nothing";
-  }
-}
-
-/// A value to read: its node, the key it came under (where a null value is reported) and
-/// its name in messages ("speed_mps", "start[1]").
-struct Value {
-  YAML::Node node;
-  YAML::Node key;
-  std::string name;
-  /// The node an error about this value points at.
-  const YAML::Node& where() const { return node.IsNull() ? key : node; }
-};
-
-/// One key of a map.
-struct Entry {
-  std::string key;
-  Value value;
-};
-
-/// The keys of one map, checked against the allowed names.
-struct Entries {
-  YAML::Node map;  ///< The map, or the key of an empty/absent section.
-  std::vector<Entry> items;
-  const Entry* find(std::string_view key) const {
-    for (const auto& e : items) {
-      if (e.key == key) return &e;
-    }
-    return nullptr;
-  }
-};
+using Value = YamlValue;
+using Entry = YamlEntry;
+using Entries = YamlEntries;
 
 template <class S>
 class Field;
@@ -159,14 +29,11 @@ struct Section {
   std::span<const Field<S>> fields;
 };
 
-class Reader {
+/// The scenario's reader: StrictReader plus the scenario's own types and field tables.
+class Reader : public StrictReader {
  public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+  using StrictReader::StrictReader;
 
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const;
-
-  /// Checks that v is a map (null counts as empty) of allowed, unique, scalar keys.
-  Entries entries(const Value& v, const char* what, std::span<const std::string_view> keys) const;
   /// Reads the fields of `section` present in `e` into `out`; a missing required one fails.
   template <class S>
   void read_entries(const Entries& e, const Section<S>& section, S& out) const;
@@ -174,11 +41,13 @@ class Reader {
   template <class S>
   void read_fields(const Value& v, const Section<S>& section, S& out) const;
 
-  void read(const Value& v, const Range& range, double& out) const;
-  void read(const Value& v, const Range& range, uint64_t& out) const;
-  void read(const Value& v, const Range& range, std::string& out) const;
-  void read(const Value& v, const Range& range, sim::Vec2& out) const;
-  void read(const Value& v, const Range& range, controller::AlgorithmId& out) const;
+  void read(const Value& v, const Range& range, double& out) const { out = number(v, range); }
+  void read(const Value& v, const Range&, uint64_t& out) const { out = count(v); }
+  void read(const Value& v, const Range&, std::string& out) const { out = scalar(v, "a string"); }
+  void read(const Value& v, const Range& range, sim::Vec2& out) const { out = point(v, range); }
+  void read(const Value& v, const Range&, controller::AlgorithmId& out) const {
+    out = algorithm(v);
+  }
   void read(const Value& v, const Range& range, controller::ArmMapping& out) const;
   void read(const Value& v, const Range& range, sim::Leg& out) const;
   void read(const Value& v, const Range& range, sim::Box& out) const;
@@ -189,14 +58,6 @@ class Reader {
   /// A list of items; null reads as empty.
   template <class T>
   void read(const Value& v, const Range& range, std::vector<T>& out) const;
-
- private:
-  /// A scalar's text; fails with "`name` must be `kind`" for anything else.
-  const std::string& scalar(const Value& v, const char* kind) const;
-  /// One of `names`, as an index.
-  size_t choose(const Value& v, std::span<const std::string_view> names, const char* what) const;
-
-  std::string source_;
 };
 
 YAML::Node to_node(double v);
@@ -337,15 +198,6 @@ const Section<Scenario> kScenario{"the scenario", kScenarioFields};
 /// Names of the arm mappings, in the order of controller::ArmMapping.
 constexpr std::string_view kArmMappingNames[] = {"geometric", "paper"};
 
-/// Names of the registered algorithms, in the order of controller::AlgorithmId.
-std::vector<std::string_view> algorithm_names() {
-  std::vector<std::string_view> names;
-  for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
-    names.emplace_back(controller::algorithm_name(static_cast<controller::AlgorithmId>(i)));
-  }
-  return names;
-}
-
 template <class S>
 std::vector<std::string_view> keys_of(const Section<S>& section) {
   std::vector<std::string_view> keys;
@@ -362,44 +214,13 @@ YAML::Node write_fields(const Section<S>& section, const S& s) {
 
 // --- reading --------------------------------------------------------------------------
 
-void Reader::fail(const YAML::Node& at, const std::string& message) const {
-  const YAML::Mark mark = at.IsDefined() ? at.Mark() : YAML::Mark::null_mark();
-  if (mark.line < 0) throw ScenarioError(source_, 0, 0, message);
-  throw ScenarioError(source_, mark.line + 1, mark.column + 1, message);
-}
-
-Entries Reader::entries(const Value& v, const char* what,
-                        std::span<const std::string_view> keys) const {
-  Entries e{v.where(), {}};
-  if (v.node.IsNull()) return e;
-  if (!v.node.IsMap()) {
-    fail(v.where(), fmt::format("{} must be a map, got {}", v.name, describe(v.node)));
-  }
-  for (auto it = v.node.begin(); it != v.node.end(); ++it) {
-    const YAML::Node key = it->first;  // a copy: `it->` returns a temporary proxy
-    if (!key.IsScalar()) {
-      fail(key, fmt::format("a key in {} must be a name, got {}", what, describe(key)));
-    }
-    const std::string& name = key.Scalar();
-    if (std::find(keys.begin(), keys.end(), name) == keys.end()) {
-      fail(key, fmt::format("unknown key '{}' in {} {}", name, what, expected_list(name, keys)));
-    }
-    if (const Entry* first = e.find(name)) {
-      fail(key, fmt::format("duplicate key '{}' in {} (first at line {})", name, what,
-                            first->value.key.Mark().line + 1));
-    }
-    e.items.push_back({name, {it->second, key, name}});
-  }
-  return e;
-}
-
 template <class S>
 void Reader::read_entries(const Entries& e, const Section<S>& section, S& out) const {
   for (const auto& f : section.fields) {
     if (const Entry* entry = e.find(f.key())) {
       f.read(*this, entry->value, out);
     } else if (f.required()) {
-      fail(e.map, fmt::format("missing required key '{}' in {}", f.key(), section.what));
+      fail_missing(e, f.key(), section.what);
     }
   }
 }
@@ -408,100 +229,6 @@ template <class S>
 void Reader::read_fields(const Value& v, const Section<S>& section, S& out) const {
   const std::vector<std::string_view> keys = keys_of(section);
   read_entries(entries(v, section.what, keys), section, out);
-}
-
-const std::string& Reader::scalar(const Value& v, const char* kind) const {
-  if (!v.node.IsScalar()) {
-    fail(v.where(), fmt::format("{} must be {}, got {}", v.name, kind, describe(v.node)));
-  }
-  return v.node.Scalar();
-}
-
-void Reader::read(const Value& v, const Range& range, double& out) const {
-  const std::string& text = scalar(v, "a number");
-  if (is_string_scalar(v.node)) {
-    fail(v.node, fmt::format("{} must be a number, got {}", v.name, describe(v.node)));
-  }
-  // YAML's own spellings of infinity and NaN, then plain decimal or exponent notation
-  std::string lower(text);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (lower == ".inf" || lower == "+.inf" || lower == "-.inf" || lower == ".nan") {
-    fail(v.node, fmt::format("{} must be a finite number, got {}", v.name, text));
-  }
-  std::string_view digits(text);
-  if (digits.size() > 1 && digits[0] == '+') digits.remove_prefix(1);
-  double x = 0.0;
-  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), x);
-  if (ec == std::errc::result_out_of_range) {
-    fail(v.node, fmt::format("{} is out of the range of a double: {}", v.name, text));
-  }
-  if (ec != std::errc() || end != digits.data() + digits.size() || digits[0] == '+') {
-    fail(v.node, fmt::format("{} must be a number, got '{}'", v.name, text));
-  }
-  if (!std::isfinite(x))
-    fail(v.node, fmt::format("{} must be a finite number, got {}", v.name, text));
-  // report the violated end of the range
-  if (x < range.lo || (range.lo_open && x == range.lo)) {
-    fail(v.node, fmt::format("{} must be {} {}, got {}", v.name,
-                             range.lo_open ? ">" : ">=", format_number(range.lo), text));
-  }
-  if (x > range.hi || (range.hi_open && x == range.hi)) {
-    fail(v.node, fmt::format("{} must be {} {}, got {}", v.name,
-                             range.hi_open ? "<" : "<=", format_number(range.hi), text));
-  }
-  out = x;
-}
-
-void Reader::read(const Value& v, const Range&, uint64_t& out) const {
-  const std::string& text = scalar(v, "a non-negative integer");
-  std::string_view digits(text);
-  if (digits.size() > 1 && digits[0] == '+') digits.remove_prefix(1);
-  const bool all_digits = !digits.empty() && std::all_of(digits.begin(), digits.end(), [](char c) {
-    return c >= '0' && c <= '9';
-  });
-  if (is_string_scalar(v.node) || !all_digits) {
-    fail(v.node,
-         fmt::format("{} must be a non-negative integer, got {}", v.name, describe(v.node)));
-  }
-  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), out);
-  if (ec != std::errc()) {
-    fail(v.node, fmt::format("{} must be at most {}, got {}", v.name,
-                             std::numeric_limits<uint64_t>::max(), text));
-  }
-}
-
-void Reader::read(const Value& v, const Range&, std::string& out) const {
-  out = scalar(v, "a string");
-}
-
-void Reader::read(const Value& v, const Range& range, sim::Vec2& out) const {
-  if (!v.node.IsSequence() || v.node.size() != 2) {
-    fail(v.where(),
-         fmt::format("{} must be a list of 2 numbers [x, y], got {}", v.name, describe(v.node)));
-  }
-  for (int i = 0; i < 2; ++i) {
-    const YAML::Node& item = v.node[static_cast<size_t>(i)];
-    read({item, item, fmt::format("{}[{}]", v.name, i)}, range, out[i]);
-  }
-}
-
-size_t Reader::choose(const Value& v, std::span<const std::string_view> names,
-                      const char* what) const {
-  const std::string& text = scalar(v, "a name");
-  const auto it = std::find(names.begin(), names.end(), text);
-  if (it == names.end()) {
-    fail(v.node, fmt::format("unknown {} '{}' {}", what, text, expected_list(text, names)));
-  }
-  return static_cast<size_t>(it - names.begin());
-}
-
-void Reader::read(const Value& v, const Range&, controller::AlgorithmId& out) const {
-  const std::string& text = scalar(v, "an algorithm name");
-  if (!controller::find_algorithm(text.c_str(), &out)) {
-    const std::vector<std::string_view> names = algorithm_names();
-    fail(v.node, fmt::format("unknown algorithm '{}' {}", text, expected_list(text, names)));
-  }
 }
 
 void Reader::read(const Value& v, const Range&, controller::ArmMapping& out) const {
@@ -679,12 +406,7 @@ void check_free(const Reader& r, const Scenario& s, const YAML::Node& root, cons
 }
 
 void check_rules(const Reader& r, const YAML::Node& root, const Scenario& s) {
-  if (!is_valid_name(s.name)) {
-    r.fail(locate(root, "name"),
-           fmt::format("name must be 1 to 128 of the characters A-Z a-z 0-9 . _ - (it names "
-                       "output directories), got '{}'",
-                       s.name));
-  }
+  r.check_name(locate(root, "name"), s.name);
   if (s.humans.empty()) r.fail(locate(root, "humans"), "humans must list at least one person");
   if (!(s.sensors.min_range_m < s.sensors.max_range_m)) {
     r.fail(locate(root, "sensors", {"max_range_m", "min_range_m"}),
@@ -711,13 +433,6 @@ void check_rules(const Reader& r, const YAML::Node& root, const Scenario& s) {
 
 }  // namespace
 
-bool is_valid_name(const std::string& name) {
-  if (name.empty() || name == "." || name == ".." || name.size() > 128) return false;
-  return std::all_of(name.begin(), name.end(), [](unsigned char c) {
-    return std::isalnum(c) != 0 || c == '.' || c == '_' || c == '-';
-  });
-}
-
 Scenario parse_scenario(const YAML::Node& root, const std::string& source) {
   const Reader reader(source);
   if (!root.IsDefined() || root.IsNull()) reader.fail(root, "the scenario is empty");
@@ -740,8 +455,7 @@ Scenario parse_scenario_text(const std::string& text, const std::string& source)
   try {
     docs = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
-    throw ScenarioError(source, e.mark.line + 1, e.mark.column + 1,
-                        fmt::format("YAML syntax error: {}", e.msg));
+    throw syntax_error(e, source);
   }
   if (docs.empty()) throw ScenarioError(source, 0, 0, "the scenario is empty");
   if (docs.size() > 1) {
@@ -753,19 +467,7 @@ Scenario parse_scenario_text(const std::string& text, const std::string& source)
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw ScenarioError(path, 0, 0, "cannot read the scenario: it is a directory");
-  }
-  errno = 0;
-  const std::optional<std::string> text = io::read_file(path);
-  if (!text) {
-    throw ScenarioError(path, 0, 0,
-                        errno != 0
-                            ? fmt::format("cannot open the scenario: {}", std::strerror(errno))
-                            : std::string("cannot read the scenario"));
-  }
-  return parse_scenario_text(*text, path);
+  return parse_scenario_text(read_yaml_file(path, "scenario"), path);
 }
 
 YAML::Node scenario_to_yaml(const Scenario& scenario) {

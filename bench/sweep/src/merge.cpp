@@ -7,9 +7,9 @@
 #include "hribench/core/scenario_yaml.h"
 #include "hribench/core/version.h"
 #include "hribench/io/files.h"
+#include "hribench/sweep/expansion.h"
 #include "hribench/sweep/report.h"
 #include "hribench/sweep/results.h"
-#include "hribench/sweep/spec.h"
 
 namespace hribench::sweep {
 

@@ -75,10 +75,6 @@ bool parse_size(const std::string& text, size_t* out) {
 
 }  // namespace
 
-ResultsError::ResultsError(const std::string& file, int line, const std::string& message)
-    : std::runtime_error(line > 0 ? fmt::format("{}:{}: {}", file, line, message)
-                                  : fmt::format("{}: {}", file, message)) {}
-
 const std::vector<std::string>& result_metric_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;

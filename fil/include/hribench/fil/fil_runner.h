@@ -11,19 +11,20 @@
 #define HRIBENCH_FIL_FIL_RUNNER_H_
 
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 
 #include "hribench/controller/telemetry.h"
+#include "hribench/core/input_error.h"
 #include "hribench/core/scenario.h"
 #include "hribench/core/world_driver.h"
 
 namespace hribench::fil {
 
-/// A firmware that cannot be loaded or does not behave (never starts, crashes).
-class FilError : public std::runtime_error {
+/// A firmware that cannot be loaded or does not behave (never starts, crashes): bad input
+/// to the bench, reported as the message alone (it names the firmware file itself).
+class FilError : public core::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  explicit FilError(const std::string& message) : core::InputError("", 0, 0, message) {}
 };
 
 /// What the harness saw besides the run's outputs.

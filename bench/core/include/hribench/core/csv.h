@@ -4,23 +4,17 @@
 #define HRIBENCH_CORE_CSV_H_
 
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "hribench/core/input_error.h"
+
 namespace hribench::core {
 
-/// A bad table. what() is "FILE:LINE:COLUMN: MESSAGE"; ":COLUMN" is left out when it is 0
-/// and ":LINE:COLUMN" when the line is 0 (the whole file is at fault).
-class CsvError : public std::runtime_error {
+/// A bad table: an InputError ("FILE:LINE:COLUMN: MESSAGE", the unknown parts left out).
+class CsvError : public InputError {
  public:
-  /// `source` names the file; `line` and `column` are 1-based, 0 when unknown.
-  CsvError(const std::string& source, int line, int column, const std::string& message);
-  int line() const { return line_; }      ///< 1-based; 0 when the whole file is at fault.
-  int column() const { return column_; }  ///< 1-based character column; 0 when unknown.
-
- private:
-  int line_, column_;
+  using InputError::InputError;
 };
 
 /// A parsed table: fields kept as text, numbers parsed on request.

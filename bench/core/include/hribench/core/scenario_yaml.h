@@ -1,38 +1,24 @@
 // Scenario files: strict YAML in, Scenario out, and back.
 //
 // Strict means: an unknown key, a wrong type, a missing required key or an impossible value
-// is an error that names the file, line and column (1-based) of the offending node.
+// is an error that names the file, line and column (1-based) of the offending node
+// (strict_yaml.h reads the nodes; this file holds the scenario's schema).
 #ifndef HRIBENCH_CORE_SCENARIO_YAML_H_
 #define HRIBENCH_CORE_SCENARIO_YAML_H_
 
-#include <stdexcept>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
 
 #include "hribench/core/scenario.h"
+#include "hribench/core/strict_yaml.h"
 
 namespace hribench::core {
 
-/// A bad scenario. what() is "FILE:LINE:COLUMN: MESSAGE" (":LINE:COLUMN" left out when the
-/// node has no position, e.g. a node built in code).
-class ScenarioError : public std::runtime_error {
- public:
-  ScenarioError(std::string file, int line, int column, std::string message);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }      ///< 1-based; 0 when unknown.
-  int column() const { return column_; }  ///< 1-based; 0 when unknown.
-  const std::string& message() const { return message_; }
-
- private:
-  std::string file_;
-  int line_, column_;
-  std::string message_;
-};
-
-/// Whether `name` may name a scenario or sweep: 1 to 128 of A-Z a-z 0-9 . _ - and not "."
-/// or "..". Names become output folders and figure titles, so nothing else is allowed.
-bool is_valid_name(const std::string& name);
+/// A bad scenario: the strict YAML layer's error, under the name scenario callers know.
+/// what() is "FILE:LINE:COLUMN: MESSAGE" (":LINE:COLUMN" left out when the node has no
+/// position, e.g. a node built in code).
+using ScenarioError = YamlError;
 
 /// Reads and validates a scenario file. Throws ScenarioError.
 Scenario load_scenario_file(const std::string& path);

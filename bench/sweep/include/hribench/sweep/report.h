@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "hribench/sweep/expansion.h"
 #include "hribench/sweep/results.h"
-#include "hribench/sweep/spec.h"
 #include "hribench/sweep/stats.h"
 
 namespace hribench::sweep {

@@ -8,20 +8,21 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "hribench/core/input_error.h"
 #include "hribench/core/world_driver.h"
-#include "hribench/sweep/spec.h"
+#include "hribench/sweep/expansion.h"
 
 namespace hribench::sweep {
 
-/// A results file that is not what the sweep writes. what() is "FILE:LINE: MESSAGE"
+/// A results file that is not what the sweep writes: an InputError "FILE:LINE: MESSAGE"
 /// (":LINE" left out when the whole file is at fault).
-class ResultsError : public std::runtime_error {
+class ResultsError : public core::InputError {
  public:
-  ResultsError(const std::string& file, int line, const std::string& message);
+  ResultsError(const std::string& file, int line, const std::string& message)
+      : core::InputError(file, line, 0, message) {}
 };
 
 /// Number of leading columns before the varied paths: run_id, point_id, algorithm, seed.

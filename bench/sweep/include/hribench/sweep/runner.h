@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "hribench/sweep/expansion.h"
 #include "hribench/sweep/results.h"
-#include "hribench/sweep/spec.h"
 
 namespace hribench::sweep {
 
