@@ -45,3 +45,8 @@ add_test(NAME golden_check_catches_every_change
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden_selftest.sh ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh
           ${PROJECT_SOURCE_DIR}/scenarios ${CMAKE_CURRENT_SOURCE_DIR}/golden/runs.csv
           ${CMAKE_CURRENT_BINARY_DIR}/golden_selftest)
+
+# bad input of every kind: one message form, exit status 2, nothing written
+hribench_test(input_errors_cli_test input_errors_cli_test.cpp)
+target_compile_definitions(input_errors_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>")
+add_dependencies(input_errors_cli_test hribench)
