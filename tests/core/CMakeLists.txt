@@ -1,3 +1,4 @@
 hribench_test(scenario_run_test scenario_run_test.cpp)
 hribench_test(scenario_yaml_test scenario_yaml_test.cpp)
 hribench_test(native_timing_test native_timing_test.cpp)
+hribench_test(trace_test trace_test.cpp)

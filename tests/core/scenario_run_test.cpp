@@ -86,10 +86,8 @@ TEST(ScenarioRun, BaseMovesStraightAwayFromTheStimulatedSensorAndStopsOnceClear)
       s.humans.push_back(standing_in_front_of(k, 0.3));
       const RunOutput r = run_native(s, true);
       // last trace row: robot position
-      const std::string& csv = r.trace_csv;
-      const size_t last = csv.rfind('\n', csv.size() - 2);
-      double t, x, y;
-      ASSERT_EQ(std::sscanf(csv.c_str() + last + 1, "%lf,%lf,%lf", &t, &x, &y), 3);
+      ASSERT_FALSE(r.trace.empty());
+      const double x = r.trace.back().position_m.x(), y = r.trace.back().position_m.y();
       const double moved_deg = std::atan2(y, x) / kDeg;
       const double away_deg = controller::kSensorBearingDeg[k] + 180.0;
       EXPECT_NEAR(std::remainder(moved_deg - away_deg, 360.0), 0.0, 0.01) << "sensor " << k + 1;
@@ -156,10 +154,12 @@ TEST(ScenarioRun, SameRunTwiceGivesIdenticalBytes) {
   s.sensors.noise_sd_m = 0.02;
   s.sensors.dropout_prob = 0.1;
   const RunOutput a = run_native(s), b = run_native(s);
-  EXPECT_EQ(a.trace_csv, b.trace_csv);
+  EXPECT_EQ(trace_csv(a.trace, a.num_humans), trace_csv(b.trace, b.num_humans));
   EXPECT_EQ(summary_json(a).dump(), summary_json(b).dump());
   s.seed = 2;
-  EXPECT_NE(run_native(s).trace_csv, a.trace_csv);  // and the seed matters
+  const RunOutput c = run_native(s);
+  EXPECT_NE(trace_csv(c.trace, c.num_humans),
+            trace_csv(a.trace, a.num_humans));  // and the seed matters
 }
 
 TEST(ScenarioRun, SummarySaysTheRunWasNative) {
@@ -182,9 +182,8 @@ TEST(ScenarioRun, RobotBackedAgainstAWallMovesAwayFromItAndNeverEntersIt) {
     s.obstacles.push_back({{-0.40, -2.0}, {-0.30, 2.0}});
     s.humans.push_back(standing_in_front_of(0, 3.0));
     const RunOutput r = run_native(s, true);
-    double t, x, y;
-    const size_t last = r.trace_csv.rfind('\n', r.trace_csv.size() - 2);
-    ASSERT_EQ(std::sscanf(r.trace_csv.c_str() + last + 1, "%lf,%lf,%lf", &t, &x, &y), 3);
+    ASSERT_FALSE(r.trace.empty());
+    const double x = r.trace.back().position_m.x();
     EXPECT_GT(x - 0.25 - (-0.30), 0.45);  // rim to wall, about the safe distance
     EXPECT_GE(r.summary.base_moves, 1);
     EXPECT_EQ(r.summary.contacts, 0);
@@ -209,8 +208,9 @@ TEST(ScenarioRun, TraceHasOneRowPerLogPeriodIncludingBothEnds) {
   Scenario s = base_scenario(kArmFirst, 2.0);
   s.humans.push_back(standing_in_front_of(0, 2.0));
   const RunOutput r = run_native(s);
-  const auto rows = std::count(r.trace_csv.begin(), r.trace_csv.end(), '\n');
-  EXPECT_EQ(rows, 1 + 201);
+  ASSERT_EQ(r.trace.size(), 201u);
+  EXPECT_EQ(r.trace.front().t_us, 0);
+  EXPECT_EQ(r.trace.back().t_us, 2'000'000);
 }
 
 }  // namespace

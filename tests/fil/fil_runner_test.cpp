@@ -123,8 +123,9 @@ TEST(FilRunner, WithoutAConfigurationTheFirmwareRunsItsDefaultsAfterTheTimeout) 
 TEST(FilRunner, TheSameRunGivesTheSameBytes) {
   const core::Scenario s = person_at_sensor(2, 0.2, ctl::AlgorithmId::kArmFirst, 2.0);
   const auto a = run_fil(s, kElf), b = run_fil(s, kElf);
-  EXPECT_FALSE(a.run.trace_csv.empty());
-  EXPECT_EQ(a.run.trace_csv, b.run.trace_csv);
+  EXPECT_FALSE(a.run.trace.empty());
+  EXPECT_EQ(core::trace_csv(a.run.trace, a.run.num_humans),
+            core::trace_csv(b.run.trace, b.run.num_humans));
   EXPECT_EQ(a.stats.cycles, b.stats.cycles);
 }
 

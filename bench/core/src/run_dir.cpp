@@ -80,7 +80,9 @@ std::string events_csv(const RunOutput& run) {
 
 void write_run_dir(const std::filesystem::path& dir, const RunOutput& run) {
   std::filesystem::create_directories(dir);
-  if (!run.trace_csv.empty()) io::write_file_atomic(dir / "trace.csv", run.trace_csv);
+  if (!run.trace.empty()) {
+    io::write_file_atomic(dir / "trace.csv", trace_csv(run.trace, run.num_humans));
+  }
   io::write_file_atomic(dir / "events.csv", events_csv(run));
   io::write_file_atomic(dir / "summary.json", summary_json(run).dump(2) + "\n");
 }

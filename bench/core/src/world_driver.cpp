@@ -18,18 +18,19 @@ WorldDriver::WorldDriver(const Scenario& scenario, const sim::WorldModel& model,
     : model_(model),
       state_(sim::make_state(model, scenario.seed)),
       metrics_(model, scenario.robot.safe_distance_m),
+      trace_(trace),
       end_us_(to_us(scenario.duration_s)),
       step_us_(std::max<int64_t>(1, to_us(model.max_step_s))),
       log_us_(std::max<int64_t>(1, to_us(scenario.log_period_s))),
       next_log_us_(0) {
-  if (trace) trace_.emplace(model.humans.size());
   log_row();
 }
 
 void WorldDriver::log_row() {
   while (next_log_us_ <= state_.t_us) {
     if (trace_ && next_log_us_ == state_.t_us) {
-      trace_->row(model_, state_, readings_, metrics_.clearance_m(), metrics_.arm_clearance_m());
+      rows_.push_back(make_trace_row(model_, state_, readings_, metrics_.clearance_m(),
+                                     metrics_.arm_clearance_m()));
     }
     next_log_us_ += log_us_;
   }
@@ -68,7 +69,8 @@ RunOutput WorldDriver::finish(const Scenario& scenario) {
   out.seed = scenario.seed;
   out.safe_distance_m = scenario.robot.safe_distance_m;
   out.summary = metrics_.finish(state_);
-  if (trace_) out.trace_csv = trace_->text();
+  out.trace = std::move(rows_);
+  out.num_humans = model_.humans.size();
   out.events = metrics_.events();
   return out;
 }

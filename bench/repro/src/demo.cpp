@@ -44,7 +44,7 @@ DemoResult run_demo(const std::vector<core::Scenario>& scenarios,
   DemoResult result;
   std::filesystem::create_directories(out_dir);
   for (const core::Scenario& base : scenarios) {
-    std::vector<core::RunOutput> outputs;
+    std::vector<FigureRun> figure_runs;
     std::vector<std::string> dirs;
     for (controller::AlgorithmId id : algorithms) {
       core::Scenario s = base;
@@ -54,13 +54,13 @@ DemoResult run_demo(const std::vector<core::Scenario>& scenarios,
       run.dir = out_dir / name;
       run.output = core::run_native(s, true);
       core::write_run_dir(run.dir, run.output);
-      run.figures = draw_run_figures(run.dir, s, run.output, options);
-      outputs.push_back(run.output);
+      figure_runs.push_back(figure_run(run.output));
+      run.figures = draw_run_figures(run.dir, s, figure_runs.back(), options);
       dirs.push_back(name);
       result.runs.push_back(std::move(run));
     }
-    result.comparisons.push_back(
-        draw_comparison_figure(out_dir / (base.name + "-compare"), base, outputs, dirs, options));
+    result.comparisons.push_back(draw_comparison_figure(out_dir / (base.name + "-compare"), base,
+                                                        figure_runs, dirs, options));
   }
 
   // the paper's section III-A: Table III repeated on the simulated base

@@ -1,33 +1,64 @@
 // trace.csv: one row per log period of simulated time (the output contract, README).
+// A run keeps its trace as typed rows (TraceRow); trace_csv only serialises them, and
+// read_trace_csv is the one way back from a trace.csv on disk.
 #ifndef HRIBENCH_CORE_TRACE_H_
 #define HRIBENCH_CORE_TRACE_H_
 
 #include <array>
+#include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "hribench/controller/platform.h"
 #include "hribench/sim/world.h"
 
 namespace hribench::core {
 
-/// Builds trace.csv in memory; rows are appended by the run's driver.
-class TraceWriter {
- public:
-  /// Writes the header for `num_humans` people.
-  explicit TraceWriter(size_t num_humans);
+/// One row of trace.csv: the world at one instant, in SI units (drives in -100..100).
+struct TraceRow {
+  int64_t t_us = 0;                ///< Simulated time, µs (printed as t_s, 0.01 s).
+  sim::Vec2 position_m{0.0, 0.0};  ///< Robot centre, world frame, m.
+  double heading_rad = 0.0;        ///< Robot heading, counter-clockwise from +x, rad.
+  /// Wheel drives, -kFullDrive..kFullDrive (printed as wheel1..3 in -1..1).
+  std::array<int8_t, controller::kNumWheels> drive{};
+  double servo1_deg = 90.0;       ///< Servo 1 angle, degrees (90: upright).
+  double servo2_deg = 90.0;       ///< Servo 2 angle, degrees (90: upright).
+  sim::Vec2 arm_tip_m{0.0, 0.0};  ///< Arm tip projected on the floor, world frame, m.
+  bool arm_reacting = false;      ///< Either servo is commanded away from upright.
+  /// Each sensor's latest range, m; nullopt when it had no echo (an empty field).
+  std::array<std::optional<double>, controller::kNumSensors> reading_m{};
+  double clearance_m = 0.0;         ///< Rim to the nearest person's surface, m.
+  double arm_clearance_m = 0.0;     ///< Arm tip to the nearest person's surface, m.
+  std::vector<sim::Vec2> people_m;  ///< Each person's centre, world frame, m (h1, h2, ...).
 
-  /// Appends the row for the current state. `readings` are the sensors' latest ranges.
-  void row(const sim::WorldModel& model, const sim::WorldState& state,
-           const std::array<std::optional<double>, controller::kNumSensors>& readings,
-           double clearance_m, double arm_clearance_m);
-
-  /// The whole CSV text so far.
-  const std::string& text() const { return text_; }
-
- private:
-  std::string text_;
+  bool operator==(const TraceRow&) const = default;
 };
+
+/// The row for the current world state. `readings` are the sensors' latest ranges.
+TraceRow make_trace_row(const sim::WorldModel& model, const sim::WorldState& state,
+                        const std::array<std::optional<double>, controller::kNumSensors>& readings,
+                        double clearance_m, double arm_clearance_m);
+
+/// trace.csv for `num_humans` people: the header, then one line per row. Every row must
+/// hold `num_humans` people.
+std::string trace_csv(const std::vector<TraceRow>& rows, size_t num_humans);
+
+/// Time `t_us` as trace.csv prints it (0.01 s) and reading that text back gives it, s.
+double printed_t_s(int64_t t_us);
+
+/// `row` with every value rounded as trace.csv prints it (t to 0.01 s, positions to 0.1 mm,
+/// heading to 1e-5 rad, servos to 0.1°, readings to 1 mm, clearances to 0.1 mm), exactly as
+/// reading the printed text back gives it. Figures are computed from printed rows, so a
+/// figure drawn from a run in memory and one drawn later from its trace.csv agree to the
+/// byte.
+TraceRow as_printed(const TraceRow& row);
+
+/// Reads a trace.csv that trace_csv wrote: its columns exactly (any number of people), every
+/// field a number except empty readings. Throws CsvError "FILE:LINE:COL: ..." when the file
+/// cannot be read, a column is missing or out of place, or a field is not a number.
+std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path);
 
 }  // namespace hribench::core
 

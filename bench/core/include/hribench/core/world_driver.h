@@ -24,7 +24,8 @@ struct RunOutput {
   uint64_t seed = 1;
   double safe_distance_m = 0.5;
   Summary summary;
-  std::string trace_csv;  ///< Empty when the run was not traced.
+  std::vector<TraceRow> trace;  ///< One row per log period; empty when not traced.
+  size_t num_humans = 0;        ///< People in the scenario: trace.csv's h columns.
   std::vector<ActuatorEvent> events;
   /// What ran the controller: "native" (the host build, run_native) or "fil" (the firmware
   /// ELF on simavr). summary.json carries it, so a result says how it was made.
@@ -36,7 +37,7 @@ struct RunOutput {
 /// so they are scored and logged the same way.
 class WorldDriver {
  public:
-  /// `model` must outlive the driver. With `trace` off no trace text is built.
+  /// `model` must outlive the driver. With `trace` off no trace rows are kept.
   WorldDriver(const Scenario& scenario, const sim::WorldModel& model, bool trace);
 
   /// Advances to t_us (clamped to the end of the run). Physics steps lie on the global
@@ -72,7 +73,8 @@ class WorldDriver {
   const sim::WorldModel& model_;
   sim::WorldState state_;
   Metrics metrics_;
-  std::optional<TraceWriter> trace_;
+  bool trace_;
+  std::vector<TraceRow> rows_;
   std::array<std::optional<double>, controller::kNumSensors> readings_{};
   int64_t end_us_, step_us_, log_us_, next_log_us_;
 };

@@ -13,7 +13,8 @@
 #include "hribench/plot/gnuplot.h"
 #include "hribench/repro/coverage.h"
 #include "hribench/repro/drive.h"
-#include "hribench/repro/figures.h"
+#include "hribench/repro/figure_data.h"
+#include "hribench/repro/panels.h"
 #include "hribench/repro/theory.h"
 
 namespace hribench::repro {

@@ -1,0 +1,132 @@
+// trace.csv: what one row prints, the way back from the file, and what a bad file says.
+#include "hribench/core/trace.h"
+
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "hribench/core/csv.h"
+#include "hribench/core/runner.h"
+#include "hribench/core/scenario_yaml.h"
+#include "test_support.h"
+
+namespace hribench::core {
+namespace {
+
+constexpr const char* kHeader1 =
+    "t_s,robot_x_m,robot_y_m,robot_heading_rad,wheel1,wheel2,wheel3,servo1_deg,servo2_deg,"
+    "arm_tip_x_m,arm_tip_y_m,arm_reacting,s1_m,s2_m,s3_m,s4_m,s5_m,s6_m,clearance_m,"
+    "arm_clearance_m,h1_x_m,h1_y_m\n";
+
+TraceRow example_row() {
+  TraceRow r;
+  r.t_us = 1'230'000;
+  r.position_m = {0.12346, -0.5};
+  r.heading_rad = 0.785398163;
+  r.drive = {0, 100, -100};
+  r.servo1_deg = 90.0;
+  r.servo2_deg = 45.26;
+  r.arm_tip_m = {0.1, 0.2};
+  r.arm_reacting = true;
+  r.reading_m = {0.4567, std::nullopt, 4.0, std::nullopt, std::nullopt, 0.02};
+  r.clearance_m = 0.3;
+  r.arm_clearance_m = -0.01;
+  r.people_m = {{1.0, 2.0}};
+  return r;
+}
+
+TEST(Trace, OneRowPrintsEachValueAtItsPrecision) {
+  // t to 0.01 s, positions to 0.1 mm, heading 1e-5 rad, wheels -1..1, servos 0.1 deg,
+  // readings 1 mm with an empty field for no echo
+  EXPECT_EQ(trace_csv({example_row()}, 1),
+            std::string(kHeader1) +
+                "1.23,0.1235,-0.5000,0.78540,0.00,1.00,-1.00,90.0,45.3,0.1000,0.2000,1,"
+                "0.457,,4.000,,,0.020,0.3000,-0.0100,1.0000,2.0000\n");
+}
+
+TEST(Trace, NoRowsIsTheHeaderAlone) {
+  std::string header = kHeader1;
+  header.erase(header.find(",h1_x_m,h1_y_m"), std::string(",h1_x_m,h1_y_m").size());
+  EXPECT_EQ(trace_csv({}, 0), header);
+  EXPECT_EQ(trace_csv({}, 1), kHeader1);
+}
+
+class TraceFile : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = test_support::fresh_dir("trace"); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path write(const std::string& text) {
+    const std::filesystem::path p = dir_ / "trace.csv";
+    test_support::write(p, text);
+    return p;
+  }
+  // what read_trace_csv says about `text`, "" when it reads it
+  std::string error_of(const std::string& text) {
+    try {
+      read_trace_csv(write(text));
+    } catch (const CsvError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(TraceFile, WrittenThenReadGivesTheRowsAsPrinted) {
+  Scenario s =
+      load_scenario_file((test_support::source_dir() / "scenarios" / "paper-s1.yaml").string());
+  s.duration_s = 6.0;
+  const RunOutput run = run_native(s, true);
+  ASSERT_EQ(run.trace.size(), 601u);
+  const std::string text = trace_csv(run.trace, run.num_humans);
+  const std::vector<TraceRow> back = read_trace_csv(write(text));
+  ASSERT_EQ(back.size(), run.trace.size());
+  for (size_t i = 0; i < back.size(); ++i) {
+    ASSERT_EQ(back[i], as_printed(run.trace[i])) << "row " << i;
+    // within the printed precision of the value itself
+    EXPECT_NEAR(back[i].position_m.x(), run.trace[i].position_m.x(), 0.5e-4);
+    EXPECT_NEAR(back[i].heading_rad, run.trace[i].heading_rad, 0.5e-5);
+  }
+  EXPECT_EQ(trace_csv(back, run.num_humans), text);  // and the same bytes again
+}
+
+TEST_F(TraceFile, TheExampleRowReadsBack) {
+  const std::vector<TraceRow> back = read_trace_csv(write(trace_csv({example_row()}, 1)));
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].t_us, 1'230'000);
+  EXPECT_EQ(back[0].drive[1], 100);
+  EXPECT_EQ(back[0].drive[2], -100);
+  EXPECT_DOUBLE_EQ(back[0].servo2_deg, 45.3);
+  EXPECT_TRUE(back[0].arm_reacting);
+  EXPECT_FALSE(back[0].reading_m[1].has_value());
+  EXPECT_DOUBLE_EQ(*back[0].reading_m[0], 0.457);
+  ASSERT_EQ(back[0].people_m.size(), 1u);
+  EXPECT_DOUBLE_EQ(back[0].people_m[0].y(), 2.0);
+}
+
+TEST_F(TraceFile, AMissingColumnNamesItsPlaceInTheHeader) {
+  std::string header = kHeader1;
+  header.erase(header.find("robot_heading_rad,"), std::string("robot_heading_rad,").size());
+  const std::string where = (dir_ / "trace.csv").string();
+  // robot_heading_rad was the 4th name, at character 25; wheel1 now stands there
+  EXPECT_EQ(error_of(header).rfind(where + ":1:25: expected column 'robot_heading_rad' here", 0),
+            0u)
+      << error_of(header);
+}
+
+TEST_F(TraceFile, ABadNumberNamesItsLineAndColumn) {
+  std::string text = trace_csv({example_row(), example_row()}, 1);
+  // line 3 is the second row; its robot_y_m "-0.5000" starts at character 13
+  const size_t at = text.find("-0.5000", text.find('\n', text.find('\n') + 1));
+  text.replace(at, 7, "-0.5x00");
+  EXPECT_EQ(error_of(text),
+            (dir_ / "trace.csv").string() + ":3:13: column 'robot_y_m': '-0.5x00' is not a number");
+}
+
+TEST_F(TraceFile, AMissingFileSaysSo) {
+  EXPECT_THROW(read_trace_csv(dir_ / "none.csv"), CsvError);
+}
+
+}  // namespace
+}  // namespace hribench::core
