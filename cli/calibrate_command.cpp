@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "hribench/core/csv.h"
 #include "hribench/io/files.h"
+#include "hribench/plot/figure_report.h"
 #include "hribench/repro/calibration.h"
 
 namespace hribench::cli {
@@ -70,7 +71,7 @@ void calibrate(const CalibrateArgs& args) {
              repro::platform_yaml(fit));
   fmt::print("Wrote:\n  {}\n  {}\n", (dir / "calibration.json").string(),
              (dir / "platform.yaml").string());
-  print_figure_files(fig, ", calibration-data.csv");
+  plot::print_figure_files(fig, ", calibration-data.csv");
 }
 
 void add_calibrate_command(CLI::App& app) {

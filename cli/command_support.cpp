@@ -60,13 +60,4 @@ void print_run_line(const std::filesystem::path& dir, const core::RunOutput& run
       s.reaction_latency_s ? fmt::format("{:.3f} s", *s.reaction_latency_s) : "n/a");
 }
 
-void print_figure_files(const plot::FigureFiles& figure, const std::string& also) {
-  if (figure.drawn) {
-    fmt::print("  {} (+ .svg, .gp{})\n", figure.png.string(), also);
-  } else {
-    fmt::print("  {} and its data (no image)\n", figure.script.string());
-    fmt::print(stderr, "hribench: {}\n", figure.problem);
-  }
-}
-
 }  // namespace hribench::cli

@@ -1,5 +1,6 @@
 // Pieces the subcommands share: loading a scenario with command-line overrides, the
-// default output directory, the one-line report of a run.
+// default output directory, the one-line report of a run. (The report of a figure is
+// plot::print_figure_files, hribench/plot/figure_report.h.)
 #ifndef HRIBENCH_CLI_COMMAND_SUPPORT_H_
 #define HRIBENCH_CLI_COMMAND_SUPPORT_H_
 
@@ -12,7 +13,6 @@
 
 #include "hribench/core/scenario.h"
 #include "hribench/core/world_driver.h"
-#include "hribench/plot/gnuplot.h"
 
 namespace hribench::cli {
 
@@ -31,10 +31,6 @@ core::Scenario load_scenario(const std::string& path, const ScenarioOverrides& o
 
 /// out/<scenario-name>-<algorithm>.
 std::filesystem::path default_run_dir(const core::Scenario& scenario);
-
-/// Prints "  PNG (+ .svg, .gp`also`)" for a drawn figure; else "  SCRIPT and its data (no
-/// image)" and, on stderr, why gnuplot did not draw it. `also` names extra files, ", a.csv".
-void print_figure_files(const plot::FigureFiles& figure, const std::string& also = "");
 
 /// Prints "DIR: N contacts, min clearance X m, ..." for a finished run.
 void print_run_line(const std::filesystem::path& dir, const core::RunOutput& run);

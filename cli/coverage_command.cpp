@@ -10,6 +10,7 @@
 #include "command_support.h"
 #include "commands.h"
 #include "hribench/io/files.h"
+#include "hribench/plot/figure_report.h"
 #include "hribench/repro/coverage.h"
 
 namespace hribench::cli {
@@ -63,7 +64,7 @@ void coverage(const CoverageArgs& args) {
   fmt::print("\nEvery bearing is seen up to {:.3f} m of clearance.\n",
              j["full_coverage_below_m"].get<double>());
   fmt::print("Wrote:\n  {}\n", (dir / "coverage.json").string());
-  print_figure_files(fig, ", coverage-grid.dat, coverage-ring.csv");
+  plot::print_figure_files(fig, ", coverage-grid.dat, coverage-ring.csv");
 }
 
 void add_coverage_command(CLI::App& app) {

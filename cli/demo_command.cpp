@@ -14,6 +14,7 @@
 #include "command_support.h"
 #include "commands.h"
 #include "hribench/controller/algorithms.h"
+#include "hribench/plot/figure_report.h"
 #include "hribench/plot/gnuplot.h"
 #include "hribench/repro/demo.h"
 
@@ -45,11 +46,7 @@ std::filesystem::path find_scenarios_dir(const std::string& given) {
 
 void print_figures(const std::vector<plot::FigureFiles>& figures, const std::string& indent) {
   for (const plot::FigureFiles& f : figures) {
-    if (f.drawn) {
-      fmt::print("{}{} (+ .svg, .gp)\n", indent, f.png.string());
-    } else {
-      fmt::print("{}{} (script and data, no image)\n", indent, f.script.string());
-    }
+    fmt::print("{}{}\n", indent, plot::figure_listing_line(f));
   }
 }
 

@@ -13,6 +13,7 @@
 #include "command_support.h"
 #include "commands.h"
 #include "hribench/io/files.h"
+#include "hribench/plot/figure_report.h"
 #include "hribench/repro/drive.h"
 
 namespace hribench::cli {
@@ -88,7 +89,7 @@ void drive(const DriveArgs& args) {
     worst = std::max(worst, std::abs(r.diff_cm));
   }
   fmt::print("largest |diff| {:.2f} cm\nWrote:\n  {}\n", worst, (dir / "table3.csv").string());
-  print_figure_files(fig);
+  plot::print_figure_files(fig);
 }
 
 void add_drive_command(CLI::App& app) {
