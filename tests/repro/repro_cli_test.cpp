@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -144,6 +145,58 @@ TEST_F(ReproCli, DemoWithoutGnuplotWritesDataAndScriptsAndNamesThem) {
   EXPECT_TRUE(fs::exists(dir_ / "demo" / "paper-s2-base-first" / "paths.gp"));
   EXPECT_FALSE(fs::exists(dir_ / "demo" / "paper-s2-base-first" / "paths.png"));
   EXPECT_TRUE(fs::exists(dir_ / "demo" / "theory" / "theory.csv"));
+}
+
+TEST_F(ReproCli, FiguresOfARunDirectoryAreTheDemosBytes) {
+  const std::string scenarios = (test_support::source_dir() / "scenarios").string();
+  ASSERT_EQ(run("demo --scenarios '" + scenarios + "' --out demo", kNoGnuplot).status, 0);
+  ASSERT_EQ(run("run '" + scenarios + "/paper-s1.yaml' --algorithm base-first --out r").status, 0);
+  const Result f =
+      run("figures r --scenario '" + scenarios + "/paper-s1.yaml' --out f", kNoGnuplot);
+  ASSERT_EQ(f.status, 0) << f.err;
+  EXPECT_NE(f.out.find("f/paths.gp and its data (no image)"), std::string::npos) << f.out;
+  const Result in_place = run("figures r --scenario '" + scenarios + "/paper-s1.yaml'", kNoGnuplot);
+  ASSERT_EQ(in_place.status, 0) << in_place.err;
+  const fs::path demo = dir_ / "demo" / "paper-s1-base-first";
+  for (const char* name : {"paths.gp", "clearance.gp", "reaction.gp", "steps.csv", "motion.csv",
+                           "circles.csv", "cones.csv", "trace.csv"}) {
+    const std::string want = test_support::read(demo / name);
+    ASSERT_FALSE(want.empty()) << name;
+    EXPECT_EQ(test_support::read(dir_ / "f" / name), want) << name;
+    EXPECT_EQ(test_support::read(dir_ / "r" / name), want) << name;
+  }
+}
+
+TEST_F(ReproCli, FiguresOfBadInputExitTwoAndWriteNothing) {
+  const std::string s1 = (test_support::source_dir() / "scenarios" / "paper-s1.yaml").string();
+  const std::string s2 = (test_support::source_dir() / "scenarios" / "paper-s2.yaml").string();
+  ASSERT_EQ(run("run '" + s1 + "' --out r").status, 0);
+  // a bad number in the first row's robot_x_m (line 2, after "0.00,")
+  std::string trace = test_support::read(dir_ / "r" / "trace.csv");
+  const size_t row = trace.find('\n') + 1;
+  trace[row + 5] = 'z';
+  fs::create_directories(dir_ / "bad");
+  fs::copy_file(dir_ / "r" / "summary.json", dir_ / "bad" / "summary.json");
+  fs::copy_file(dir_ / "r" / "events.csv", dir_ / "bad" / "events.csv");
+  test_support::write(dir_ / "bad" / "trace.csv", trace);
+  struct Case {
+    std::string args, message;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"figures bad --scenario '" + s1 + "' --out x",
+            "bad/trace.csv:2:6: column 'robot_x_m': "},
+           {"figures r --scenario '" + s2 + "' --out x",
+            "scenario 'paper-s2', but r/summary.json says the run is of 'paper-s1'"},
+           {"figures nowhere --scenario '" + s1 + "' --out x", "nowhere: not a run directory"},
+           {"figures r --out x", "--scenario is required"},
+       }) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "x")) << c.args;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "bad" / "paths.gp"));
+  EXPECT_FALSE(fs::exists(dir_ / "r" / "paths.gp"));
 }
 
 }  // namespace
