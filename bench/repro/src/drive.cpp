@@ -15,21 +15,12 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 }  // namespace
 
-// Table III of the paper: test number, drive time (ms), distance travelled (cm).
-const std::array<PaperTable3Row, 12> kPaperTable3 = {{
-    {1, 2000, 38.0},
-    {2, 2000, 38.5},
-    {3, 2000, 40.0},
-    {4, 2500, 50.5},
-    {5, 2500, 50.0},
-    {6, 2500, 50.5},
-    {7, 3000, 59.5},
-    {8, 3000, 59.0},
-    {9, 3000, 59.5},
-    {10, 5500, 110.5},
-    {11, 5500, 111.0},
-    {12, 5500, 111.0},
-}};
+// Table III of the paper: test number, drive time (ms), distance travelled (cm). The rows
+// come from data/paper-table3.csv, the one copy of the table, at configure time.
+constexpr PaperTable3Row kPaperTable3Rows[] = {
+#include "paper_table3_rows.inc"
+};
+const std::span<const PaperTable3Row> kPaperTable3 = kPaperTable3Rows;
 
 std::optional<controller::Primitive> find_primitive(std::string_view name) {
   for (uint8_t i = 0; i < controller::kNumPrimitives; ++i) {

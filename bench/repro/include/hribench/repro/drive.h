@@ -3,9 +3,9 @@
 #ifndef HRIBENCH_REPRO_DRIVE_H_
 #define HRIBENCH_REPRO_DRIVE_H_
 
-#include <array>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -45,8 +45,9 @@ struct PaperTable3Row {
   double dd_cm;  ///< Distance measured, cm.
 };
 
-/// The paper's Table III (section III-A), verbatim.
-extern const std::array<PaperTable3Row, 12> kPaperTable3;
+/// The paper's Table III (section III-A), verbatim: its twelve rows, read from
+/// data/paper-table3.csv when the build is configured.
+extern const std::span<const PaperTable3Row> kPaperTable3;
 
 /// One row of the simulated Table III.
 struct Table3Result {
