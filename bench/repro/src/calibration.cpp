@@ -8,6 +8,7 @@
 
 #include "hribench/core/csv.h"
 #include "hribench/io/files.h"
+#include "hribench/plot/style.h"
 
 namespace hribench::repro {
 
@@ -121,7 +122,7 @@ set multiplot
 # data and fits
 set origin 0, 0.34
 set size 1, 0.66
-set lmargin 10; set rmargin 3
+{side_margins}
 set xrange [0:{xmax}]
 set yrange [0:*]
 set format x ''
@@ -129,11 +130,11 @@ set ylabel 'distance travelled (cm)'
 set grid
 set key top left box opaque font ',10'
 set title 'Base speed from drive time: {n} runs'
-plot v*x + b with lines lw 2 lc rgb '#1f77b4' \
+plot v*x + b with lines lw 2 lc rgb '{blue}' \
        title sprintf('least squares: %.5f cm/ms × (Δt − %.0f ms)', v, -b/v), \
-     m*x with lines dt 2 lw 1.5 lc rgb '#7f7f7f' \
+     m*x with lines dt 2 lw 1.5 lc rgb '{grey}' \
        title sprintf('mean of ratios: %.4f cm/ms × Δt', m), \
-     '{name}-data.csv' using 'dt_ms':'dd_cm' with points pt 7 ps 1 lc rgb '#d62728' \
+     '{name}-data.csv' using 'dt_ms':'dd_cm' with points pt 7 ps 1 lc rgb '{red}' \
        title 'measured'
 # residuals
 set origin 0, 0
@@ -145,14 +146,17 @@ set ylabel 'residual (cm)'
 set yrange [-{rmax}:{rmax}]
 set ytics {rstep}
 set key off
-plot 0 with lines lc rgb '#1f77b4' notitle, \
-     '{name}-data.csv' using 'dt_ms':'residual_cm' with impulses lw 2 lc rgb '#d62728' notitle, \
-     '' using 'dt_ms':'residual_cm' with points pt 7 ps 1 lc rgb '#d62728' notitle
+plot 0 with lines lc rgb '{blue}' notitle, \
+     '{name}-data.csv' using 'dt_ms':'residual_cm' with impulses lw 2 lc rgb '{red}' notitle, \
+     '' using 'dt_ms':'residual_cm' with points pt 7 ps 1 lc rgb '{red}' notitle
 unset multiplot
 )",
       fmt::arg("v", fit.speed_cm_per_ms), fmt::arg("b", fit.intercept_cm),
       fmt::arg("m", fit.mean_ratio_cm_per_ms), fmt::arg("xmax", x_max), fmt::arg("n", fit.n),
-      fmt::arg("name", name), fmt::arg("rmax", r_max), fmt::arg("rstep", r_max > 2.0 ? 1.0 : 0.5));
+      fmt::arg("name", name), fmt::arg("rmax", r_max), fmt::arg("rstep", r_max > 2.0 ? 1.0 : 0.5),
+      fmt::arg("blue", plot::style::kBlue), fmt::arg("grey", plot::style::kGrey),
+      fmt::arg("red", plot::style::kRed),
+      fmt::arg("side_margins", plot::style::kStackedSideMargins));
   return plot::draw_figure(stem, body, plot::FigureSize{640, 560, 11});
 }
 

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "hribench/io/files.h"
+#include "hribench/plot/style.h"
 
 namespace hribench::repro {
 namespace {
@@ -174,8 +175,8 @@ plot::FigureFiles draw_coverage_figure(const std::filesystem::path& stem, Sensor
   for (int k = 0; k < controller::kNumSensors; ++k) {
     const double a = controller::kSensorBearingDeg[k] * kDegToRad;
     sensors += fmt::format(
-        "set label {} 'S{}' at {:.4f},{:.4f} center front font ',11' tc rgb '#000000'\n", k + 1,
-        k + 1, (rho_max + 0.14) * std::cos(a), (rho_max + 0.14) * std::sin(a));
+        "set label {} 'S{}' at {:.4f},{:.4f} center front font ',11' tc rgb '{}'\n", k + 1, k + 1,
+        (rho_max + 0.14) * std::cos(a), (rho_max + 0.14) * std::sin(a), plot::style::kBlack);
   }
   const double d_rho = base_m + ring.clearance_m + r_m;
   const std::string body = fmt::format(
@@ -186,7 +187,7 @@ set bmargin at screen 0.13; set tmargin at screen 0.87
 set view map
 set size ratio -1
 set pm3d map corners2color c1
-set palette defined (0 '#eeeeee', 0.999 '#eeeeee', 1 '#9ecae1', 1.999 '#9ecae1', 2 '#2171b5', 3 '#08306b')
+set palette defined (0 '{light_grey}', 0.999 '{light_grey}', 1 '{pale_blue}', 1.999 '{pale_blue}', 2 '{mid_blue}', 3 '{navy}')
 set cbrange [0:3]
 set cbtics ('0' 0.5, '1' 1.5, '2' 2.5) scale 0
 set cblabel 'sensors that see the person' offset 1.5,0
@@ -198,12 +199,12 @@ set ylabel "person's centre y, left (m)"
 set xtics 0.5
 set ytics 0.5
 set title sprintf('(a) person of radius %.2f m: who sees them', {r})
-{sensors}set label 20 sprintf('%.2f m', {d}) at {d_rho}*cos(45*pi/180), {d_rho}*sin(45*pi/180) offset 0.6,0.6 front font ',10' tc rgb '#d62728'
-set object 1 circle at 0,0 size {base} front fs solid 1.0 border lc rgb '#000000' fc rgb '#ffffff' lw 1.5
+{sensors}set label 20 sprintf('%.2f m', {d}) at {d_rho}*cos(45*pi/180), {d_rho}*sin(45*pi/180) offset 0.6,0.6 front font ',10' tc rgb '{red}'
+set object 1 circle at 0,0 size {base} front fs solid 1.0 border lc rgb '{black}' fc rgb '{white}' lw 1.5
 set label 21 'robot' at 0,0 center front font ',9'
 set parametric
 set urange [0:2*pi]
-splot '{name}-grid.dat' using 3:4:5 with pm3d notitle,       {d_rho}*cos(u), {d_rho}*sin(u), 0 with lines dt 2 lw 2 lc rgb '#d62728' notitle
+splot '{name}-grid.dat' using 3:4:5 with pm3d notitle,       {d_rho}*cos(u), {d_rho}*sin(u), 0 with lines dt 2 lw 2 lc rgb '{red}' notitle
 unset parametric
 unset object 1
 unset label
@@ -223,16 +224,21 @@ set ylabel 'fraction of bearings seen'
 set grid
 set title '(b) coverage of the circle at each clearance'
 set key bottom right nobox width -4
-set arrow 1 from {d},0 to {d},1.05 nohead dt 2 lw 2 lc rgb '#d62728' back
-set label 2 sprintf('%.2f m: %.1f %%, gaps %.1f°', {d}, 100*{frac}, {gap}) at {d},{frac} point pt 7 lc rgb '#d62728' offset 0.8,-1.2 front
-plot '{name}-ring.csv' using 'clearance_m':'covered_fraction' with lines lw 2 lc rgb '#2171b5' title 'seen by ≥ 1 sensor', \
-     0.5 with lines dt 3 lw 1.5 lc rgb '#555555' title 'six 30° cones: 1/2 of the circle'
+set arrow 1 from {d},0 to {d},1.05 nohead dt 2 lw 2 lc rgb '{red}' back
+set label 2 sprintf('%.2f m: %.1f %%, gaps %.1f°', {d}, 100*{frac}, {gap}) at {d},{frac} point pt 7 lc rgb '{red}' offset 0.8,-1.2 front
+plot '{name}-ring.csv' using 'clearance_m':'covered_fraction' with lines lw 2 lc rgb '{mid_blue}' title 'seen by ≥ 1 sensor', \
+     0.5 with lines dt 3 lw 1.5 lc rgb '{dark_grey}' title 'six 30° cones: 1/2 of the circle'
 unset multiplot
 )gp",
       fmt::arg("rmax", rmax), fmt::arg("r", r_m), fmt::arg("sensors", sensors),
       fmt::arg("base", base_m), fmt::arg("name", name), fmt::arg("d_rho", d_rho),
       fmt::arg("cmax", max_clearance_m), fmt::arg("d", ring.clearance_m),
-      fmt::arg("frac", ring.covered_fraction), fmt::arg("gap", ring.largest_gap_deg));
+      fmt::arg("frac", ring.covered_fraction), fmt::arg("gap", ring.largest_gap_deg),
+      fmt::arg("light_grey", plot::style::kLightGrey),
+      fmt::arg("pale_blue", plot::style::kPaleBlue), fmt::arg("mid_blue", plot::style::kMidBlue),
+      fmt::arg("navy", plot::style::kNavy), fmt::arg("red", plot::style::kRed),
+      fmt::arg("black", plot::style::kBlack), fmt::arg("white", plot::style::kWhite),
+      fmt::arg("dark_grey", plot::style::kDarkGrey));
   return plot::draw_figure(stem, body, plot::FigureSize{1000, 500, 12});
 }
 

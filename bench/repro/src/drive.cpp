@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "hribench/io/files.h"
+#include "hribench/plot/style.h"
 #include "hribench/sim/world.h"
 
 namespace hribench::repro {
@@ -108,7 +109,7 @@ set multiplot
 # distance against drive time
 set origin 0, 0.34
 set size 1, 0.66
-set lmargin 10; set rmargin 3
+{side_margins}
 set xrange [0:6000]
 set yrange [0:130]
 set format x ''
@@ -116,11 +117,11 @@ set ylabel 'distance travelled (cm)'
 set grid
 set key top left box opaque font ',10'
 set title 'Table III: paper (real robot) and simulation, primitive {prim}'
-plot '{name}-curve.csv' using 'dt_ms':'sim_dd_cm' with lines lw 2 lc rgb '#1f77b4' \
+plot '{name}-curve.csv' using 'dt_ms':'sim_dd_cm' with lines lw 2 lc rgb '{blue}' \
        title sprintf('simulation: v = %.4f m/s, τ = %.0f ms', {v}, {tau_ms}), \
-     '{table}' using 'dt_ms':'paper_dd_cm' with points pt 6 ps 1.3 lw 1.5 lc rgb '#d62728' \
+     '{table}' using 'dt_ms':'paper_dd_cm' with points pt 6 ps 1.3 lw 1.5 lc rgb '{red}' \
        title 'paper, Table III', \
-     '' using 'dt_ms':'sim_dd_cm' with points pt 7 ps 0.6 lc rgb '#1f77b4' \
+     '' using 'dt_ms':'sim_dd_cm' with points pt 7 ps 0.6 lc rgb '{blue}' \
        title 'simulation at the paper''s Δt'
 # difference
 set origin 0, 0
@@ -133,14 +134,17 @@ set yrange [-2:2]
 set ytics 1
 set key bottom right box opaque
 set style fill transparent solid 0.15 noborder
-plot '+' using 1:(-1.5):(1.5) with filledcurves lc rgb '#2ca02c' title '±1.5 cm', \
-     0 with lines lc rgb '#7f7f7f' notitle, \
-     '{table}' using 'dt_ms':'diff_cm' with points pt 7 ps 1 lc rgb '#d62728' notitle
+plot '+' using 1:(-1.5):(1.5) with filledcurves lc rgb '{green}' title '±1.5 cm', \
+     0 with lines lc rgb '{grey}' notitle, \
+     '{table}' using 'dt_ms':'diff_cm' with points pt 7 ps 1 lc rgb '{red}' notitle
 unset multiplot
 )",
       fmt::arg("name", name), fmt::arg("table", table3_file),
       fmt::arg("prim", controller::kPrimitives[static_cast<uint8_t>(p)].name),
-      fmt::arg("v", platform.top_speed_mps), fmt::arg("tau_ms", platform.spin_up_tau_s * 1000.0));
+      fmt::arg("v", platform.top_speed_mps), fmt::arg("tau_ms", platform.spin_up_tau_s * 1000.0),
+      fmt::arg("blue", plot::style::kBlue), fmt::arg("red", plot::style::kRed),
+      fmt::arg("green", plot::style::kGreen), fmt::arg("grey", plot::style::kGrey),
+      fmt::arg("side_margins", plot::style::kStackedSideMargins));
   return plot::draw_figure(stem, body, plot::FigureSize{640, 560, 11});
 }
 

@@ -9,6 +9,7 @@
 #include "hribench/core/native_board.h"
 #include "hribench/core/runner.h"
 #include "hribench/io/files.h"
+#include "hribench/plot/style.h"
 #include "hribench/sim/sonar.h"
 
 namespace hribench::repro {
@@ -218,7 +219,7 @@ plot::FigureFiles draw_theory_figure(const std::filesystem::path& stem,
       R"(set datafile separator ','
 set datafile missing ''
 VTOP = {vtop}
-armc = '#d62728'; basec = '#1f77b4'
+armc = '{red}'; basec = '{blue}'
 set multiplot layout 1,2 margins 0.09, 0.98, 0.14, 0.8 spacing 0.09 title 'Head-on approach: the model (bands: earliest to latest detection) beside simulated runs' font ',13'
 set grid
 set style fill transparent solid 0.25 noborder
@@ -230,8 +231,8 @@ set xlabel sprintf('person speed v (m/s); V = %.4f m/s, the base top speed', VTO
 set xrange [0:VTOP*1.05]
 set yrange [{ylo}:{d}+0.01]
 set xtics 0.05
-set arrow 1 from VTOP, graph 0 to VTOP, graph 1 nohead dt 2 lc rgb '#555555'
-set label 1 'V' at VTOP, graph 1 offset 0,0.6 center tc rgb '#555555'
+set arrow 1 from VTOP, graph 0 to VTOP, graph 1 nohead dt 2 lc rgb '{dark_grey}'
+set label 1 'V' at VTOP, graph 1 offset 0,0.6 center tc rgb '{dark_grey}'
 set key at graph 0.02, graph 0.14 left bottom box opaque font ',10'
 plot '{name}-curve.csv' using 'v_mps':'arm_clear_worst_m':'arm_clear_best_m' with filledcurves lc rgb armc title 'theory, arm-first', \
      '' using 'v_mps':'base_clear_worst_m':'base_clear_best_m' with filledcurves lc rgb basec title 'theory, base-first', \
@@ -257,7 +258,9 @@ plot '{name}-curve.csv' using 'v_mps':'arm_contact_best_s':'arm_contact_worst_s'
 unset multiplot
 )",
       fmt::arg("vtop", v_top), fmt::arg("d", ma.safe_distance_m), fmt::arg("name", name),
-      fmt::arg("rows", rows_file), fmt::arg("vmax", max_speed_mps), fmt::arg("ylo", y_lo));
+      fmt::arg("rows", rows_file), fmt::arg("vmax", max_speed_mps), fmt::arg("ylo", y_lo),
+      fmt::arg("red", plot::style::kRed), fmt::arg("blue", plot::style::kBlue),
+      fmt::arg("dark_grey", plot::style::kDarkGrey));
   return plot::draw_figure(stem, body, plot::FigureSize{1000, 460, 12});
 }
 
