@@ -150,11 +150,13 @@ std::set<std::string> names_in(const fs::path& dir) {
 TEST(RunDir, WritesTheThreeFilesWholeAndNothingElse) {
   const fs::path dir = test_support::fresh_dir("run-dir") / "nested" / "run";
   RunOutput r = hand_made_run();
-  r.trace_csv = "t_s,x_m\n0.000,1.000\n";
+  TraceRow row;
+  row.t_us = 10'000;
+  r.trace = {TraceRow{}, row};
   r.events = {arm_event(250'000, 45, 90)};
   write_run_dir(dir, r);  // creates the missing parents too
   EXPECT_EQ(names_in(dir), (std::set<std::string>{"events.csv", "summary.json", "trace.csv"}));
-  EXPECT_EQ(test_support::read(dir / "trace.csv"), r.trace_csv);
+  EXPECT_EQ(test_support::read(dir / "trace.csv"), trace_csv(r.trace, r.num_humans));
   EXPECT_EQ(test_support::read(dir / "events.csv"), events_csv(r));
   EXPECT_EQ(test_support::read(dir / "summary.json"), summary_json(r).dump(2) + "\n");
   fs::remove_all(dir.parent_path().parent_path());
@@ -170,13 +172,15 @@ TEST(RunDir, AnUntracedRunWritesNoTrace) {
 TEST(RunDir, RewritingADirectoryReplacesItsFilesAndLeavesNoTemporaries) {
   const fs::path dir = test_support::fresh_dir("run-dir-again");
   RunOutput r = hand_made_run();
-  r.trace_csv = "first\n";
+  r.trace = {TraceRow{}};
   write_run_dir(dir, r);
-  r.trace_csv = "second\n";
+  TraceRow later;
+  later.t_us = 20'000;
+  r.trace = {later};
   r.seed = 8;
   write_run_dir(dir, r);
   EXPECT_EQ(names_in(dir), (std::set<std::string>{"events.csv", "summary.json", "trace.csv"}));
-  EXPECT_EQ(test_support::read(dir / "trace.csv"), "second\n");
+  EXPECT_EQ(test_support::read(dir / "trace.csv"), trace_csv({later}, r.num_humans));
   EXPECT_NE(test_support::read(dir / "summary.json").find("\"seed\": 8"), std::string::npos);
   fs::remove_all(dir);
 }

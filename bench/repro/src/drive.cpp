@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "hribench/io/files.h"
+#include "hribench/plot/style.h"
 #include "hribench/sim/world.h"
 
 namespace hribench::repro {
@@ -15,21 +16,12 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 }  // namespace
 
-// Table III of the paper: test number, drive time (ms), distance travelled (cm).
-const std::array<PaperTable3Row, 12> kPaperTable3 = {{
-    {1, 2000, 38.0},
-    {2, 2000, 38.5},
-    {3, 2000, 40.0},
-    {4, 2500, 50.5},
-    {5, 2500, 50.0},
-    {6, 2500, 50.5},
-    {7, 3000, 59.5},
-    {8, 3000, 59.0},
-    {9, 3000, 59.5},
-    {10, 5500, 110.5},
-    {11, 5500, 111.0},
-    {12, 5500, 111.0},
-}};
+// Table III of the paper: test number, drive time (ms), distance travelled (cm). The rows
+// come from data/paper-table3.csv, the one copy of the table, at configure time.
+constexpr PaperTable3Row kPaperTable3Rows[] = {
+#include "paper_table3_rows.inc"
+};
+const std::span<const PaperTable3Row> kPaperTable3 = kPaperTable3Rows;
 
 std::optional<controller::Primitive> find_primitive(std::string_view name) {
   for (uint8_t i = 0; i < controller::kNumPrimitives; ++i) {
@@ -117,7 +109,7 @@ set multiplot
 # distance against drive time
 set origin 0, 0.34
 set size 1, 0.66
-set lmargin 10; set rmargin 3
+{side_margins}
 set xrange [0:6000]
 set yrange [0:130]
 set format x ''
@@ -125,11 +117,11 @@ set ylabel 'distance travelled (cm)'
 set grid
 set key top left box opaque font ',10'
 set title 'Table III: paper (real robot) and simulation, primitive {prim}'
-plot '{name}-curve.csv' using 'dt_ms':'sim_dd_cm' with lines lw 2 lc rgb '#1f77b4' \
+plot '{name}-curve.csv' using 'dt_ms':'sim_dd_cm' with lines lw 2 lc rgb '{blue}' \
        title sprintf('simulation: v = %.4f m/s, τ = %.0f ms', {v}, {tau_ms}), \
-     '{table}' using 'dt_ms':'paper_dd_cm' with points pt 6 ps 1.3 lw 1.5 lc rgb '#d62728' \
+     '{table}' using 'dt_ms':'paper_dd_cm' with points pt 6 ps 1.3 lw 1.5 lc rgb '{red}' \
        title 'paper, Table III', \
-     '' using 'dt_ms':'sim_dd_cm' with points pt 7 ps 0.6 lc rgb '#1f77b4' \
+     '' using 'dt_ms':'sim_dd_cm' with points pt 7 ps 0.6 lc rgb '{blue}' \
        title 'simulation at the paper''s Δt'
 # difference
 set origin 0, 0
@@ -142,14 +134,17 @@ set yrange [-2:2]
 set ytics 1
 set key bottom right box opaque
 set style fill transparent solid 0.15 noborder
-plot '+' using 1:(-1.5):(1.5) with filledcurves lc rgb '#2ca02c' title '±1.5 cm', \
-     0 with lines lc rgb '#7f7f7f' notitle, \
-     '{table}' using 'dt_ms':'diff_cm' with points pt 7 ps 1 lc rgb '#d62728' notitle
+plot '+' using 1:(-1.5):(1.5) with filledcurves lc rgb '{green}' title '±1.5 cm', \
+     0 with lines lc rgb '{grey}' notitle, \
+     '{table}' using 'dt_ms':'diff_cm' with points pt 7 ps 1 lc rgb '{red}' notitle
 unset multiplot
 )",
       fmt::arg("name", name), fmt::arg("table", table3_file),
       fmt::arg("prim", controller::kPrimitives[static_cast<uint8_t>(p)].name),
-      fmt::arg("v", platform.top_speed_mps), fmt::arg("tau_ms", platform.spin_up_tau_s * 1000.0));
+      fmt::arg("v", platform.top_speed_mps), fmt::arg("tau_ms", platform.spin_up_tau_s * 1000.0),
+      fmt::arg("blue", plot::style::kBlue), fmt::arg("red", plot::style::kRed),
+      fmt::arg("green", plot::style::kGreen), fmt::arg("grey", plot::style::kGrey),
+      fmt::arg("side_margins", plot::style::kStackedSideMargins));
   return plot::draw_figure(stem, body, plot::FigureSize{640, 560, 11});
 }
 
