@@ -9,8 +9,13 @@ set(HRIBENCH_CONTROLLER_SOURCES
 # base's typeinfo. The AVR build below compiles with -fno-rtti and proves nothing needs it.
 set(HRIBENCH_CONTROLLER_FLAGS -fno-exceptions -ffreestanding CACHE INTERNAL "")
 
+# The robot's constants without the algorithms: the platform tables (platform.h) and the
+# actuation facts the ports share (actuation.h), header-only. The simulator links only this.
+add_library(hribench_platform INTERFACE)
+target_include_directories(hribench_platform INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
 add_library(hribench_controller STATIC ${HRIBENCH_CONTROLLER_SOURCES})
-target_include_directories(hribench_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hribench_controller PUBLIC hribench_platform)
 set_target_properties(hribench_controller PROPERTIES CXX_STANDARD 14 CXX_EXTENSIONS OFF)
 target_compile_options(hribench_controller PRIVATE ${HRIBENCH_WARNINGS} ${HRIBENCH_CONTROLLER_FLAGS})
 

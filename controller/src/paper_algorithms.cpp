@@ -40,7 +40,7 @@ void PaperReactive::respond(Board& board, Response response, uint8_t sensor) {
 
 void PaperReactive::move_arm(Board& board, uint8_t sensor) {
   const ArmPose pose = arm_pose_away_from(sensor, params_.arm_mapping);
-  if (pose.servo1_deg == arm_.servo1_deg && pose.servo2_deg == arm_.servo2_deg) return;
+  if (pose == arm_) return;
   arm_ = pose;
   board.set_arm(arm_);
   board.report_state(Phase::kArmHold, sensor);

@@ -5,6 +5,7 @@
 #include <avr/io.h>
 #include <avr/sleep.h>
 
+#include "hribench/controller/actuation.h"
 #include "hribench/firmware/pins.h"
 
 namespace hribench {
@@ -121,7 +122,7 @@ uint8_t echo_int_mask(uint8_t sensor) {
 void set_enable(uint8_t motor, uint8_t duty) {
   static const uint8_t kCom[3] = {COM4A1, COM4B1, COM4C1};
   const uint8_t pin = _BV(kMotorEnable[motor].bit);
-  if (duty == 0 || duty == kEnablePwmTop) {
+  if (duty == 0 || duty == controller::kEnableDutyTop) {
     TCCR4A = static_cast<uint8_t>(TCCR4A & ~_BV(kCom[motor]));
     if (duty != 0) {
       PORTH |= pin;
@@ -297,15 +298,12 @@ void MegaBoard::set_wheels(const int8_t drive[controller::kNumWheels]) {
   uint8_t duty[controller::kNumWheels];
   for (uint8_t i = 0; i < controller::kNumWheels; ++i) {
     int16_t d = drive[i];
-    if (d > controller::kFullDrive) d = controller::kFullDrive;
-    if (d < -controller::kFullDrive) d = -controller::kFullDrive;
+    d = controller::clamp_drive(d);
     if (d > 0) dirs |= _BV(2 * i);
     if (d < 0) dirs |= _BV(2 * i + 1);
     const uint16_t mag = static_cast<uint16_t>(d < 0 ? -d : d);
     // a stopped wheel is braked: both inputs low with the enable high
-    duty[i] = d == 0 ? kEnablePwmTop
-                     : static_cast<uint8_t>((mag * kEnablePwmTop + controller::kFullDrive / 2) /
-                                            controller::kFullDrive);
+    duty[i] = d == 0 ? controller::kEnableDutyTop : controller::duty_from_drive(mag);
   }
   for (uint8_t i = 0; i < controller::kNumWheels; ++i) set_enable(i, duty[i]);
   // all six direction inputs in one write

@@ -1,6 +1,5 @@
 // The telemetry protocol shared by the firmware and the host: framing, checksum, the
-// decoder's rejection of malformed frames and its resynchronisation, and the servo pulse
-// mapping both ends use.
+// decoder's rejection of malformed frames and its resynchronisation.
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -258,21 +257,6 @@ TEST(Telemetry, EchoFieldMarksNoEchoAndKeepsRealEchoes) {
   EXPECT_EQ(echo_field(kNoEchoThresholdUs - 1), kNoEchoThresholdUs - 1);
   EXPECT_EQ(echo_field(kNoEchoThresholdUs), kEchoNone);
   EXPECT_EQ(echo_field(38000), kEchoNone);
-}
-
-TEST(ServoPulse, SpansTheMg995RangeAndInvertsForEveryDegree) {
-  // 0.5 us ticks: 500 us at 0 deg, 1500 us upright, 2500 us at 180 deg
-  EXPECT_EQ(servo_pulse_ticks(0), 1000);
-  EXPECT_EQ(servo_pulse_ticks(90), 3000);
-  EXPECT_EQ(servo_pulse_ticks(180), 5000);
-  EXPECT_EQ(servo_pulse_ticks(255), 5000);
-  for (int deg = 0; deg <= 180; ++deg) {
-    const uint32_t pulse_ns = servo_pulse_ticks(static_cast<uint8_t>(deg)) * 500u;
-    ASSERT_EQ(servo_deg_from_pulse_ns(pulse_ns), deg);
-    // a pulse measured a few cycles long or short still reads the same angle
-    ASSERT_EQ(servo_deg_from_pulse_ns(pulse_ns + 2000), deg);
-    ASSERT_EQ(servo_deg_from_pulse_ns(pulse_ns - 2000), deg);
-  }
 }
 
 }  // namespace

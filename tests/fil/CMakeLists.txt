@@ -1,4 +1,10 @@
-# Tests of the telemetry protocol, the firmware build and firmware-in-the-loop runs.
+# Tests of the firmware build, the peripheral models and firmware-in-the-loop runs.
+
+# the peripheral models, driven by hand: no ELF, no simavr
+foreach(t motor_driver_model_test servo_model_test sonar_model_test uart_model_test)
+  hribench_test(${t} ${t}.cpp)
+  target_link_libraries(${t} PRIVATE hribench_fil_models)
+endforeach()
 
 if(NOT HRIBENCH_HAVE_FIL)
   message(STATUS "hribench: firmware-in-the-loop tests skipped (no firmware or libsimavr)")

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "hribench/controller/telemetry.h"
+#include "hribench/controller/actuation.h"
 
 namespace hribench::core {
 
@@ -38,8 +38,7 @@ void NativeBoard::set_arm(controller::ArmPose pose) {
   const int64_t latch_us = ((t_us + frame_us - write_us) / frame_us + 1) * frame_us;
   while (!pending_.empty() && pending_.back().latch_us >= latch_us) pending_.pop_back();
   const controller::ArmPose last = pending_.empty() ? latched_ : pending_.back().pose;
-  if (pose.servo1_deg == last.servo1_deg && pose.servo2_deg == last.servo2_deg &&
-      pending_.empty()) {
+  if (pose == last && pending_.empty()) {
     // the servos already have it: a repeat, which the metrics still see as an answer
     world_.command_arm(pose);
   } else {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hribench/controller/actuation.h"
 #include "hribench/controller/algorithms.h"
 
 namespace hribench::core {
@@ -49,7 +50,7 @@ void WorldDriver::advance_to(int64_t t_us) {
 
 void WorldDriver::command_wheels(const int8_t drive[controller::kNumWheels]) {
   for (int i = 0; i < controller::kNumWheels; ++i) {
-    state_.drive[i] = std::clamp<int8_t>(drive[i], -controller::kFullDrive, controller::kFullDrive);
+    state_.drive[i] = static_cast<int8_t>(controller::clamp_drive(drive[i]));
   }
   metrics_.on_wheels(state_.drive.data(), state_.t_us);
 }

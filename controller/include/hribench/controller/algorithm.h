@@ -28,6 +28,16 @@ struct Params {
   ArmMapping arm_mapping = ArmMapping::kGeometric;
 };
 
+/// Field-by-field equality. (Written out: C++14 has no defaulted comparisons.)
+inline bool operator==(const Params& a, const Params& b) {
+  return a.safe_distance_mm == b.safe_distance_mm && a.arm_hold_ms == b.arm_hold_ms &&
+         a.base_hold_ms == b.base_hold_ms && a.arm_mapping == b.arm_mapping;
+}
+/// Not operator==.
+inline bool operator!=(const Params& a, const Params& b) {
+  return !(a == b);
+}
+
 /// A reactive safety algorithm. The host (firmware main loop or simulator) calls begin()
 /// once and then loop() again and again; loop() may block through the Board.
 class Algorithm {

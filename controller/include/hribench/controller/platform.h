@@ -58,6 +58,15 @@ struct ArmPose {
   uint8_t servo2_deg;
 };
 
+/// Same angles on both servos. (Written out: C++14 has no defaulted comparisons.)
+inline bool operator==(ArmPose a, ArmPose b) {
+  return a.servo1_deg == b.servo1_deg && a.servo2_deg == b.servo2_deg;
+}
+/// Not operator==.
+inline bool operator!=(ArmPose a, ArmPose b) {
+  return !(a == b);
+}
+
 /// The upright (default) arm pose.
 constexpr ArmPose kArmUpright = {kServoUprightDeg, kServoUprightDeg};
 

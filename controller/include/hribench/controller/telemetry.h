@@ -57,6 +57,15 @@ struct Config {
   Params params;                                   ///< Defaults of Params.
 };
 
+/// Same algorithm and parameters.
+inline bool operator==(const Config& a, const Config& b) {
+  return a.algorithm == b.algorithm && a.params == b.params;
+}
+/// Not operator==.
+inline bool operator!=(const Config& a, const Config& b) {
+  return !(a == b);
+}
+
 /// One decoded frame. Only the fields of `type` are meaningful.
 struct Frame {
   Type type = Type::kHello;
@@ -130,25 +139,6 @@ class Decoder {
 bool parse_payload(Type type, const uint8_t* payload, uint8_t len, Frame* out);
 
 }  // namespace telemetry
-
-/// Servo pulse width for an angle, in 0.5 us timer ticks: 500 us at 0 deg to 2500 us at
-/// 180 deg (1500 us upright), the MG995's range. The firmware programs these; firmware-in-
-/// the-loop inverts them with servo_deg_from_pulse_us.
-inline uint16_t servo_pulse_ticks(uint8_t deg) {
-  if (deg > 180) deg = 180;
-  return static_cast<uint16_t>(1000U + (static_cast<uint16_t>(deg) * 200U + 4U) / 9U);
-}
-
-/// Angle commanded by a pulse of `pulse_ns` nanoseconds, rounded to a whole degree and
-/// clamped to [0, 180]. Inverse of servo_pulse_ticks for every whole degree.
-inline uint8_t servo_deg_from_pulse_ns(uint32_t pulse_ns) {
-  if (pulse_ns <= 500000UL) return 0;
-  if (pulse_ns >= 2500000UL) return 180;
-  // (pulse - 500 us) * 180 / 2000 us, rounded
-  const uint32_t deg = ((pulse_ns - 500000UL) * 9UL + 50000UL) / 100000UL;
-  return deg > 180 ? 180 : static_cast<uint8_t>(deg);
-}
-
 }  // namespace controller
 }  // namespace hribench
 

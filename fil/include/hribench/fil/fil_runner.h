@@ -63,9 +63,6 @@ struct FilOptions {
 FilOutput run_fil(const core::Scenario& scenario, const std::string& elf_path,
                   const FilOptions& options = {});
 
-/// AVR clock of the Mega 2560, Hz.
-constexpr uint64_t kAvrHz = 16'000'000;
-
 }  // namespace hribench::fil
 
 #endif  // HRIBENCH_FIL_FIL_RUNNER_H_

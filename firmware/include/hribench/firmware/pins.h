@@ -8,6 +8,8 @@
 
 #include <stdint.h>
 
+#include "hribench/controller/actuation.h"
+
 namespace hribench {
 namespace firmware {
 
@@ -38,6 +40,8 @@ constexpr PortBit kMotorInA[3] = {{'C', 0, 37}, {'C', 2, 35}, {'C', 4, 33}};
 /// See kMotorInA.
 constexpr PortBit kMotorInB[3] = {{'C', 1, 36}, {'C', 3, 34}, {'C', 5, 32}};
 /// L293D enable inputs on the Timer4 compare outputs OC4A/OC4B/OC4C (pins 6, 7, 8; PH3..PH5).
+/// Timer4 runs 8-bit fast PWM (TOP = controller::kEnableDutyTop) at clk/64:
+/// 16 MHz / 64 / 256 = 977 Hz.
 constexpr PortBit kMotorEnable[3] = {{'H', 3, 6}, {'H', 4, 7}, {'H', 5, 8}};
 
 /// MG995 signal lines on the Timer1 compare outputs: servo 1 on OC1A (pin 11, PB5),
@@ -48,14 +52,18 @@ constexpr PortBit kServoPins[2] = {{'B', 5, 11}, {'B', 6, 12}};
 /// loop starts the simulated world's clock at this edge.
 constexpr PortBit kRunLedPin = {'B', 7, 13};
 
-/// Servo frame: 20 ms (50 Hz) in Timer1 ticks of 0.5 us (prescaler 8 at 16 MHz).
-constexpr uint16_t kServoFrameTicks = 40000;
-/// Timer1 compare C, in ticks: 3 ms into each frame, after the longest (2.5 ms) servo
-/// pulse. Its interrupt writes new pulse widths, which the next frame then carries.
-constexpr uint16_t kServoLatchTicks = 6000;
-/// Motor enable PWM: Timer4 fast PWM, 8 bit, prescaler 64: 16 MHz / 64 / 256 = 977 Hz.
-constexpr uint8_t kEnablePwmTop = 255;
-
+/// Timer1 (servo PWM) ticks per microsecond: prescaler 8 at 16 MHz, 0.5 us a tick.
+constexpr uint8_t kServoTicksPerUs = 2;
+/// Servo frame in Timer1 ticks: controller::kServoFrameUs (20 ms, 50 Hz).
+constexpr uint16_t kServoFrameTicks = controller::kServoFrameUs * kServoTicksPerUs;
+/// Timer1 compare C, in ticks: controller::kServoLatchUs (3 ms) into each frame, after the
+/// longest (2.5 ms) servo pulse. Its interrupt writes new pulse widths, which the next frame
+/// then carries.
+constexpr uint16_t kServoLatchTicks = controller::kServoLatchUs * kServoTicksPerUs;
+// the pulse widths of controller::servo_pulse_ticks are in these ticks
+static_assert(controller::servo_pulse_ticks(controller::kServoUprightDeg) ==
+                  1500 * kServoTicksPerUs,
+              "servo_pulse_ticks must count Timer1 ticks");
 }  // namespace firmware
 }  // namespace hribench
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <deque>
 
+#include "hribench/controller/actuation.h"
 #include "hribench/controller/board.h"
 #include "hribench/core/world_driver.h"
 
@@ -32,12 +33,13 @@ struct FirmwareCosts {
   int64_t state_us = 215;             ///< report_state: the State frame.
   int64_t loop_us = 190;              ///< Between two loop() passes: the Loop frame.
   /// Servo frame, us: Timer1 at 50 Hz, started with the run LED (world t = 0), so frames
-  /// start at whole multiples of it.
-  int64_t servo_frame_us = 20000;
+  /// start at whole multiples of it. Default: the firmware's, controller::kServoFrameUs.
+  int64_t servo_frame_us = controller::kServoFrameUs;
   /// Where in each frame the firmware writes new pulse widths, us: after the longest
   /// pulse. A pose set before that point rides the next frame, else the one after; the
-  /// servos know it when that frame's pulse ends (docs/timing.md).
-  int64_t servo_latch_us = 3000;
+  /// servos know it when that frame's pulse ends (docs/timing.md). Default: the
+  /// firmware's, controller::kServoLatchUs.
+  int64_t servo_latch_us = controller::kServoLatchUs;
 };
 
 /// The costs of the shipped firmware (firmware/), as measured.

@@ -12,15 +12,20 @@
 
 namespace hribench::core {
 
-/// The `robot:` section.
+/// The `robot:` section. The controller's defaults are controller::Params's, converted to
+/// SI units, so a scenario that names none runs the firmware's defaults.
 struct RobotSpec {
   sim::Vec2 start{0.0, 0.0};  ///< start: [x, y], m.
   double heading_deg = 0.0;   ///< heading_deg: initial heading, deg CCW from +x.
   controller::AlgorithmId algorithm = controller::AlgorithmId::kArmFirst;  ///< algorithm.
-  double safe_distance_m = 0.5;  ///< safe_distance_m: paper's 50 cm; (0, 4].
-  controller::ArmMapping arm_mapping = controller::ArmMapping::kGeometric;  ///< arm_mapping.
-  double arm_hold_s = 0.2;   ///< arm_hold_s: wait after a new arm pose (Params::arm_hold_ms).
-  double base_hold_s = 0.5;  ///< base_hold_s: base drive before re-measure (base_hold_ms).
+  /// safe_distance_m: paper's 50 cm; (0, 4]. Default: Params::safe_distance_mm.
+  double safe_distance_m = controller::Params{}.safe_distance_mm / 1000.0;
+  /// arm_mapping. Default: Params::arm_mapping (geometric).
+  controller::ArmMapping arm_mapping = controller::Params{}.arm_mapping;
+  /// arm_hold_s: wait after a new arm pose, s. Default: Params::arm_hold_ms (0.2 s).
+  double arm_hold_s = controller::Params{}.arm_hold_ms / 1000.0;
+  /// base_hold_s: base drive before re-measure, s. Default: Params::base_hold_ms (0.5 s).
+  double base_hold_s = controller::Params{}.base_hold_ms / 1000.0;
 
   /// Field-by-field equality.
   bool operator==(const RobotSpec&) const = default;
