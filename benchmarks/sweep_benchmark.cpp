@@ -9,9 +9,9 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
-#include "hribench/sweep/report.h"
 #include "hribench/sweep/runner.h"
 #include "hribench/sweep/spec.h"
+#include "hribench/sweep/sweep_stats.h"
 
 namespace hribench::sweep {
 namespace {

@@ -1,6 +1,8 @@
 # Tests of sweeps, statistics, shards, merge and the Slurm job array.
 hribench_test(sweep_expansion_test sweep_expansion_test.cpp)
 hribench_test(sweep_stats_test sweep_stats_test.cpp)
+hribench_test(sweep_results_test sweep_results_test.cpp)
+hribench_test(sweep_report_test sweep_report_test.cpp)
 hribench_test(sweep_run_test sweep_run_test.cpp)
 hribench_test(sweep_physics_test sweep_physics_test.cpp)
 hribench_test(sweep_cli_test sweep_cli_test.cpp)

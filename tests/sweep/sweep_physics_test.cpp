@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "hribench/sweep/report.h"
 #include "hribench/sweep/runner.h"
 #include "hribench/sweep/spec.h"
+#include "hribench/sweep/sweep_stats.h"
 #include "test_support.h"
 
 namespace hribench::sweep {

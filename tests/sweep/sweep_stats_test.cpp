@@ -5,10 +5,10 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "hribench/sweep/report.h"
 #include "hribench/sweep/results.h"
 #include "hribench/sweep/spec.h"
 #include "hribench/sweep/stats.h"
+#include "hribench/sweep/sweep_stats.h"
 
 namespace hribench::sweep {
 namespace {

@@ -1,33 +1,139 @@
-// results.csv: building rows from runs, and reading them back strictly.
+// results.csv: typed rows, the one table of metric columns, and reading files back strictly.
 #include "hribench/sweep/results.h"
 
 #include <algorithm>
 #include <charconv>
-#include <string_view>
+#include <variant>
 
 #include <fmt/format.h>
 
-#include "hribench/core/run_dir.h"
 #include "hribench/io/files.h"
 
 namespace hribench::sweep {
 namespace {
 
-/// summary.json keys that are not metrics (they have their own columns or none).
-constexpr std::string_view kNotMetrics[] = {"scenario", "algorithm", "seed", "version", "runner"};
+/// Number of leading columns before the varied paths: run_id, point_id, algorithm, seed.
+constexpr size_t kKeyColumns = 4;
 
-bool is_metric(const std::string& key) {
-  return std::find(std::begin(kNotMetrics), std::end(kNotMetrics), key) == std::end(kNotMetrics);
+/// Where a metric column's value lives: a Summary field (a real, a count or an optional
+/// real) or the row's safe distance.
+using MetricField = std::variant<double core::Summary::*, int core::Summary::*,
+                                 std::optional<double> core::Summary::*, double ResultRow::*>;
+
+/// One metric column of results.csv.
+struct MetricColumn {
+  const char* name;
+  MetricField field;
+};
+
+/// Every metric column, in the order of core::summary_json (sweep_results_test holds the
+/// two equal). The one list of metrics: it names the columns, writes, reads and gives
+/// the values the report uses.
+const MetricColumn kMetricColumns[] = {
+    {"duration_s", &core::Summary::duration_s},
+    {"min_clearance_m", &core::Summary::min_clearance_m},
+    {"min_arm_clearance_m", &core::Summary::min_arm_clearance_m},
+    {"contacts", &core::Summary::contacts},
+    {"contact_time_s", &core::Summary::contact_time_s},
+    {"first_contact_s", &core::Summary::first_contact_s},
+    {"time_unsafe_s", &core::Summary::time_unsafe_s},
+    {"reaction_latency_s", &core::Summary::reaction_latency_s},
+    {"max_reaction_latency_s", &core::Summary::max_reaction_latency_s},
+    {"unanswered_intrusions", &core::Summary::unanswered_intrusions},
+    {"arm_reactions", &core::Summary::arm_reactions},
+    {"base_moves", &core::Summary::base_moves},
+    {"base_travel_m", &core::Summary::base_travel_m},
+    {"pings", &core::Summary::pings},
+    {"missed_pings", &core::Summary::missed_pings},
+    {"obstacle_contacts", &core::Summary::obstacle_contacts},
+    {"safe_distance_m", &ResultRow::safe_distance_m},
+    {"intrusions", &core::Summary::intrusions},
+    {"time_unsafe_at_rest_s", &core::Summary::time_unsafe_at_rest_s},
+    {"loops", &core::Summary::loops},
+    {"mean_loop_s", &core::Summary::mean_loop_s},
+};
+constexpr size_t kNumMetrics = std::size(kMetricColumns);
+
+/// A real as summary.json's numbers are written into results.csv: shortest round-trip.
+std::string real_cell(double v) {
+  return fmt::format("{}", v);
 }
 
-/// A JSON value as a cell: integers as integers, doubles in shortest round-trip form, null
-/// as an empty cell.
-std::string json_cell(const nlohmann::ordered_json& v) {
-  if (v.is_null()) return "";
-  if (v.is_number_integer() || v.is_number_unsigned()) return v.dump();
-  if (v.is_number_float()) return fmt::format("{}", v.get<double>());
-  if (v.is_string()) return v.get<std::string>();
-  return v.dump();
+/// The cell of metric column `c` of `row`: integers as integers, reals in shortest
+/// round-trip form, a null as an empty cell.
+std::string metric_cell(const ResultRow& row, const MetricColumn& c) {
+  if (const auto* real = std::get_if<double core::Summary::*>(&c.field))
+    return real_cell(row.summary.*(*real));
+  if (const auto* count = std::get_if<int core::Summary::*>(&c.field))
+    return fmt::format("{}", row.summary.*(*count));
+  if (const auto* opt = std::get_if<std::optional<double> core::Summary::*>(&c.field)) {
+    const std::optional<double>& v = row.summary.*(*opt);
+    return v ? real_cell(*v) : std::string();
+  }
+  return real_cell(row.*std::get<double ResultRow::*>(c.field));
+}
+
+template <typename T>
+bool parse_number(std::string_view text, T* out) {
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), *out);
+  return !text.empty() && ec == std::errc() && end == text.data() + text.size();
+}
+
+/// Reads `cell` into metric column `c` of `row`; false when it is not a value of the
+/// column's kind.
+bool read_metric_cell(const std::string& cell, const MetricColumn& c, ResultRow* row) {
+  if (const auto* real = std::get_if<double core::Summary::*>(&c.field))
+    return parse_number(cell, &(row->summary.*(*real)));
+  if (const auto* count = std::get_if<int core::Summary::*>(&c.field))
+    return parse_number(cell, &(row->summary.*(*count)));
+  if (const auto* opt = std::get_if<std::optional<double> core::Summary::*>(&c.field)) {
+    std::optional<double>& v = row->summary.*(*opt);
+    if (cell.empty()) {
+      v.reset();
+      return true;
+    }
+    double x = 0.0;
+    if (!parse_number(cell, &x)) return false;
+    v = x;
+    return true;
+  }
+  return parse_number(cell, &(row->*std::get<double ResultRow::*>(c.field)));
+}
+
+/// What a cell of column `c` holds, for messages.
+const char* metric_kind(const MetricColumn& c) {
+  if (std::holds_alternative<int core::Summary::*>(c.field)) return "an integer";
+  if (std::holds_alternative<std::optional<double> core::Summary::*>(c.field))
+    return "a number or nothing";
+  return "a number";
+}
+
+std::vector<std::string> results_header(const Sweep& sweep) {
+  std::vector<std::string> h = {"run_id", "point_id", "algorithm", "seed"};
+  for (const auto& v : sweep.vary) h.push_back(v.path);
+  for (const auto& m : result_metric_names()) h.push_back(m);
+  return h;
+}
+
+/// One CSV line (with its newline): cells holding a comma, a quote or a newline are quoted.
+std::string csv_line(const std::vector<std::string>& cells) {
+  std::string out;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    if (i) out += ',';
+    const std::string& c = cells[i];
+    if (c.find_first_of(",\"\n\r") == std::string::npos) {
+      out += c;
+      continue;
+    }
+    out += '"';
+    for (char ch : c) {
+      if (ch == '"') out += '"';
+      out += ch;
+    }
+    out += '"';
+  }
+  out += '\n';
+  return out;
 }
 
 /// Splits one CSV line (no newline) into cells, undoing csv_line's quoting; nullopt when
@@ -68,11 +174,6 @@ std::optional<std::vector<std::string>> split_csv_line(std::string_view line) {
   return cells;
 }
 
-bool parse_size(const std::string& text, size_t* out) {
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), *out);
-  return !text.empty() && ec == std::errc() && end == text.data() + text.size();
-}
-
 }  // namespace
 
 ResultsError::ResultsError(const std::string& file, int line, const std::string& message)
@@ -82,56 +183,91 @@ ResultsError::ResultsError(const std::string& file, int line, const std::string&
 const std::vector<std::string>& result_metric_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
-    const nlohmann::ordered_json summary = core::summary_json(core::RunOutput{});
-    for (const auto& [key, value] : summary.items()) {
-      if (is_metric(key)) out.push_back(key);
-    }
+    for (const MetricColumn& c : kMetricColumns) out.push_back(c.name);
     return out;
   }();
   return names;
 }
 
-std::vector<std::string> results_header(const Sweep& sweep) {
-  std::vector<std::string> h = {"run_id", "point_id", "algorithm", "seed"};
-  for (const auto& v : sweep.vary) h.push_back(v.path);
-  for (const auto& m : result_metric_names()) h.push_back(m);
-  return h;
+std::optional<double> result_metric_value(const ResultRow& row, size_t metric) {
+  const MetricField& f = kMetricColumns[metric].field;
+  if (const auto* real = std::get_if<double core::Summary::*>(&f)) return row.summary.*(*real);
+  if (const auto* count = std::get_if<int core::Summary::*>(&f))
+    return static_cast<double>(row.summary.*(*count));
+  if (const auto* opt = std::get_if<std::optional<double> core::Summary::*>(&f))
+    return row.summary.*(*opt);
+  return row.*std::get<double ResultRow::*>(f);
 }
 
 ResultRow make_result_row(const Sweep& sweep, size_t run_id, const Replicate& replicate,
                           const core::RunOutput& run) {
   ResultRow row;
   row.run_id = run_id;
-  row.cells.reserve(kResultsKeyColumns + sweep.vary.size() + result_metric_names().size());
-  row.cells.push_back(fmt::format("{}", run_id));
-  row.cells.push_back(fmt::format("{}", replicate.point_id));
-  row.cells.push_back(controller::algorithm_name(sweep.algorithms[run_algorithm(sweep, run_id)]));
-  row.cells.push_back(fmt::format("{}", replicate.seed));
-  for (const auto& v : replicate.values) row.cells.push_back(v);
-  const nlohmann::ordered_json summary = core::summary_json(run);
-  for (const auto& [key, value] : summary.items()) {
-    if (is_metric(key)) row.cells.push_back(json_cell(value));
-  }
+  row.point_id = replicate.point_id;
+  row.algorithm = sweep.algorithms[run_algorithm(sweep, run_id)];
+  row.seed = replicate.seed;
+  row.varied = replicate.values;
+  row.summary = run.summary;
+  row.safe_distance_m = run.safe_distance_m;
   return row;
 }
 
-std::string csv_line(const std::vector<std::string>& cells) {
-  std::string out;
-  for (size_t i = 0; i < cells.size(); ++i) {
-    if (i) out += ',';
-    const std::string& c = cells[i];
-    if (c.find_first_of(",\"\n\r") == std::string::npos) {
-      out += c;
-      continue;
-    }
-    out += '"';
-    for (char ch : c) {
-      if (ch == '"') out += '"';
-      out += ch;
-    }
-    out += '"';
+std::string result_csv_line(const ResultRow& row) {
+  std::vector<std::string> cells;
+  cells.reserve(kKeyColumns + row.varied.size() + kNumMetrics);
+  cells.push_back(fmt::format("{}", row.run_id));
+  cells.push_back(fmt::format("{}", row.point_id));
+  cells.push_back(controller::algorithm_name(row.algorithm));
+  cells.push_back(fmt::format("{}", row.seed));
+  for (const auto& v : row.varied) cells.push_back(v);
+  for (const MetricColumn& c : kMetricColumns) cells.push_back(metric_cell(row, c));
+  return csv_line(cells);
+}
+
+ParsedResultLine parse_result_line(std::string_view line, const Sweep& sweep) {
+  ParsedResultLine out;
+  const size_t columns = kKeyColumns + sweep.vary.size() + kNumMetrics;
+  const auto cells = split_csv_line(line);
+  if (!cells || cells->size() != columns) {
+    out.error = fmt::format("expected {} fields, found {}", columns, cells ? cells->size() : 0);
+    return out;
   }
-  out += '\n';
+  // the key: a run of this sweep, with the point, algorithm and seed the layout gives it
+  ResultRow row;
+  if (!parse_number(std::string_view((*cells)[0]), &row.run_id) || row.run_id >= sweep.num_runs()) {
+    out.error = fmt::format("run_id '{}' is not a run of this sweep (0..{})", (*cells)[0],
+                            sweep.num_runs() - 1);
+    return out;
+  }
+  const size_t rep = run_replicate(sweep, row.run_id);
+  row.point_id = rep / static_cast<size_t>(sweep.runs_per_point);
+  row.algorithm = sweep.algorithms[run_algorithm(sweep, row.run_id)];
+  row.seed = replicate_seed(sweep.seed, rep);
+  const std::string expect_point = fmt::format("{}", row.point_id);
+  const std::string expect_alg = controller::algorithm_name(row.algorithm);
+  const std::string expect_seed = fmt::format("{}", row.seed);
+  if ((*cells)[1] != expect_point || (*cells)[2] != expect_alg || (*cells)[3] != expect_seed) {
+    out.error = fmt::format("run {} should have point_id {}, algorithm {} and seed {}", row.run_id,
+                            expect_point, expect_alg, expect_seed);
+    return out;
+  }
+  const size_t first_metric = kKeyColumns + sweep.vary.size();
+  row.varied.assign(cells->begin() + kKeyColumns, cells->begin() + first_metric);
+  // the metrics: each must read back to the very cell, or a resumed file would change
+  for (size_t m = 0; m < kNumMetrics; ++m) {
+    const MetricColumn& c = kMetricColumns[m];
+    const std::string& cell = (*cells)[first_metric + m];
+    if (!read_metric_cell(cell, c, &row) || metric_cell(row, c) != cell) {
+      out.error = fmt::format("column {} holds '{}', not {} as hribench writes it", c.name, cell,
+                              metric_kind(c));
+      return out;
+    }
+  }
+  if (result_csv_line(row) != std::string(line) + '\n') {
+    out.error = "the row is not quoted as hribench writes it";
+    return out;
+  }
+  out.row = std::move(row);
   return out;
 }
 
@@ -139,7 +275,7 @@ std::string results_csv_text(const Sweep& sweep, std::vector<ResultRow> rows) {
   std::sort(rows.begin(), rows.end(),
             [](const ResultRow& a, const ResultRow& b) { return a.run_id < b.run_id; });
   std::string text = csv_line(results_header(sweep));
-  for (const auto& r : rows) text += csv_line(r.cells);
+  for (const auto& r : rows) text += result_csv_line(r);
   return text;
 }
 
@@ -165,41 +301,21 @@ ResultsFile read_results_file(const std::filesystem::path& path, const Sweep& sw
       break;
     }
     const std::string_view line(text.data() + pos, nl - pos);
-    const auto cells = split_csv_line(line);
     if (line_no == 1) {
+      const auto cells = split_csv_line(line);
       if (!cells || *cells != header) {
         throw ResultsError(file, 1,
                            "the header is not that of this sweep (another sweep, or another "
                            "hribench version with other metrics?)");
       }
     } else {
-      if (!cells || cells->size() != header.size()) {
-        throw ResultsError(
-            file, line_no,
-            fmt::format("expected {} fields, found {}", header.size(), cells ? cells->size() : 0));
-      }
-      ResultRow row;
-      if (!parse_size((*cells)[0], &row.run_id) || row.run_id >= sweep.num_runs()) {
-        throw ResultsError(file, line_no,
-                           fmt::format("run_id '{}' is not a run of this sweep (0..{})",
-                                       (*cells)[0], sweep.num_runs() - 1));
-      }
-      const size_t rep = run_replicate(sweep, row.run_id);
-      const std::string expect_point =
-          fmt::format("{}", rep / static_cast<size_t>(sweep.runs_per_point));
-      const std::string expect_alg =
-          controller::algorithm_name(sweep.algorithms[run_algorithm(sweep, row.run_id)]);
-      const std::string expect_seed = fmt::format("{}", replicate_seed(sweep.seed, rep));
-      if ((*cells)[1] != expect_point || (*cells)[2] != expect_alg || (*cells)[3] != expect_seed) {
-        throw ResultsError(file, line_no,
-                           fmt::format("run {} should have point_id {}, algorithm {} and seed {}",
-                                       row.run_id, expect_point, expect_alg, expect_seed));
-      }
+      ParsedResultLine parsed = parse_result_line(line, sweep);
+      if (!parsed.row) throw ResultsError(file, line_no, parsed.error);
+      ResultRow& row = *parsed.row;
       if (seen[row.run_id]) {
         throw ResultsError(file, line_no, fmt::format("run {} appears twice", row.run_id));
       }
       seen[row.run_id] = true;
-      row.cells = std::move(*cells);
       out.rows.push_back(std::move(row));
     }
     pos = nl + 1;

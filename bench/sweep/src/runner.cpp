@@ -184,8 +184,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::vector<Replicate>& replica
   std::filesystem::create_directories(dir);
   if (!std::filesystem::exists(expanded))
     io::write_file_atomic(expanded, expanded_text, io::Durability::kSynced);
-  if (fresh)
-    io::write_file_atomic(results, csv_line(results_header(sweep)), io::Durability::kSynced);
+  if (fresh) io::write_file_atomic(results, results_csv_text(sweep, {}), io::Durability::kSynced);
   outcome.resumed = rows.size();
 
   // what is left, in run order
@@ -211,7 +210,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::vector<Replicate>& replica
           outcome.jobs,
           [&](ResultRow row) {
             // one write(2) per complete row: a killed process never leaves half of one
-            io::write_all(fd, csv_line(row.cells), results);
+            io::write_all(fd, result_csv_line(row), results);
             rows.push_back(std::move(row));
           },
           [&](size_t n) {

@@ -1,17 +1,22 @@
 // results.csv of a sweep: one row per run, `run_id, point_id, algorithm, seed`, one column
-// per varied path, then every metric of summary.json. Rows are kept as text cells, exactly
-// as written, so that a merged or resumed file is byte-for-byte the file an uninterrupted
-// sweep writes.
+// per varied path, then every metric of summary.json. A row is typed (the run's Summary)
+// and becomes text only when written; a row read back (resume, merge) must format to the
+// very bytes it was read from, so a merged or resumed file is byte-for-byte the file an
+// uninterrupted sweep writes.
 #ifndef HRIBENCH_SWEEP_RESULTS_H_
 #define HRIBENCH_SWEEP_RESULTS_H_
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "hribench/controller/algorithms.h"
+#include "hribench/core/metrics.h"
 #include "hribench/core/world_driver.h"
 #include "hribench/sweep/spec.h"
 
@@ -24,31 +29,49 @@ class ResultsError : public std::runtime_error {
   ResultsError(const std::string& file, int line, const std::string& message);
 };
 
-/// Number of leading columns before the varied paths: run_id, point_id, algorithm, seed.
-constexpr size_t kResultsKeyColumns = 4;
+/// One row of results.csv: the run's key, its varied values and its metrics.
+struct ResultRow {
+  size_t run_id = 0;    ///< The run, 0 .. sweep.num_runs()-1.
+  size_t point_id = 0;  ///< Its grid point.
+  controller::AlgorithmId algorithm = controller::AlgorithmId::kArmFirst;
+  uint64_t seed = 0;  ///< The replicate's seed.
+  /// One cell per vary entry, as results.csv writes it. These are inputs (YAML values
+  /// and drawn numbers of the expansion), kept as the text that names them.
+  std::vector<std::string> varied;
+  core::Summary summary;         ///< The run's metrics.
+  double safe_distance_m = 0.0;  ///< The scenario's safe distance, m (a metric column).
+};
 
-/// The summary.json keys that become results.csv columns, in summary.json order: every
-/// metric (scenario, algorithm, seed and version are left out: the first three have their
-/// own columns, the version is in sweep.expanded.yaml).
+/// The metric columns of results.csv, in summary.json order: every metric (scenario,
+/// algorithm, seed, version and runner are left out: the first three have their own
+/// columns, the version is in sweep.expanded.yaml, and a sweep always runs natively).
 const std::vector<std::string>& result_metric_names();
 
-/// The column names of a sweep's results.csv.
-std::vector<std::string> results_header(const Sweep& sweep);
-
-/// One row of results.csv.
-struct ResultRow {
-  size_t run_id = 0;               ///< The run, 0 .. sweep.num_runs()-1.
-  std::vector<std::string> cells;  ///< Every column, as written (unquoted).
-};
+/// Metric `metric` (an index into result_metric_names()) of `row` as a number; counts
+/// become doubles, a null (an optional metric without a value) is nullopt.
+std::optional<double> result_metric_value(const ResultRow& row, size_t metric);
 
 /// The row of run `run_id`, which ran the scenario of `replicate` and produced `run`.
 ResultRow make_result_row(const Sweep& sweep, size_t run_id, const Replicate& replicate,
                           const core::RunOutput& run);
 
-/// One CSV line (with its newline): cells holding a comma, a quote or a newline are quoted.
-std::string csv_line(const std::vector<std::string>& cells);
+/// The results.csv line of `row` (with its newline). Counts are integers, reals are in
+/// shortest round-trip form (the numbers of summary.json), a null is an empty cell.
+std::string result_csv_line(const ResultRow& row);
 
-/// results.csv text: the header, then `rows` in run_id order (the input is not changed).
+/// A results.csv line read back: the row, or why the line is not one of the sweep.
+struct ParsedResultLine {
+  std::optional<ResultRow> row;  ///< Set when the line is a row of the sweep.
+  std::string error;             ///< When row is unset: what is wrong, for a message.
+};
+
+/// Parses one line of a results.csv of `sweep` (without its newline), the inverse of
+/// result_csv_line: the run's key must agree with the sweep's run layout, and the line
+/// must be exactly what result_csv_line writes for the row it holds.
+ParsedResultLine parse_result_line(std::string_view line, const Sweep& sweep);
+
+/// results.csv text: the header, then `rows` in run_id order (the input is not changed);
+/// with no rows, the header line alone.
 std::string results_csv_text(const Sweep& sweep, std::vector<ResultRow> rows);
 
 /// What reading a results file found.
@@ -63,9 +86,9 @@ struct ResultsFile {
 
 /// Reads `path` as a results.csv of `sweep`: the header must be the sweep's and every row
 /// must belong to the sweep (its run_id, point_id, algorithm and seed agree with the run
-/// layout) and appear once. Only the last line may be torn (no newline at the end); any
-/// other bad line throws ResultsError naming it. With `allow_torn_tail` false a torn last
-/// line throws too. A missing file throws.
+/// layout), be written as result_csv_line writes it (parse_result_line) and appear once. Only the
+/// last line may be torn (no newline at the end); any other bad line throws ResultsError naming it.
+/// With `allow_torn_tail` false a torn last line throws too. A missing file throws.
 ResultsFile read_results_file(const std::filesystem::path& path, const Sweep& sweep,
                               bool allow_torn_tail);
 

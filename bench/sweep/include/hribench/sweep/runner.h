@@ -51,6 +51,9 @@ struct SweepOutcome {
 SweepOutcome run_sweep(const Sweep& sweep, const std::vector<Replicate>& replicates,
                        const SweepOptions& options);
 
+// The two below are not used by the commands: they are public for the tests and the
+// benchmarks, which run a sweep's runs without a directory.
+
 /// Runs `run_ids` of the sweep in memory on `jobs` threads (0: the core count) and returns
 /// their rows in run_id order. The rows do not depend on `jobs`.
 std::vector<ResultRow> run_sweep_rows(const Sweep& sweep, const std::vector<Replicate>& replicates,

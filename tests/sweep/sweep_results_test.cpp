@@ -1,0 +1,172 @@
+// results.csv rows: typed rows written as summary.json's numbers, and read back to the
+// very same bytes (what resume and merge rely on).
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "hribench/core/run_dir.h"
+#include "hribench/sweep/results.h"
+#include "hribench/sweep/runner.h"
+#include "hribench/sweep/spec.h"
+#include "test_support.h"
+
+namespace hribench::sweep {
+namespace {
+
+/// A sweep without varied paths, so a row's cells hold no commas.
+Sweep plain_sweep() {
+  return parse_sweep(YAML::Load("name: plain\n"
+                                "algorithms: [arm-first, base-first]\n"
+                                "runs_per_point: 2\n"
+                                "scenario:\n"
+                                "  name: plain\n"
+                                "  duration_s: 1\n"
+                                "  robot: {start: [0, 0], algorithm: arm-first}\n"
+                                "  humans: [{start: [2, 0]}]\n"),
+                     "plain.yaml", ".");
+}
+
+std::vector<std::string> split_commas(const std::string& line) {
+  std::vector<std::string> cells;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = line.find(',', start);
+    cells.push_back(line.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return cells;
+}
+
+/// A run whose every metric has its own value; a null first contact.
+core::RunOutput distinct_run() {
+  core::RunOutput run;
+  run.safe_distance_m = 0.45;
+  core::Summary& s = run.summary;
+  s.duration_s = 60.0;
+  s.min_clearance_m = 0.1;  // not exact in binary: needs the shortest round-trip form
+  s.min_arm_clearance_m = 1.0 / 3.0;
+  s.contacts = 2;
+  s.contact_time_s = 1e-7;
+  s.time_unsafe_s = 123456789.125;
+  s.time_unsafe_at_rest_s = 0.5;
+  s.intrusions = 3;
+  s.reaction_latency_s = 0.0625;
+  s.max_reaction_latency_s = 0.2;
+  s.unanswered_intrusions = 1;
+  s.arm_reactions = 4;
+  s.base_moves = 5;
+  s.base_travel_m = 2.75;
+  s.pings = 1200;
+  s.missed_pings = 6;
+  s.obstacle_contacts = 7;
+  s.loops = 800;
+  s.mean_loop_s = 0.075;
+  return run;
+}
+
+TEST(ResultRow, MetricColumnsAreTheMetricsOfSummaryJsonWithItsNumbers) {
+  const Sweep s = plain_sweep();
+  const auto reps = expand_sweep(s);
+  const core::RunOutput run = distinct_run();
+  const std::string line = result_csv_line(make_result_row(s, 3, reps[1], run));
+  ASSERT_EQ(line.back(), '\n');
+  const std::vector<std::string> cells = split_commas(line.substr(0, line.size() - 1));
+  // run 3 is replicate 1 under base-first
+  ASSERT_GE(cells.size(), 4u);
+  EXPECT_EQ(cells[0], "3");
+  EXPECT_EQ(cells[1], "0");
+  EXPECT_EQ(cells[2], "base-first");
+  EXPECT_EQ(cells[3], fmt::format("{}", replicate_seed(s.seed, 1)));
+  // then every metric key of summary.json, in its order, as its JSON number
+  std::vector<std::string> keys, expected;
+  const nlohmann::ordered_json summary = core::summary_json(run);
+  for (const auto& [key, value] : summary.items()) {
+    if (key == "scenario" || key == "algorithm" || key == "seed" || key == "version" ||
+        key == "runner")
+      continue;
+    keys.push_back(key);
+    if (value.is_null()) {
+      expected.push_back("");
+    } else if (value.is_number_float()) {
+      expected.push_back(fmt::format("{}", value.get<double>()));
+    } else {
+      expected.push_back(value.dump());
+    }
+  }
+  EXPECT_EQ(result_metric_names(), keys);
+  EXPECT_EQ(std::vector<std::string>(cells.begin() + 4, cells.end()), expected);
+  // spot checks a person can read
+  EXPECT_EQ(cells[4 + 1], "0.1");                 // min_clearance_m
+  EXPECT_EQ(cells[4 + 2], "0.3333333333333333");  // min_arm_clearance_m
+  EXPECT_EQ(cells[4 + 3], "2");                   // contacts
+  EXPECT_EQ(cells[4 + 5], "");                    // first_contact_s: null
+}
+
+TEST(ResultRow, RowsOfARealSweepReadBackToTheSameBytesAndValues) {
+  // grid, uniform and disc (a quoted "[x, y]" cell) entries, both algorithms
+  const Sweep s =
+      load_sweep_file((test_support::source_dir() / "sweeps/approach-speed.yaml").string());
+  const auto reps = expand_sweep(s);
+  const std::vector<size_t> ids = {0, 1, 41, 60, 158, 159};
+  const std::vector<ResultRow> rows = run_sweep_rows(s, reps, ids, 1);
+  ASSERT_EQ(rows.size(), ids.size());
+  bool saw_null = false, saw_quote = false;
+  for (const ResultRow& row : rows) {
+    const std::string line = result_csv_line(row);
+    saw_quote = saw_quote || line.find('"') != std::string::npos;
+    const ParsedResultLine back = parse_result_line(line.substr(0, line.size() - 1), s);
+    ASSERT_TRUE(back.row) << back.error << "\n" << line;
+    EXPECT_EQ(result_csv_line(*back.row), line);
+    EXPECT_EQ(back.row->run_id, row.run_id);
+    EXPECT_EQ(back.row->point_id, row.point_id);
+    EXPECT_EQ(back.row->algorithm, row.algorithm);
+    EXPECT_EQ(back.row->seed, row.seed);
+    EXPECT_EQ(back.row->varied, row.varied);
+    for (size_t m = 0; m < result_metric_names().size(); ++m) {
+      // bit for bit: the shortest round-trip form loses nothing
+      EXPECT_EQ(result_metric_value(*back.row, m), result_metric_value(row, m))
+          << result_metric_names()[m];
+      saw_null = saw_null || !result_metric_value(row, m);
+    }
+  }
+  EXPECT_TRUE(saw_quote);
+  EXPECT_TRUE(saw_null);
+}
+
+TEST(ResultRow, ALineThatIsNotWrittenAsHribenchWritesItIsRefused) {
+  const Sweep s = plain_sweep();
+  const auto reps = expand_sweep(s);
+  const std::string good = result_csv_line(make_result_row(s, 0, reps[0], distinct_run()));
+  std::vector<std::string> cells = split_commas(good.substr(0, good.size() - 1));
+  const auto with = [&](size_t column, const std::string& text) {
+    std::vector<std::string> c = cells;
+    c[column] = text;
+    std::string line;
+    for (size_t i = 0; i < c.size(); ++i) line += (i ? "," : "") + c[i];
+    return parse_result_line(line, s);
+  };
+  EXPECT_TRUE(with(4 + 1, "0.1").row);
+  // the same number written otherwise would not survive a resume byte for byte
+  EXPECT_EQ(with(4 + 1, "0.10").error,
+            "column min_clearance_m holds '0.10', not a number as hribench writes it");
+  EXPECT_EQ(with(4 + 3, "2.0").error,
+            "column contacts holds '2.0', not an integer as hribench writes it");
+  EXPECT_EQ(with(4 + 1, "").error,
+            "column min_clearance_m holds '', not a number as hribench writes it");
+  EXPECT_EQ(with(4 + 5, "x").error,
+            "column first_contact_s holds 'x', not a number or nothing as hribench writes it");
+  EXPECT_EQ(with(0, "9").error, "run_id '9' is not a run of this sweep (0..3)");
+  EXPECT_EQ(with(2, "base-first").error,
+            fmt::format("run 0 should have point_id 0, algorithm arm-first and seed {}",
+                        replicate_seed(s.seed, 0)));
+  EXPECT_EQ(parse_result_line("0,0", s).error, "expected 25 fields, found 2");
+  EXPECT_EQ(parse_result_line("\"0\"" + good.substr(1, good.size() - 2), s).error,
+            "the row is not quoted as hribench writes it");
+}
+
+}  // namespace
+}  // namespace hribench::sweep
