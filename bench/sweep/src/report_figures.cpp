@@ -3,8 +3,11 @@
 #include "report_figures.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <optional>
+#include <string>
 
 #include <fmt/format.h>
 

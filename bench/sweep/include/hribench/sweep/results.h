@@ -67,7 +67,8 @@ struct ParsedResultLine {
 
 /// Parses one line of a results.csv of `sweep` (without its newline), the inverse of
 /// result_csv_line: the run's key must agree with the sweep's run layout, and the line
-/// must be exactly what result_csv_line writes for the row it holds.
+/// must be exactly what result_csv_line writes for the row it holds. read_results_file
+/// reads files with it; it is public for the round-trip test.
 ParsedResultLine parse_result_line(std::string_view line, const Sweep& sweep);
 
 /// results.csv text: the header, then `rows` in run_id order (the input is not changed);
