@@ -10,8 +10,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "hribench/sweep/expansion.h"
-#include "hribench/sweep/report.h"
 #include "hribench/sweep/runner.h"
+#include "hribench/sweep/spec.h"
+#include "hribench/sweep/sweep_stats.h"
 
 namespace hribench::sweep {
 namespace {

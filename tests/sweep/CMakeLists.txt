@@ -3,5 +3,7 @@
 hribench_test(sweep_expansion_test sweep_expansion_test.cpp)
 hribench_test(input_messages_test input_messages_test.cpp)
 hribench_test(sweep_stats_test sweep_stats_test.cpp)
+hribench_test(sweep_results_test sweep_results_test.cpp)
+hribench_test(sweep_report_test sweep_report_test.cpp)
 hribench_test(sweep_run_test sweep_run_test.cpp)
 hribench_test(sweep_physics_test sweep_physics_test.cpp)

@@ -6,9 +6,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "hribench/sweep/expansion.h"
-#include "hribench/sweep/report.h"
 #include "hribench/sweep/results.h"
 #include "hribench/sweep/stats.h"
+#include "hribench/sweep/sweep_stats.h"
 
 namespace hribench::sweep {
 namespace {
