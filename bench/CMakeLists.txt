@@ -1,4 +1,4 @@
-# The bench: five libraries with one-way dependencies (docs/architecture.md).
+# The bench: six libraries with one-way dependencies (docs/architecture.md).
 #   io     whole-file reads and atomic writes                      (leaf)
 #   plot   gnuplot runner and the common look of every figure     -> io
 #   core   scenarios, strict YAML, the native board and world driver, metrics, traces,
@@ -6,6 +6,7 @@
 #   repro  the paper's reproduction: demo, Fig. 7/8, Table III, calibration, coverage,
 #          theory                                                  -> core, plot
 #   sweep  sweep files, expansion, runner, results, statistics, report, merge -> core, plot
+#   view   the replay page: run directories into one self-contained HTML file -> core, io
 # Each library globs its own src/, so a new module lands in one file.
 function(hribench_bench_library name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -20,3 +21,4 @@ add_subdirectory(plot)
 add_subdirectory(core)
 add_subdirectory(repro)
 add_subdirectory(sweep)
+add_subdirectory(view)

@@ -1,0 +1,232 @@
+// A run directory read into the JSON the player draws from (replay.h).
+#include <cmath>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "hribench/controller/platform.h"
+#include "hribench/core/csv.h"
+#include "hribench/io/files.h"
+#include "hribench/sim/kinematics.h"
+#include "hribench/view/replay.h"
+
+namespace hribench::view {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// trace.csv columns the player needs, before the people's (the output contract, README).
+const char* const kTraceColumns[] = {
+    "t_s",         "robot_x_m",    "robot_y_m",   "robot_heading_rad", "wheel1",
+    "wheel2",      "wheel3",       "servo1_deg",  "servo2_deg",        "arm_tip_x_m",
+    "arm_tip_y_m", "arm_reacting", "clearance_m", "arm_clearance_m"};
+
+/// Sensor columns: empty when the sensor has heard no echo (or not yet fired).
+std::string sensor_column(int k) {
+  return fmt::format("s{}_m", k + 1);
+}
+
+/// The last component of a directory path, also when it ends in '/'.
+std::string dir_name(const std::filesystem::path& dir) {
+  const std::filesystem::path normal = dir.lexically_normal();
+  const std::string name = normal.filename().string();
+  return name.empty() ? normal.parent_path().filename().string() : name;
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::optional<std::string> text = io::read_file(path);
+  if (!text)
+    throw ViewError(fmt::format("{}: cannot be read (is this a run directory?)", path.string()));
+  return *text;
+}
+
+/// trace.csv as one array per column; checks that time rises row by row.
+json load_trace(const std::filesystem::path& path, int* num_people) {
+  const core::CsvTable table = core::parse_csv(read_text(path), path.string());
+  if (table.rows.empty()) throw core::CsvError(table.source, 0, 0, "the trace has no rows");
+  std::vector<std::pair<std::string, bool>> columns;  // name, may be empty
+  for (const char* name : kTraceColumns) columns.emplace_back(name, false);
+  for (int k = 0; k < controller::kNumSensors; ++k) columns.emplace_back(sensor_column(k), true);
+  *num_people = 0;
+  while (table.find(fmt::format("h{}_x_m", *num_people + 1))) {
+    ++*num_people;
+    columns.emplace_back(fmt::format("h{}_x_m", *num_people), false);
+    columns.emplace_back(fmt::format("h{}_y_m", *num_people), false);
+  }
+  if (*num_people == 0) {
+    throw core::CsvError(table.source, table.header_line, 0,
+                         "no person in the trace (columns h1_x_m, h1_y_m)");
+  }
+  json trace = json::object();
+  for (const auto& [name, optional] : columns) {
+    const size_t col = table.require(name, "to draw the run");
+    json values = json::array();
+    values.get_ref<json::array_t&>().reserve(table.rows.size());
+    for (size_t row = 0; row < table.rows.size(); ++row) {
+      if (optional) {
+        const std::optional<double> v = table.number_or_empty(row, col);
+        values.push_back(v ? json(*v) : json(nullptr));
+      } else {
+        values.push_back(table.number(row, col));
+      }
+    }
+    trace[name] = std::move(values);
+  }
+  const json& t = trace["t_s"];
+  for (size_t row = 1; row < t.size(); ++row) {
+    if (!(t[row].get<double>() > t[row - 1].get<double>())) {
+      throw core::CsvError(table.source, table.lines[row], table.columns[row][*table.find("t_s")],
+                           fmt::format("t_s {} does not come after the row before ({})",
+                                       table.rows[row][*table.find("t_s")],
+                                       table.rows[row - 1][*table.find("t_s")]));
+    }
+  }
+  return trace;
+}
+
+/// events.csv as [{t_s, actuator, command}].
+json load_events(const std::filesystem::path& path) {
+  const core::CsvTable table = core::parse_csv(read_text(path), path.string());
+  const size_t t_col = table.require("t_s"), actuator_col = table.require("actuator"),
+               command_col = table.require("command");
+  json events = json::array();
+  for (size_t row = 0; row < table.rows.size(); ++row) {
+    const std::string& actuator = table.rows[row][actuator_col];
+    if (actuator != "arm" && actuator != "base") {
+      throw core::CsvError(table.source, table.lines[row], table.columns[row][actuator_col],
+                           fmt::format("actuator '{}' is neither arm nor base", actuator));
+    }
+    events.push_back({{"t_s", table.number(row, t_col)},
+                      {"actuator", actuator},
+                      {"command", table.rows[row][command_col]}});
+  }
+  return events;
+}
+
+/// summary.json; a syntax error names its line and column.
+json load_summary(const std::filesystem::path& path) {
+  const std::string text = read_text(path);
+  json summary;
+  try {
+    summary = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // e.byte is 1-based and points just past the offending character
+    const size_t at = e.byte == 0 ? 0 : std::min(e.byte - 1, text.size());
+    int line = 1, column = 1;
+    for (size_t i = 0; i < at; ++i) {
+      if (text[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        ++column;
+      }
+    }
+    // nlohmann's message is "[json.exception...] parse error at line L, column C: WHY"
+    std::string why = e.what();
+    std::smatch m;
+    if (std::regex_search(why, m, std::regex(R"(column \d+: (.*)$)"))) why = m[1];
+    throw ViewError(fmt::format("{}:{}:{}: not JSON: {}", path.string(), line, column, why));
+  }
+  if (!summary.is_object()) throw ViewError(fmt::format("{}: not a JSON object", path.string()));
+  return summary;
+}
+
+std::string summary_text(const json& summary, const char* key) {
+  const auto it = summary.find(key);
+  return it != summary.end() && it->is_string() ? it->get<std::string>() : "";
+}
+
+json geometry(const json& summary, const json& trace, int num_people,
+              const core::Scenario* scenario, const std::filesystem::path& dir) {
+  const sim::PlatformSpec platform = scenario ? scenario->platform : sim::PlatformSpec{};
+  const sim::SonarSpec sonar = scenario ? scenario->sensors : sim::SonarSpec{};
+  json g;
+  g["from_scenario"] = scenario != nullptr;
+  g["base_radius_m"] = platform.base_radius_m;
+  g["wheel_radius_m"] = platform.wheel_radius_m;
+  g["arm_length_m"] = platform.arm_length_m;
+  g["ring_radius_m"] = sonar.ring_radius_m;
+  g["cone_deg"] = sonar.cone_deg;
+  g["max_range_m"] = sonar.max_range_m;
+  json bearings = json::array();
+  for (int16_t b : controller::kSensorBearingDeg) bearings.push_back(b);
+  g["sensor_bearings_deg"] = bearings;
+  json wheels = json::array();
+  const auto& d = sim::wheel_directions();
+  for (int i = 0; i < controller::kNumWheels; ++i) {
+    wheels.push_back(std::atan2(d(1, i), d(0, i)) * 180.0 / kPi);
+  }
+  g["wheel_dirs_deg"] = wheels;
+
+  // the run's own safe distance first: it is what the run was scored with
+  const auto safe = summary.find("safe_distance_m");
+  if (safe != summary.end() && safe->is_number()) {
+    g["safe_distance_m"] = safe->get<double>();
+  } else if (scenario) {
+    g["safe_distance_m"] = scenario->robot.safe_distance_m;
+  } else {
+    throw ViewError(
+        fmt::format("{}: no safe_distance_m; give --scenario", (dir / "summary.json").string()));
+  }
+  json radii = json::array();
+  for (int k = 0; k < num_people; ++k) {
+    radii.push_back(scenario ? scenario->humans[k].radius_m : sim::HumanSpec{}.radius_m);
+  }
+  g["people_radius_m"] = radii;
+  json boxes = json::array();
+  if (scenario) {
+    for (const sim::Box& b : scenario->obstacles) {
+      boxes.push_back({b.min.x(), b.min.y(), b.max.x(), b.max.y()});
+    }
+  }
+  g["boxes"] = boxes;
+  const json& t = trace["t_s"];
+  g["log_period_s"] = scenario       ? scenario->log_period_s
+                      : t.size() > 1 ? t[1].get<double>() - t[0].get<double>()
+                                     : 0.01;
+  return g;
+}
+
+}  // namespace
+
+json load_replay_run(const std::filesystem::path& dir, const core::Scenario* scenario) {
+  if (!std::filesystem::is_directory(dir)) {
+    throw ViewError(fmt::format("{}: not a run directory", dir.string()));
+  }
+  const json summary = load_summary(dir / "summary.json");
+  int num_people = 0;
+  json trace = load_trace(dir / "trace.csv", &num_people);
+  json events = load_events(dir / "events.csv");
+  const std::string name = summary_text(summary, "scenario");
+  if (scenario) {
+    if (!name.empty() && name != scenario->name) {
+      throw ViewError(fmt::format("{}: the run is of scenario '{}', but {} is '{}'",
+                                  (dir / "summary.json").string(), name, scenario->source,
+                                  scenario->name));
+    }
+    if (static_cast<size_t>(num_people) != scenario->humans.size()) {
+      throw ViewError(fmt::format("{}: the trace has {} people, scenario {} has {}",
+                                  (dir / "trace.csv").string(), num_people, scenario->source,
+                                  scenario->humans.size()));
+    }
+  }
+  json run;
+  std::string label = name.empty() ? dir_name(dir) : name;
+  const std::string algorithm = summary_text(summary, "algorithm");
+  if (!algorithm.empty()) label += " · " + algorithm;
+  const std::string runner = summary_text(summary, "runner");
+  if (!runner.empty()) label += " (" + runner + ")";
+  run["label"] = label;
+  run["dir"] = dir_name(dir);
+  run["geometry"] = geometry(summary, trace, num_people, scenario, dir);
+  run["summary"] = summary;
+  run["events"] = std::move(events);
+  run["trace"] = std::move(trace);
+  return run;
+}
+
+}  // namespace hribench::view
