@@ -40,8 +40,12 @@
   const STEP_S = 1; // the paper's Fig. 7a steps
   const HEADING_WINDOW_S = 0.3; // a person's heading: direction of travel over this window
 
+  // marks for measuring the load (tests/view/replay_performance.mjs)
+  performance.mark('hribench:start');
   const data = JSON.parse(document.getElementById('hribench-data').textContent);
+  performance.mark('hribench:parsed');
   const runs = data.runs.map(prepareRun);
+  performance.mark('hribench:prepared');
   const endS = Math.max(...runs.map((r) => r.endS));
   const logPeriodS = Math.min(...runs.map((r) => r.logPeriodS));
   const allEventTimes = Array.from(new Set([].concat(...runs.map((r) => r.events.map((e) => e.t)))))
@@ -50,11 +54,27 @@
 
   // ---- data -------------------------------------------------------------------------------
 
-  // A trace column as numbers; an empty field (a sensor with no echo) becomes NaN.
+  // A trace column as numbers; an empty field (a sensor with no echo) becomes NaN. Columns
+  // come as {decimals, deltas}: integer steps of 10^-decimals (bench/view/src/replay_run.cpp),
+  // or as a plain array.
   function column(trace, name) {
-    const values = trace[name];
+    const c = trace[name];
+    const values = Array.isArray(c) ? c : c.deltas;
     const out = new Float64Array(values.length);
-    for (let i = 0; i < values.length; ++i) out[i] = values[i] === null ? NaN : values[i];
+    if (Array.isArray(c)) {
+      for (let i = 0; i < values.length; ++i) out[i] = values[i] === null ? NaN : values[i];
+      return out;
+    }
+    const scale = Math.pow(10, c.decimals);
+    let sum = 0;
+    for (let i = 0; i < values.length; ++i) {
+      if (values[i] === null) {
+        out[i] = NaN;
+      } else {
+        sum += values[i];
+        out[i] = sum / scale;
+      }
+    }
     return out;
   }
 
@@ -127,22 +147,33 @@
         });
       }
     }
-    let unsafe = false;
+    let intrusion = null; // the open episode: its event, start and lowest clearance
     let contact = false;
+    const closeIntrusion = (i) => {
+      const lasted = r.t[i] - intrusion.t;
+      intrusion.text = 'intrusion: min clearance ' + intrusion.min.toFixed(2) + ' m, ' + lasted.toFixed(2) + ' s';
+    };
     for (let i = 0; i < r.n; ++i) {
       const c = r.clearance[i];
-      if (!unsafe && c < r.safeM) {
-        events.push({ t: r.t[i], kind: 'intrusion', text: 'intrusion (clearance ' + c.toFixed(2) + ' m)' });
-      } else if (unsafe && c >= r.safeM) {
+      if (!intrusion && c < r.safeM) {
+        intrusion = { t: r.t[i], kind: 'intrusion', text: '', min: c };
+        events.push(intrusion);
+      } else if (intrusion && c >= r.safeM) {
+        closeIntrusion(i);
         events.push({ t: r.t[i], kind: 'clear', text: 'clear of the safe distance' });
+        intrusion = null;
       }
-      unsafe = c < r.safeM;
+      if (intrusion) intrusion.min = Math.min(intrusion.min, c);
       if (!contact && c <= 0) {
         events.push({ t: r.t[i], kind: 'contact', text: 'contact', row: i });
       } else if (contact && c > 0) {
         events.push({ t: r.t[i], kind: 'contact-end', text: 'contact ends' });
       }
       contact = c <= 0;
+    }
+    if (intrusion) {
+      closeIntrusion(r.n - 1);
+      intrusion.text += ' (open at the end)';
     }
     // stable: at equal times the trace's episodes follow the commands
     return events.map((e, k) => ({ e, k })).sort((a, b) => a.e.t - b.e.t || a.k - b.k).map((p) => p.e);
@@ -169,6 +200,7 @@
     if (text !== undefined) e.textContent = text;
     return e;
   };
+  const count = (n, what) => (typeof n === 'number' ? n : '–') + ' ' + what + (n === 1 ? '' : 's');
   const fmt = (v, digits) => (Number.isFinite(v) ? v.toFixed(digits) : '–');
 
   document.title = runs.map((r) => r.label).join(' vs ') + ' – hribench replay';
@@ -190,8 +222,8 @@
         [
           r.dir,
           'min clearance ' + fmt(s.min_clearance_m, 3) + ' m',
-          (s.contacts ?? '–') + ' contacts',
-          (s.intrusions ?? '–') + ' intrusions',
+          count(s.contacts, 'contact'),
+          count(s.intrusions, 'intrusion'),
           'safe distance ' + fmt(r.safeM, 2) + ' m',
           r.ssmM !== null ? 'SSM distance ' + fmt(r.ssmM, 2) + ' m' : null,
         ]
@@ -329,7 +361,7 @@
     const gx0 = Math.floor(bounds.x0 * 2) / 2;
     const gy0 = Math.floor(bounds.y0 * 2) / 2;
     ctx.lineWidth = 1;
-    ctx.font = '10px system-ui, sans-serif';
+    const labels = []; // drawn after the boxes, so a wall never hides a scale
     for (let gx = gx0; gx <= bounds.x1 + 1e-9; gx += 0.5) {
       const major = Math.abs(gx - Math.round(gx)) < 1e-6;
       ctx.strokeStyle = major ? COLORS.gridMajor : COLORS.grid;
@@ -337,10 +369,7 @@
       ctx.moveTo(Math.round(r.px(gx)) + 0.5, 0);
       ctx.lineTo(Math.round(r.px(gx)) + 0.5, v.h);
       ctx.stroke();
-      if (major) {
-        ctx.fillStyle = COLORS.gridLabel;
-        ctx.fillText(Math.round(gx) + ' m', r.px(gx) + 3, v.h - 4);
-      }
+      if (major) labels.push([Math.round(gx) + ' m', r.px(gx) + 3, v.h - 4]);
     }
     for (let gy = gy0; gy <= bounds.y1 + 1e-9; gy += 0.5) {
       const major = Math.abs(gy - Math.round(gy)) < 1e-6;
@@ -349,10 +378,7 @@
       ctx.moveTo(0, Math.round(r.py(gy)) + 0.5);
       ctx.lineTo(v.w, Math.round(r.py(gy)) + 0.5);
       ctx.stroke();
-      if (major) {
-        ctx.fillStyle = COLORS.gridLabel;
-        ctx.fillText(Math.round(gy) + ' m', 3, r.py(gy) - 3);
-      }
+      if (major) labels.push([Math.round(gy) + ' m', 3, r.py(gy) - 3]);
     }
     // boxes and walls
     for (const b of r.g.boxes) {
@@ -363,16 +389,20 @@
       ctx.fillRect(x, y, (b[2] - b[0]) * v.s, (b[3] - b[1]) * v.s);
       ctx.strokeRect(x, y, (b[2] - b[0]) * v.s, (b[3] - b[1]) * v.s);
     }
+    ctx.font = '10px system-ui, sans-serif';
+    for (const [text, x, y] of labels) {
+      const w = ctx.measureText(text).width;
+      ctx.fillStyle = 'rgba(255, 255, 255, 0.8)';
+      ctx.fillRect(x - 1, y - 9, w + 2, 11);
+      ctx.fillStyle = COLORS.gridLabel;
+      ctx.fillText(text, x, y);
+    }
     // whole paths, faint, with a dot every step (1 s)
     const path = (xs, ys, color) => {
       ctx.strokeStyle = color;
       ctx.globalAlpha = 0.3;
       ctx.lineWidth = 1;
-      ctx.beginPath();
-      for (let i = 0; i < r.n; ++i) {
-        if (i === 0) ctx.moveTo(r.px(xs[i]), r.py(ys[i]));
-        else ctx.lineTo(r.px(xs[i]), r.py(ys[i]));
-      }
+      polyline(ctx, r, xs, ys, 0, r.n - 1);
       ctx.stroke();
       ctx.fillStyle = color;
       for (let k = 0; k * STEP_S <= r.endS + 1e-9; ++k) {
@@ -395,10 +425,26 @@
     ctx.strokeStyle = color;
     ctx.lineWidth = width;
     ctx.lineJoin = 'round';
-    ctx.beginPath();
-    ctx.moveTo(r.px(xs[i0]), r.py(ys[i0]));
-    for (let j = i0 + 1; j <= i; ++j) ctx.lineTo(r.px(xs[j]), r.py(ys[j]));
+    polyline(ctx, r, xs, ys, i0, i);
     ctx.stroke();
+  }
+
+  // Path of rows i0..i1 as one canvas path, leaving out points within half a pixel of the
+  // last one kept: a body standing still for minutes adds nothing to draw.
+  function polyline(ctx, r, xs, ys, i0, i1) {
+    let lx = r.px(xs[i0]);
+    let ly = r.py(ys[i0]);
+    ctx.beginPath();
+    ctx.moveTo(lx, ly);
+    for (let j = i0 + 1; j <= i1; ++j) {
+      const x = r.px(xs[j]);
+      const y = r.py(ys[j]);
+      if (Math.abs(x - lx) + Math.abs(y - ly) >= 0.5 || j === i1) {
+        ctx.lineTo(x, y);
+        lx = x;
+        ly = y;
+      }
+    }
   }
 
   function drawScene(r, i) {
@@ -413,8 +459,11 @@
     const cy = r.py(y);
     const deg = Math.PI / 180;
     // canvas angles run clockwise (y down): a world angle a is -a on the canvas
-    trail(r, r.x, r.y, i, COLORS.robotPath, 2);
-    for (const p of r.people) trail(r, p.x, p.y, i, COLORS.personPath, 2);
+    // the last TRAIL_S seconds, lighter than the bodies so a heading never reads as a trail
+    ctx.globalAlpha = 0.55;
+    trail(r, r.x, r.y, i, COLORS.robotPath, 1.5);
+    for (const p of r.people) trail(r, p.x, p.y, i, COLORS.personPath, 1.5);
+    ctx.globalAlpha = 1;
 
     // sensor cones with the latest reading as an arc
     const half = (g.cone_deg / 2) * deg;
@@ -546,9 +595,16 @@
         const uy = Math.sin(-a);
         ctx.strokeStyle = COLORS.personEdge;
         ctx.lineWidth = 2;
+        const ex = hx + ux * (rad + 10);
+        const ey = hy + uy * (rad + 10);
         ctx.beginPath();
         ctx.moveTo(hx + ux * rad * 0.45, hy + uy * rad * 0.45);
-        ctx.lineTo(hx + ux * (rad + 10), hy + uy * (rad + 10));
+        ctx.lineTo(ex, ey);
+        // arrowhead: two strokes at +-150 deg from the direction of travel
+        for (const turn of [2.6, -2.6]) {
+          ctx.moveTo(ex, ey);
+          ctx.lineTo(ex + 6 * Math.cos(-a + turn), ey + 6 * Math.sin(-a + turn));
+        }
         ctx.stroke();
       }
       ctx.fillStyle = COLORS.personEdge;
@@ -785,8 +841,9 @@
           const li = r.items[k];
           li.classList.add('current');
           // keep it in view inside the list, without scrolling the page
-          if (li.offsetTop < r.list.scrollTop || li.offsetTop + li.offsetHeight > r.list.scrollTop + r.list.clientHeight) {
-            r.list.scrollTop = li.offsetTop - r.list.offsetTop - r.list.clientHeight / 2;
+          const top = li.offsetTop - r.list.offsetTop; // both offsets share an offsetParent
+          if (top < r.list.scrollTop || top + li.offsetHeight > r.list.scrollTop + r.list.clientHeight) {
+            r.list.scrollTop = Math.max(0, top - r.list.clientHeight / 2);
           }
         }
         r.currentEvent = k;
@@ -897,6 +954,8 @@
     resizeTimer = setTimeout(layout, 100);
   });
   layout();
+  performance.mark('hribench:drawn');
+  state.readyMs = performance.now(); // since navigation start: the page's load time
 
   // ---- for tests and scripts --------------------------------------------------------------
 
@@ -912,6 +971,7 @@
         playing: state.playing,
         speed: state.speed,
         frames: state.frames,
+        ready_ms: state.readyMs,
         colors: COLORS,
         runs: runs.map((r) => {
           const i = r.row;
@@ -923,6 +983,7 @@
             arm_tip: { x: r.tipX[i], y: r.tipY[i], px: r.px(r.tipX[i]), py: r.py(r.tipY[i]) },
             people: r.people.map((p) => ({ x: p.x[i], y: p.y[i], radius_m: p.radius, px: r.px(p.x[i]), py: r.py(p.y[i]) })),
             clearance_m: r.clearance[i],
+            plot: { left: r.plotLayout.left, width: r.plotLayout.width },
             events: r.events.length,
             current_event: r.currentEvent,
           };

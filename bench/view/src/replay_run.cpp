@@ -1,5 +1,8 @@
 // A run directory read into the JSON the player draws from (replay.h).
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <regex>
 #include <string>
 #include <vector>
@@ -37,6 +40,50 @@ std::string dir_name(const std::filesystem::path& dir) {
   return name.empty() ? normal.parent_path().filename().string() : name;
 }
 
+/// Digits after the decimal point of a plain decimal ("0.8536": 4); nullopt for a number
+/// written with an exponent or with more digits than an exact integer scaling allows.
+std::optional<int> decimals_of(const std::string& text) {
+  if (text.find_first_of("eE") != std::string::npos) return std::nullopt;
+  const size_t dot = text.find('.');
+  const int digits = dot == std::string::npos ? 0 : static_cast<int>(text.size() - dot - 1);
+  return digits <= 9 ? std::optional<int>(digits) : std::nullopt;
+}
+
+/// A trace column for the page. trace.csv writes each column with a fixed number of decimals,
+/// so the column goes as {"decimals": D, "deltas": [...]}: the values times 10^D as integers,
+/// each as the change from the value before (null stays null). A 600 s trace shrinks to
+/// about a third, which is most of the page and of its load time. The player divides by
+/// 10^D, which gives the very double the CSV text parses to (both are correctly rounded).
+/// A column written otherwise (an exponent, too many digits) goes as a plain array.
+json encode_column(const core::CsvTable& table, size_t col,
+                   const std::vector<std::optional<double>>& values) {
+  int decimals = 0;
+  bool fixed = true;
+  for (size_t row = 0; row < values.size() && fixed; ++row) {
+    if (!values[row]) continue;
+    const std::optional<int> d = decimals_of(table.rows[row][col]);
+    fixed = d.has_value();
+    if (d) decimals = std::max(decimals, *d);
+  }
+  json out = json::array();
+  if (!fixed) {
+    for (const std::optional<double>& v : values) out.push_back(v ? json(*v) : json(nullptr));
+    return out;
+  }
+  const double scale = std::pow(10.0, decimals);
+  int64_t previous = 0;
+  for (const std::optional<double>& v : values) {
+    if (!v) {
+      out.push_back(nullptr);
+      continue;
+    }
+    const int64_t scaled = std::llround(*v * scale);
+    out.push_back(scaled - previous);
+    previous = scaled;
+  }
+  return json{{"decimals", decimals}, {"deltas", std::move(out)}};
+}
+
 std::string read_text(const std::filesystem::path& path) {
   std::optional<std::string> text = io::read_file(path);
   if (!text)
@@ -44,8 +91,9 @@ std::string read_text(const std::filesystem::path& path) {
   return *text;
 }
 
-/// trace.csv as one array per column; checks that time rises row by row.
-json load_trace(const std::filesystem::path& path, int* num_people) {
+/// trace.csv as one encoded column per name (encode_column); checks that time rises row by
+/// row. Sets the number of people and the first row-to-row period, s (0 with one row).
+json load_trace(const std::filesystem::path& path, int* num_people, double* period_s) {
   const core::CsvTable table = core::parse_csv(read_text(path), path.string());
   if (table.rows.empty()) throw core::CsvError(table.source, 0, 0, "the trace has no rows");
   std::vector<std::pair<std::string, bool>> columns;  // name, may be empty
@@ -62,29 +110,25 @@ json load_trace(const std::filesystem::path& path, int* num_people) {
                          "no person in the trace (columns h1_x_m, h1_y_m)");
   }
   json trace = json::object();
+  std::vector<std::optional<double>> times;
   for (const auto& [name, optional] : columns) {
     const size_t col = table.require(name, "to draw the run");
-    json values = json::array();
-    values.get_ref<json::array_t&>().reserve(table.rows.size());
+    std::vector<std::optional<double>> values(table.rows.size());
     for (size_t row = 0; row < table.rows.size(); ++row) {
-      if (optional) {
-        const std::optional<double> v = table.number_or_empty(row, col);
-        values.push_back(v ? json(*v) : json(nullptr));
-      } else {
-        values.push_back(table.number(row, col));
-      }
+      values[row] = optional ? table.number_or_empty(row, col) : table.number(row, col);
     }
-    trace[name] = std::move(values);
+    trace[name] = encode_column(table, col, values);
+    if (name == "t_s") times = std::move(values);
   }
-  const json& t = trace["t_s"];
-  for (size_t row = 1; row < t.size(); ++row) {
-    if (!(t[row].get<double>() > t[row - 1].get<double>())) {
-      throw core::CsvError(table.source, table.lines[row], table.columns[row][*table.find("t_s")],
+  const size_t t_col = *table.find("t_s");
+  for (size_t row = 1; row < times.size(); ++row) {
+    if (!(*times[row] > *times[row - 1])) {
+      throw core::CsvError(table.source, table.lines[row], table.columns[row][t_col],
                            fmt::format("t_s {} does not come after the row before ({})",
-                                       table.rows[row][*table.find("t_s")],
-                                       table.rows[row - 1][*table.find("t_s")]));
+                                       table.rows[row][t_col], table.rows[row - 1][t_col]));
     }
   }
+  *period_s = times.size() > 1 ? *times[1] - *times[0] : 0.0;
   return trace;
 }
 
@@ -140,7 +184,7 @@ std::string summary_text(const json& summary, const char* key) {
   return it != summary.end() && it->is_string() ? it->get<std::string>() : "";
 }
 
-json geometry(const json& summary, const json& trace, int num_people,
+json geometry(const json& summary, double trace_period_s, int num_people,
               const core::Scenario* scenario, const std::filesystem::path& dir) {
   const sim::PlatformSpec platform = scenario ? scenario->platform : sim::PlatformSpec{};
   const sim::SonarSpec sonar = scenario ? scenario->sensors : sim::SonarSpec{};
@@ -184,10 +228,7 @@ json geometry(const json& summary, const json& trace, int num_people,
     }
   }
   g["boxes"] = boxes;
-  const json& t = trace["t_s"];
-  g["log_period_s"] = scenario       ? scenario->log_period_s
-                      : t.size() > 1 ? t[1].get<double>() - t[0].get<double>()
-                                     : 0.01;
+  g["log_period_s"] = scenario ? scenario->log_period_s : trace_period_s;
   return g;
 }
 
@@ -199,7 +240,8 @@ json load_replay_run(const std::filesystem::path& dir, const core::Scenario* sce
   }
   const json summary = load_summary(dir / "summary.json");
   int num_people = 0;
-  json trace = load_trace(dir / "trace.csv", &num_people);
+  double period_s = 0.0;
+  json trace = load_trace(dir / "trace.csv", &num_people, &period_s);
   json events = load_events(dir / "events.csv");
   const std::string name = summary_text(summary, "scenario");
   if (scenario) {
@@ -222,7 +264,7 @@ json load_replay_run(const std::filesystem::path& dir, const core::Scenario* sce
   if (!runner.empty()) label += " (" + runner + ")";
   run["label"] = label;
   run["dir"] = dir_name(dir);
-  run["geometry"] = geometry(summary, trace, num_people, scenario, dir);
+  run["geometry"] = geometry(summary, period_s, num_people, scenario, dir);
   run["summary"] = summary;
   run["events"] = std::move(events);
   run["trace"] = std::move(trace);
