@@ -267,19 +267,19 @@
     section.append(r.plots);
     r.list = el('ol', 'events');
     r.list.setAttribute('aria-label', 'Events of ' + r.label);
-    r.items = r.events.map((e) => {
-      const li = el('li', 'kind-' + e.kind);
-      const a = el('a', null, e.t.toFixed(2) + ' s · ' + e.text);
-      a.href = '#t=' + e.t;
-      a.dataset.t = String(e.t);
-      a.addEventListener('click', (ev) => {
-        ev.preventDefault();
-        pause();
-        seek(e.t);
-      });
-      li.append(a);
-      r.list.append(li);
-      return li;
+    // one string and one listener for the whole list: a long run has thousands of events,
+    // and element-by-element building was the largest part of the page's load time
+    const escape = (text) => text.replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
+    r.list.innerHTML = r.events
+      .map((e, k) => `<li class="kind-${e.kind}"><a href="#t=${e.t}" data-t="${e.t}" data-k="${k}">${e.t.toFixed(2)} s · ${escape(e.text)}</a></li>`)
+      .join('');
+    r.items = Array.from(r.list.children);
+    r.list.addEventListener('click', (ev) => {
+      const a = ev.target.closest('a[data-k]');
+      if (!a) return;
+      ev.preventDefault();
+      pause();
+      seek(r.events[Number(a.dataset.k)].t);
     });
     if (r.events.length === 0) r.list.append(el('li', null, 'no events'));
     section.append(r.list);
