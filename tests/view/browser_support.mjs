@@ -30,9 +30,10 @@ export function waitFrames(page) {
   );
 }
 
-/// Starts headless chromium. openPage(file, viewport) loads a page from file:// and returns
-/// {page, problems, url}: `problems` collects every request other than the page itself, every
-/// failed request, console error and uncaught exception, so a test can require none.
+/// Starts headless chromium. openPage(file, viewport, before) loads a page from file:// and
+/// returns {page, problems, url}: `problems` collects every request other than the page
+/// itself, every failed request, console error and uncaught exception, so a test can require
+/// none. `before(context, page)`, when given, runs before the page is loaded.
 export async function openBrowser() {
   let chromium;
   try {
@@ -47,7 +48,7 @@ export async function openBrowser() {
     // root in a container has no user namespaces for chromium's sandbox
     args: ['--no-sandbox', '--disable-gpu'],
   });
-  async function openPage(file, viewport) {
+  async function openPage(file, viewport, before) {
     const url = pathToFileURL(fs.realpathSync(file)).href;
     const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
     const page = await context.newPage();
@@ -65,6 +66,7 @@ export async function openBrowser() {
       await close();
       await context.close();
     };
+    if (before) await before(context, page);
     await page.goto(url, { waitUntil: 'load' });
     await page.waitForFunction(() => window.hribenchViewer !== undefined);
     return { page, problems, url };

@@ -4,10 +4,8 @@
 //
 //   node replay_performance.mjs HRIBENCH SOURCE_DIR WORK_DIR
 //
-// Prints the measurements (also WORK_DIR/performance.json) and fails when the best of three
-// opens takes 2 s or more to its first frame, or the page plays at under 45 frames per
-// second (the target is the display's 60; the margin absorbs other jobs on a shared
-// machine). 77 without chromium.
+// Prints the measurements (also WORK_DIR/performance.json); the checks are at the end. 77
+// without chromium.
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -66,15 +64,25 @@ const problems = [];
 try {
   const loads = [];
   const readies = [];
+  const cpu = [];
   for (let k = 0; k < 3; ++k) {
+    let cdp;
     const t0 = Date.now();
-    const opened = await openPage(page, { width: 1280, height: 1000 });
+    // main-thread CPU time (thread ticks), which other jobs on the machine do not inflate
+    const opened = await openPage(page, { width: 1280, height: 1000 }, async (context, pg) => {
+      cdp = await context.newCDPSession(pg);
+      await cdp.send('Performance.enable', { timeDomain: 'threadTicks' });
+    });
     loads.push(Date.now() - t0);
     readies.push(await opened.page.evaluate(() => window.hribenchViewer.state().ready_ms));
+    const metrics = Object.fromEntries((await cdp.send('Performance.getMetrics')).metrics.map((m) => [m.name, m.value]));
+    cpu.push({ task: Math.round(metrics.TaskDuration * 1000), script: Math.round(metrics.ScriptDuration * 1000),
+      layout: Math.round((metrics.LayoutDuration + metrics.RecalcStyleDuration) * 1000) });
     problems.push(...opened.problems);
     if (k < 2) await opened.page.close();
     else result.page = opened.page;
   }
+  result.main_thread_cpu_ms = cpu;
   result.first_frame_ms = readies.map(Math.round);
   result.marks_ms = await result.page.evaluate(() =>
     Object.fromEntries(performance.getEntriesByType('mark').map((e) => [e.name, Math.round(e.startTime)])));
@@ -112,6 +120,8 @@ try {
 } finally {
   await browser.close();
 }
+const load = os.loadavg()[0];
+result.load_average = Math.round(load * 10) / 10;
 fs.writeFileSync(path.join(workDir, 'performance.json'), JSON.stringify(result, null, 2) + '\n');
 console.log(JSON.stringify(result, null, 2));
 
@@ -123,10 +133,19 @@ const check = (ok, what) => {
   }
 };
 check(rows === 60001, `a 600 s trace has 60001 rows (has ${rows})`);
-// the best of three opens and 45 fps: what the page can do, less the other jobs' share of a
-// shared 2-core machine (the numbers measured are in docs/performance.md)
-check(Math.min(...result.first_frame_ms) < 2000, 'the first frame is drawn within 2 s of navigation');
-check(result.fps_1x >= 45 && result.fps_8x >= 45, 'plays at 45 frames per second or more');
+// The page's own work is checked always: main-thread CPU time to the first frame under 2 s,
+// and drawing a frame (p95) well inside a 60 Hz frame. Wall-clock load time and frame rate
+// depend on what else the machine runs, so they are held to 2 s and 45 fps only on a machine
+// that is not oversubscribed (1-minute load average at most its CPUs); otherwise printed.
+check(Math.min(...result.main_thread_cpu_ms.map((c) => c.task)) < 2000, 'main-thread CPU time to the first frame under 2 s');
+check(result.draw_ms_p95_1x < 16.7 && result.draw_ms_p95_8x < 16.7, 'a frame draws within 16.7 ms (p95)');
+if (load <= os.cpus().length) {
+  check(Math.min(...result.first_frame_ms) < 2000, 'the first frame is drawn within 2 s of navigation');
+  check(result.fps_1x >= 45 && result.fps_8x >= 45, 'plays at 45 frames per second or more');
+} else {
+  console.log(`not checked: wall-clock load time and fps (load average ${load.toFixed(1)} on ${os.cpus().length} CPUs)`);
+}
 check(problems.length === 0, `no request and no console error (${problems.join('; ')})`);
-console.log(`${4 - failed} passed, ${failed} failed`);
+const total = load <= os.cpus().length ? 5 : 3;
+console.log(`${total - failed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);
