@@ -6,7 +6,7 @@
 #   repro  the paper's reproduction: demo, Fig. 7/8, Table III, calibration, coverage,
 #          theory                                                  -> core, plot
 #   sweep  sweep files, expansion, runner, results, statistics, report, merge -> core, plot
-#   view   the replay page: run directories into one self-contained HTML file -> core, io
+#   view   run directories as one self-contained HTML replay, and as MCAP  -> core, io
 # Each library globs its own src/, so a new module lands in one file.
 function(hribench_bench_library name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
