@@ -151,7 +151,7 @@
     let contact = false;
     const closeIntrusion = (i) => {
       const lasted = r.t[i] - intrusion.t;
-      intrusion.text = 'intrusion: min clearance ' + intrusion.min.toFixed(2) + ' m, ' + lasted.toFixed(2) + ' s';
+      intrusion.text = 'intrusion: min clearance ' + intrusion.min.toFixed(2) + ' m, lasting ' + lasted.toFixed(2) + ' s';
     };
     for (let i = 0; i < r.n; ++i) {
       const c = r.clearance[i];
