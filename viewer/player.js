@@ -900,8 +900,8 @@
   }
   // one log period on the row grid: to the next (or previous) row time
   function stepRows(dir) {
-    const k = Math.round(state.t / logPeriodS + 1e-6 * dir);
-    const onGrid = Math.abs(k * logPeriodS - state.t) < 1e-6;
+    const k = Math.round(state.t / logPeriodS);
+    const onGrid = Math.abs(k * logPeriodS - state.t) < 1e-6; // off the grid after play or a seek
     const next = onGrid ? k + dir : dir > 0 ? Math.ceil(state.t / logPeriodS) : Math.floor(state.t / logPeriodS);
     pause();
     seek(next * logPeriodS);
