@@ -9,22 +9,12 @@
 #include "hribench/sweep/results.h"
 #include "hribench/sweep/spec.h"
 #include "hribench/sweep/sweep_stats.h"
+#include "tiny_sweep.h"
 
 namespace hribench::sweep {
 namespace {
 
-/// 1 point x 4 repetitions x 2 algorithms.
-Sweep tiny_sweep() {
-  return parse_sweep(YAML::Load("name: tiny\n"
-                                "algorithms: [arm-first, base-first]\n"
-                                "runs_per_point: 4\n"
-                                "scenario:\n"
-                                "  name: tiny\n"
-                                "  duration_s: 1\n"
-                                "  robot: {start: [0, 0], algorithm: arm-first}\n"
-                                "  humans: [{start: [2, 0]}]\n"),
-                     "tiny.yaml", ".");
-}
+using test_support::tiny_sweep;
 
 /// arm-first: contacts in runs 0 and 3, clearance 0.2 m, 1.5 s unsafe, every intrusion
 /// answered after 0.25 s. base-first: no contacts, clearance 0.3 m, 0.5 s unsafe, every

@@ -9,6 +9,7 @@
 #include "hribench/sweep/results.h"
 #include "hribench/sweep/stats.h"
 #include "hribench/sweep/sweep_stats.h"
+#include "tiny_sweep.h"
 
 namespace hribench::sweep {
 namespace {
@@ -86,17 +87,7 @@ TEST(SplitMix, BelowStaysBelowAndCoversTheRange) {
 
 // --- a tiny sweep: 1 point x 4 repetitions x 2 algorithms, with chosen metric values ---
 
-Sweep tiny_sweep() {
-  return parse_sweep(YAML::Load("name: tiny\n"
-                                "algorithms: [arm-first, base-first]\n"
-                                "runs_per_point: 4\n"
-                                "scenario:\n"
-                                "  name: tiny\n"
-                                "  duration_s: 1\n"
-                                "  robot: {start: [0, 0], algorithm: arm-first}\n"
-                                "  humans: [{start: [2, 0]}]\n"),
-                     "tiny.yaml", ".");
-}
+using test_support::tiny_sweep;
 
 /// Rows whose only non-zero metrics are contacts and min_clearance_m, and for the first
 /// two runs of arm-first a reaction latency.
