@@ -17,6 +17,7 @@
 #include "hribench/plot/figure_report.h"
 #include "hribench/plot/gnuplot.h"
 #include "hribench/repro/demo.h"
+#include "hribench/view/replay.h"
 
 namespace hribench::cli {
 namespace {
@@ -62,6 +63,19 @@ void demo(const DemoArgs& args) {
   }
   const bool gnuplot = plot::gnuplot_available();
   const repro::DemoResult result = repro::run_demo(scenarios, algorithms, args.out);
+  // the replay pages: one per run, and one per scenario playing its algorithms side by side
+  // (here and not in repro, which does not depend on view)
+  std::vector<std::filesystem::path> replays;
+  for (size_t s = 0; s < scenarios.size(); ++s) {
+    std::vector<std::filesystem::path> dirs;
+    for (size_t a = 0; a < algorithms.size(); ++a) {
+      const repro::DemoRun& run = result.runs[s * algorithms.size() + a];
+      replays.push_back(view::write_run_replay(run.dir, scenarios[s]));
+      dirs.push_back(run.dir);
+    }
+    replays.push_back(std::filesystem::path(args.out) / (scenarios[s].name + "-compare.html"));
+    view::write_comparison_replay(replays.back(), dirs, scenarios[s]);
+  }
 
   fmt::print("{}\n", result.summary_table);
   fmt::print("Wrote, under {}:\n", args.out);
@@ -70,6 +84,9 @@ void demo(const DemoArgs& args) {
     print_figures(r.figures, "    ");
   }
   print_figures(result.comparisons, "  ");
+  for (const std::filesystem::path& page : replays) {
+    fmt::print("  {}: replay, open it in a browser\n", page.string());
+  }
   double worst_cm = 0.0;
   for (const auto& r : result.table3) worst_cm = std::max(worst_cm, std::abs(r.diff_cm));
   const std::filesystem::path out = args.out;

@@ -24,14 +24,8 @@ struct ExportArgs {
 void export_run(const ExportArgs& args) {
   std::optional<core::Scenario> scenario;
   if (!args.scenario.empty()) scenario = load_scenario(args.scenario, {});
-  std::string bytes;
-  try {
-    bytes = view::run_mcap(args.run, scenario ? &*scenario : nullptr);
-  } catch (const core::CsvError& e) {
-    throw CommandError(kBadInput, e.what());
-  } catch (const view::ViewError& e) {
-    throw CommandError(kBadInput, e.what());
-  }
+  // a malformed run throws core::InputError, reported at the edge (exit status 2)
+  const std::string bytes = view::run_mcap(args.run, scenario ? &*scenario : nullptr);
   io::write_file_atomic(args.mcap, bytes);
   fmt::print("{}: MCAP of {} ({} bytes)\n", args.mcap, args.run, bytes.size());
 }

@@ -35,13 +35,8 @@ void write_view(const ViewArgs& args) {
   for (size_t i = 0; i < args.runs.size(); ++i) {
     const core::Scenario* scenario =
         scenarios.empty() ? nullptr : &scenarios[scenarios.size() == 1 ? 0 : i];
-    try {
-      runs.push_back(view::load_replay_run(args.runs[i], scenario));
-    } catch (const core::CsvError& e) {
-      throw CommandError(kBadInput, e.what());
-    } catch (const view::ViewError& e) {
-      throw CommandError(kBadInput, e.what());
-    }
+    // a malformed run throws core::InputError, reported at the edge (exit status 2)
+    runs.push_back(view::load_replay_run(args.runs[i], scenario));
   }
   const std::filesystem::path out = args.out.empty()
                                         ? std::filesystem::path(args.runs.front()) / "replay.html"

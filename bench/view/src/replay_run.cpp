@@ -86,8 +86,7 @@ json encode_column(const core::CsvTable& table, size_t col,
 
 std::string read_text(const std::filesystem::path& path) {
   std::optional<std::string> text = io::read_file(path);
-  if (!text)
-    throw ViewError(fmt::format("{}: cannot be read (is this a run directory?)", path.string()));
+  if (!text) throw ViewError(path.string(), 0, 0, "cannot be read (is this a run directory?)");
   return *text;
 }
 
@@ -173,9 +172,9 @@ json load_summary(const std::filesystem::path& path) {
     std::string why = e.what();
     std::smatch m;
     if (std::regex_search(why, m, std::regex(R"(column \d+: (.*)$)"))) why = m[1];
-    throw ViewError(fmt::format("{}:{}:{}: not JSON: {}", path.string(), line, column, why));
+    throw ViewError(path.string(), line, column, fmt::format("not JSON: {}", why));
   }
-  if (!summary.is_object()) throw ViewError(fmt::format("{}: not a JSON object", path.string()));
+  if (!summary.is_object()) throw ViewError(path.string(), 0, 0, "not a JSON object");
   return summary;
 }
 
@@ -213,8 +212,7 @@ json geometry(const json& summary, double trace_period_s, int num_people,
   } else if (scenario) {
     g["safe_distance_m"] = scenario->robot.safe_distance_m;
   } else {
-    throw ViewError(
-        fmt::format("{}: no safe_distance_m; give --scenario", (dir / "summary.json").string()));
+    throw ViewError((dir / "summary.json").string(), 0, 0, "no safe_distance_m; give --scenario");
   }
   json radii = json::array();
   for (int k = 0; k < num_people; ++k) {
@@ -236,7 +234,7 @@ json geometry(const json& summary, double trace_period_s, int num_people,
 
 json load_replay_run(const std::filesystem::path& dir, const core::Scenario* scenario) {
   if (!std::filesystem::is_directory(dir)) {
-    throw ViewError(fmt::format("{}: not a run directory", dir.string()));
+    throw ViewError(dir.string(), 0, 0, "not a run directory");
   }
   const json summary = load_summary(dir / "summary.json");
   int num_people = 0;
@@ -246,14 +244,14 @@ json load_replay_run(const std::filesystem::path& dir, const core::Scenario* sce
   const std::string name = summary_text(summary, "scenario");
   if (scenario) {
     if (!name.empty() && name != scenario->name) {
-      throw ViewError(fmt::format("{}: the run is of scenario '{}', but {} is '{}'",
-                                  (dir / "summary.json").string(), name, scenario->source,
-                                  scenario->name));
+      throw ViewError((dir / "summary.json").string(), 0, 0,
+                      fmt::format("the run is of scenario '{}', but {} is '{}'", name,
+                                  scenario->source, scenario->name));
     }
     if (static_cast<size_t>(num_people) != scenario->humans.size()) {
-      throw ViewError(fmt::format("{}: the trace has {} people, scenario {} has {}",
-                                  (dir / "trace.csv").string(), num_people, scenario->source,
-                                  scenario->humans.size()));
+      throw ViewError((dir / "trace.csv").string(), 0, 0,
+                      fmt::format("the trace has {} people, scenario {} has {}", num_people,
+                                  scenario->source, scenario->humans.size()));
     }
   }
   json run;

@@ -11,15 +11,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hribench/core/input_error.h"
 #include "hribench/core/scenario.h"
 
 namespace hribench::view {
 
-/// A run directory that cannot be shown. what() is "FILE[:LINE[:COLUMN]]: MESSAGE", like
-/// core::CsvError, which the loaders throw for a malformed trace.csv or events.csv.
-class ViewError : public std::runtime_error {
+/// A run directory that cannot be shown: a bad-input error like every other
+/// (core::InputError, "FILE[:LINE[:COLUMN]]: MESSAGE"), reported once at the CLI's edge.
+/// The loaders throw core::CsvError for a malformed trace.csv or events.csv.
+class ViewError : public core::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using core::InputError::InputError;
 };
 
 /// One run as the player reads it: {label, summary, trace (one array per column, null for
