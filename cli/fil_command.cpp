@@ -1,8 +1,8 @@
 // hribench fil FIRMWARE.elf SCENARIO.yaml [--algorithm NAME] [--seed N] [--out DIR]
 //
 // Runs the firmware binary on simavr against the scenario's world and writes the same
-// trace.csv, summary.json and events.csv as `hribench run`. Lives in fil/ because it needs
-// libsimavr; fil/CMakeLists.txt attaches it to the hribench executable.
+// trace.csv, summary.json and events.csv as `hribench run`. Built only when the FIL
+// library is (it needs libsimavr): cli/CMakeLists.txt adds it then.
 #include <filesystem>
 #include <memory>
 #include <string>

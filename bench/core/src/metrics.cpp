@@ -47,9 +47,8 @@ void Metrics::observe(const sim::WorldState& state, int64_t dt_us) {
   const bool unsafe = clearance_m_ < safe_m_;
   if (unsafe) {
     s_.time_unsafe_s += dt_s;
-    const bool at_rest = drive_[0] == 0 && drive_[1] == 0 && drive_[2] == 0 &&
-                         arm_.servo1_deg == controller::kServoUprightDeg &&
-                         arm_.servo2_deg == controller::kServoUprightDeg;
+    const bool at_rest =
+        drive_[0] == 0 && drive_[1] == 0 && drive_[2] == 0 && arm_ == controller::kArmUpright;
     if (at_rest) s_.time_unsafe_at_rest_s += dt_s;
     if (!in_unsafe_) {
       ++s_.intrusions;
@@ -97,10 +96,9 @@ void Metrics::on_wheels(const int8_t drive[controller::kNumWheels], int64_t t_us
 }
 
 void Metrics::on_arm(controller::ArmPose pose, int64_t t_us) {
-  const bool upright = pose.servo1_deg == controller::kServoUprightDeg &&
-                       pose.servo2_deg == controller::kServoUprightDeg;
+  const bool upright = pose == controller::kArmUpright;
   if (!upright) response(t_us);
-  if (pose.servo1_deg == arm_.servo1_deg && pose.servo2_deg == arm_.servo2_deg) return;
+  if (pose == arm_) return;
   arm_ = pose;
   if (!upright) ++s_.arm_reactions;
   ActuatorEvent e;
