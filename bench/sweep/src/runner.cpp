@@ -116,11 +116,11 @@ class Pool {
 
 }  // namespace
 
-core::RunOutput run_one(const Sweep& sweep, const std::vector<Replicate>& replicates,
-                        size_t run_id) {
+core::RunOutput run_one(const Sweep& sweep, const std::vector<Replicate>& replicates, size_t run_id,
+                        bool trace) {
   core::Scenario s = replicates[run_replicate(sweep, run_id)].scenario;
   s.robot.algorithm = sweep.algorithms[run_algorithm(sweep, run_id)];
-  return core::run_native(s, /*trace=*/false);
+  return core::run_native(s, trace);
 }
 
 std::vector<ResultRow> run_sweep_rows(const Sweep& sweep, const std::vector<Replicate>& replicates,

@@ -51,7 +51,7 @@ struct SweepOutcome {
 SweepOutcome run_sweep(const Sweep& sweep, const std::vector<Replicate>& replicates,
                        const SweepOptions& options);
 
-// The two below are not used by the commands: they are public for the tests and the
+// run_sweep_rows is not used by the commands: it is public for the tests and the
 // benchmarks, which run a sweep's runs without a directory.
 
 /// Runs `run_ids` of the sweep in memory on `jobs` threads (0: the core count) and returns
@@ -59,9 +59,12 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::vector<Replicate>& replica
 std::vector<ResultRow> run_sweep_rows(const Sweep& sweep, const std::vector<Replicate>& replicates,
                                       const std::vector<size_t>& run_ids, int jobs);
 
-/// The run of `run_id`: its replicate's scenario with its algorithm, run without a trace.
-core::RunOutput run_one(const Sweep& sweep, const std::vector<Replicate>& replicates,
-                        size_t run_id);
+/// The run of `run_id`: its replicate's scenario with its algorithm, run natively, with a
+/// trace when `trace` (default: without). A run is a pure function of these, so a re-run
+/// with the trace on has the metrics of the row the sweep wrote (`sweep --replays` uses
+/// that to draw the worst runs again).
+core::RunOutput run_one(const Sweep& sweep, const std::vector<Replicate>& replicates, size_t run_id,
+                        bool trace = false);
 
 }  // namespace hribench::sweep
 
