@@ -6,6 +6,7 @@ add_executable(hribench
   main.cpp
   commands.cpp
   command_support.cpp
+  worst_replays.cpp
   ${HRIBENCH_COMMAND_SOURCES})
 target_link_libraries(hribench PRIVATE hribench_core hribench_repro hribench_sweep hribench_plot
                                        hribench_view

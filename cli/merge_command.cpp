@@ -1,4 +1,4 @@
-// hribench merge DIR1 DIR2 ... --out DIR
+// hribench merge DIR1 DIR2 ... --out DIR [--replays]
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -7,7 +7,10 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "hribench/sweep/expansion.h"
 #include "hribench/sweep/merge.h"
+#include "hribench/sweep/spec.h"
+#include "worst_replays.h"
 
 namespace hribench::cli {
 namespace {
@@ -15,6 +18,7 @@ namespace {
 struct MergeArgs {
   std::vector<std::string> inputs;
   std::string out;
+  bool replays = false;
 };
 
 void run(const MergeArgs& args) {
@@ -22,6 +26,12 @@ void run(const MergeArgs& args) {
   const sweep::MergeOutcome outcome = sweep::merge_sweep_dirs(dirs, args.out);
   fmt::print("{}: merged {} runs from {} shard(s); see {}/report.md\n", args.out, outcome.runs,
              outcome.inputs, args.out);
+  if (!args.replays) return;
+  // the merged sweep.expanded.yaml is the whole sweep, base scenario inline
+  const std::filesystem::path out(args.out);
+  const sweep::Sweep sweep = sweep::load_sweep_file((out / "sweep.expanded.yaml").string());
+  const size_t replays = write_worst_replays(out, sweep, sweep::expand_sweep(sweep));
+  fmt::print("{}/worst: {} replays of the worst runs\n", args.out, replays);
 }
 
 void add_merge_command(CLI::App& app) {
@@ -32,6 +42,8 @@ void add_merge_command(CLI::App& app) {
       "results.csv, report.md and sweep.expanded.yaml as an unsharded sweep writes them");
   cmd->add_option("dirs", args->inputs, "Shard output directories")->required();
   cmd->add_option("--out", args->out, "Output directory")->required();
+  cmd->add_flag("--replays", args->replays,
+                "Also write the worst runs' replays under DIR/worst/, as `sweep --replays` does");
   cmd->callback([args] { run(*args); });
 }
 

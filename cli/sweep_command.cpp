@@ -1,4 +1,4 @@
-// hribench sweep SWEEP.yaml [--out DIR] [--jobs N] [--shard K/N]
+// hribench sweep SWEEP.yaml [--out DIR] [--jobs N] [--shard K/N] [--no-report] [--replays]
 #include <atomic>
 #include <csignal>
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "hribench/sweep/expansion.h"
 #include "hribench/sweep/runner.h"
+#include "worst_replays.h"
 
 namespace hribench::cli {
 namespace {
@@ -33,6 +34,7 @@ struct SweepArgs {
   int jobs = 0;
   std::string shard = "1/1";
   bool no_report = false;
+  bool replays = false;
 };
 
 void run(const SweepArgs& args) {
@@ -72,11 +74,13 @@ void run(const SweepArgs& args) {
                     "same command again to resume",
                     dir, outcome.resumed + outcome.ran, outcome.shard_runs, shard_note));
   }
+  const size_t replays = args.replays ? write_worst_replays(options.out_dir, sweep, replicates) : 0;
   const double rate =
       outcome.wall_s > 0.0 ? static_cast<double>(outcome.ran) / outcome.wall_s : 0.0;
   fmt::print("{}: {} runs{}, {} resumed, {} run in {:.2f} s on {} thread(s) ({:.0f} runs/s){}\n",
              dir, outcome.shard_runs, shard_note, outcome.resumed, outcome.ran, outcome.wall_s,
              outcome.jobs, rate, options.report ? fmt::format("; see {}/report.md", dir) : "");
+  if (args.replays) fmt::print("{}/worst: {} replays of the worst runs\n", dir, replays);
 }
 
 void add_sweep_command(CLI::App& app) {
@@ -92,8 +96,14 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--shard", args->shard,
                   "Run only slice K of N (1-based), e.g. 2/4; merge the slices with "
                   "`hribench merge` (default: 1/1, the whole sweep)");
-  cmd->add_flag("--no-report", args->no_report,
-                "Write results.csv only (a shard's report is rebuilt by merge anyway)");
+  CLI::Option* no_report =
+      cmd->add_flag("--no-report", args->no_report,
+                    "Write results.csv only (a shard's report is rebuilt by merge anyway)");
+  cmd->add_flag("--replays", args->replays,
+                "Also run the worst run (lowest min clearance) of each algorithm and grid "
+                "point again with a trace into DIR/worst/ALGORITHM-pPOINT/, with its "
+                "replay.html, linked from report.md")
+      ->excludes(no_report);
   cmd->callback([args] { run(*args); });
 }
 

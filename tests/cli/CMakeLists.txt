@@ -50,3 +50,8 @@ add_test(NAME golden_check_catches_every_change
 hribench_test(input_errors_cli_test input_errors_cli_test.cpp)
 target_compile_definitions(input_errors_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>")
 add_dependencies(input_errors_cli_test hribench)
+
+# sweep --replays and merge --replays: the worst runs re-run, replayed and linked
+hribench_test(sweep_replays_cli_test sweep_replays_cli_test.cpp)
+target_compile_definitions(sweep_replays_cli_test PRIVATE HRIBENCH_BINARY="$<TARGET_FILE:hribench>")
+add_dependencies(sweep_replays_cli_test hribench)
