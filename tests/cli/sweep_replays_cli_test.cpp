@@ -94,7 +94,8 @@ TEST(SweepReplaysCli, ReplaysNeedTheReport) {
   const fs::path root = fresh_dir("sweep-replays-no-report");
   const auto r = run_in(root, std::string(HRIBENCH_BINARY) + " sweep " + small_sweep() +
                                   " --out out --no-report --replays");
-  EXPECT_NE(r.status, 0);
+  EXPECT_EQ(r.status, 2);  // bad arguments
+  EXPECT_NE(r.err.find("--no-report excludes --replays"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(root / "out"));
 }
 
