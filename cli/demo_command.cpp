@@ -80,7 +80,8 @@ void demo(const DemoArgs& args) {
   fmt::print("{}\n", result.summary_table);
   fmt::print("Wrote, under {}:\n", args.out);
   for (const repro::DemoRun& r : result.runs) {
-    fmt::print("  {}/: trace.csv, summary.json, events.csv, figure data\n", r.dir.string());
+    fmt::print("  {}/: trace.csv, summary.json, events.csv, missed_pings.csv, figure data\n",
+               r.dir.string());
     print_figures(r.figures, "    ");
   }
   print_figures(result.comparisons, "  ");

@@ -32,7 +32,9 @@ void run(const RunArgs& args) {
 void add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "run", "Run one scenario natively; write DIR/trace.csv, DIR/summary.json, DIR/events.csv");
+      "run",
+      "Run one scenario natively; write DIR/trace.csv, DIR/summary.json, DIR/events.csv, "
+      "DIR/missed_pings.csv");
   cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
   add_override_options(*cmd, args->overrides);
   cmd->add_option("--out", args->out, "Output directory (default: out/<scenario>-<algorithm>)");

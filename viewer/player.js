@@ -122,14 +122,23 @@
       const lean = Math.hypot(r.tipX[i] - r.x[i], r.tipY[i] - r.y[i]) / g.arm_length_m;
       r.tilt[i] = (Math.asin(Math.min(1, lean)) * 180) / Math.PI;
     }
-    r.events = buildEvents(r, run.events);
+    r.events = buildEvents(r, run.events, run.missed_pings || []);
     r.contacts = r.events.filter((e) => e.kind === 'contact');
     return r;
   }
 
-  // The events list: events.csv's actuator commands plus episodes read from the trace.
-  function buildEvents(r, actuatorEvents) {
+  // The events list: events.csv's actuator commands, missed_pings.csv's missed pings, and
+  // episodes read from the trace.
+  function buildEvents(r, actuatorEvents, missedPings) {
     const events = [];
+    for (const p of missedPings) {
+      const read = p.reported_m === null ? 'no echo' : 'read ' + p.reported_m.toFixed(2) + ' m';
+      events.push({
+        t: p.t_s,
+        kind: 'missed-ping',
+        text: 'missed ping: s' + p.sensor + ', person at ' + p.person_m.toFixed(2) + ' m, ' + read,
+      });
+    }
     for (const e of actuatorEvents) {
       if (e.actuator === 'arm') {
         const upright = e.command === '90/90';

@@ -195,11 +195,13 @@ TEST(Metrics, AnIntrusionFromTheStartBeginsAtTimeZero) {
 
 TEST(Metrics, PingsMissedOnlyWhenAPersonInsideIsNotReportedInside) {
   MetricsFeed f;
+  int64_t t_us = 0;
   auto ping = [&](std::optional<double> human_m, std::optional<double> reported_m) {
     sim::Ping p;
     p.human_range_m = human_m;
     p.range_m = reported_m;
-    f.metrics().on_ping(p);
+    t_us += 40'000;
+    f.metrics().on_ping(p, /*sensor=*/2, t_us);
   };
   ping(std::nullopt, std::nullopt);  // nobody in the beam
   ping(0.3, 0.3);                    // seen
@@ -210,6 +212,15 @@ TEST(Metrics, PingsMissedOnlyWhenAPersonInsideIsNotReportedInside) {
   const Summary s = f.finish();
   EXPECT_EQ(s.pings, 6);
   EXPECT_EQ(s.missed_pings, 2);
+  // the two misses are kept with their time, sensor and both ranges: pings 3 and 4
+  const std::vector<MissedPing>& missed = f.metrics().missed_pings();
+  ASSERT_EQ(missed.size(), 2u);
+  EXPECT_EQ(missed[0].t_us, 120'000);
+  EXPECT_EQ(missed[0].sensor, 2);
+  EXPECT_DOUBLE_EQ(missed[0].person_range_m, 0.3);
+  EXPECT_FALSE(missed[0].reported_range_m);
+  EXPECT_EQ(missed[1].t_us, 160'000);
+  EXPECT_EQ(missed[1].reported_range_m, 0.6);
 }
 
 TEST(Metrics, ObstacleContactsCountEpisodesNotSteps) {

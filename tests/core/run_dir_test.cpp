@@ -137,6 +137,16 @@ TEST(RunDir, EventsCsvNamesArmPosesPrimitivesStopsAndOtherDrives) {
             "4.000000,arm,90/90\n");
 }
 
+TEST(RunDir, MissedPingsCsvGivesTimeSensorFromOneAndBothRanges) {
+  RunOutput r;
+  EXPECT_EQ(missed_pings_csv(r), "t_s,sensor,person_m,reported_m\n");
+  r.missed_pings = {{1'234'567, 0, 0.4213, std::nullopt}, {2'000'000, 5, 0.3, 0.6004}};
+  EXPECT_EQ(missed_pings_csv(r),
+            "t_s,sensor,person_m,reported_m\n"
+            "1.234567,1,0.421,\n"
+            "2.000000,6,0.300,0.600\n");
+}
+
 TEST(RunDir, EventsCsvOfARunWithoutCommandsIsTheHeader) {
   EXPECT_EQ(events_csv(RunOutput{}), "t_s,actuator,command\n");
 }
@@ -155,7 +165,8 @@ TEST(RunDir, WritesTheThreeFilesWholeAndNothingElse) {
   r.trace = {TraceRow{}, row};
   r.events = {arm_event(250'000, 45, 90)};
   write_run_dir(dir, r);  // creates the missing parents too
-  EXPECT_EQ(names_in(dir), (std::set<std::string>{"events.csv", "summary.json", "trace.csv"}));
+  EXPECT_EQ(names_in(dir),
+            (std::set<std::string>{"events.csv", "missed_pings.csv", "summary.json", "trace.csv"}));
   EXPECT_EQ(test_support::read(dir / "trace.csv"), trace_csv(r.trace, r.num_humans));
   EXPECT_EQ(test_support::read(dir / "events.csv"), events_csv(r));
   EXPECT_EQ(test_support::read(dir / "summary.json"), summary_json(r).dump(2) + "\n");
@@ -165,7 +176,8 @@ TEST(RunDir, WritesTheThreeFilesWholeAndNothingElse) {
 TEST(RunDir, AnUntracedRunWritesNoTrace) {
   const fs::path dir = test_support::fresh_dir("run-dir-untraced");
   write_run_dir(dir, hand_made_run());
-  EXPECT_EQ(names_in(dir), (std::set<std::string>{"events.csv", "summary.json"}));
+  EXPECT_EQ(names_in(dir),
+            (std::set<std::string>{"events.csv", "missed_pings.csv", "summary.json"}));
   fs::remove_all(dir);
 }
 
@@ -179,7 +191,8 @@ TEST(RunDir, RewritingADirectoryReplacesItsFilesAndLeavesNoTemporaries) {
   r.trace = {later};
   r.seed = 8;
   write_run_dir(dir, r);
-  EXPECT_EQ(names_in(dir), (std::set<std::string>{"events.csv", "summary.json", "trace.csv"}));
+  EXPECT_EQ(names_in(dir),
+            (std::set<std::string>{"events.csv", "missed_pings.csv", "summary.json", "trace.csv"}));
   EXPECT_EQ(test_support::read(dir / "trace.csv"), trace_csv({later}, r.num_humans));
   EXPECT_NE(test_support::read(dir / "summary.json").find("\"seed\": 8"), std::string::npos);
   fs::remove_all(dir);

@@ -53,6 +53,13 @@ view([wall, '--scenario', scenario('against-wall')]);
 const bare = path.join(workDir, 'bare.html');
 view([s1Arm, '--out', bare]); // no scenario: default geometry
 
+// missed pings (missed_pings.csv) are events too: a copy of a run with two written by hand
+const missed = path.join(workDir, 'missed-run');
+fs.cpSync(s1Arm, missed, { recursive: true });
+fs.writeFileSync(path.join(missed, 'missed_pings.csv'),
+  't_s,sensor,person_m,reported_m\n3.250000,2,0.410,\n7.500000,5,0.330,0.720\n');
+view([missed, '--scenario', scenario('paper-s1')]);
+
 // a name that would end the data's <script> element if it were embedded as it is
 const evil = path.join(workDir, 'evil-run');
 fs.cpSync(s1Arm, evil, { recursive: true });
@@ -280,6 +287,22 @@ try {
     check((await page.evaluate(() => window.pwned)) === undefined, "a '</script>' in the data runs nothing");
     check((await page.textContent('.run h2')).startsWith(evilName), 'and is shown as it is', await page.textContent('.run h2'));
     check(problems.length === 0, 'escaped page: no request and no console error', problems.join('; '));
+    await page.close();
+  }
+
+  // missed pings are listed where they happened, and seek like every event
+  {
+    const { page, problems } = await openPage(path.join(missed, 'replay.html'), { width: 1000, height: 900 });
+    const items = page.locator('.run .events li.kind-missed-ping a');
+    check((await items.count()) === 2, 'both missed pings are in the events list', String(await items.count()));
+    check((await items.nth(0).textContent()) === '3.25 s · missed ping: s2, person at 0.41 m, no echo',
+      'a missed ping without echo says so', await items.nth(0).textContent());
+    check((await items.nth(1).textContent()) === '7.50 s · missed ping: s5, person at 0.33 m, read 0.72 m',
+      'a missed ping with a too-far reading gives it', await items.nth(1).textContent());
+    await items.nth(1).click();
+    await waitFrames(page);
+    check((await page.evaluate(() => window.hribenchViewer.state().t)) === 7.5, 'clicking a missed ping seeks to it');
+    check(problems.length === 0, 'missed pings page: no request and no console error', problems.join('; '));
     await page.close();
   }
 

@@ -75,11 +75,14 @@ void Metrics::response(int64_t t_us) {
   s_.max_reaction_latency_s = std::max(s_.max_reaction_latency_s.value_or(0.0), latency_s);
 }
 
-void Metrics::on_ping(const sim::Ping& ping) {
+void Metrics::on_ping(const sim::Ping& ping, int sensor, int64_t t_us) {
   ++s_.pings;
   const bool person_inside = ping.human_range_m && *ping.human_range_m < safe_m_;
   const bool reported_inside = ping.range_m && *ping.range_m < safe_m_;
-  if (person_inside && !reported_inside) ++s_.missed_pings;
+  if (person_inside && !reported_inside) {
+    ++s_.missed_pings;
+    missed_.push_back({t_us, sensor, *ping.human_range_m, ping.range_m});
+  }
 }
 
 void Metrics::on_wheels(const int8_t drive[controller::kNumWheels], int64_t t_us) {

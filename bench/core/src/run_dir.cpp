@@ -78,12 +78,26 @@ std::string events_csv(const RunOutput& run) {
   return text;
 }
 
+std::string missed_pings_csv(const RunOutput& run) {
+  std::string text = "t_s,sensor,person_m,reported_m\n";
+  auto out = std::back_inserter(text);
+  for (const MissedPing& p : run.missed_pings) {
+    fmt::format_to(out, "{:.6f},{},{:.3f},", static_cast<double>(p.t_us) * 1e-6, p.sensor + 1,
+                   p.person_range_m);
+    if (p.reported_range_m) fmt::format_to(out, "{:.3f}", *p.reported_range_m);
+    text += '\n';
+  }
+  return text;
+}
+
 void write_run_dir(const std::filesystem::path& dir, const RunOutput& run) {
   std::filesystem::create_directories(dir);
   if (!run.trace.empty()) {
     io::write_file_atomic(dir / "trace.csv", trace_csv(run.trace, run.num_humans));
   }
   io::write_file_atomic(dir / "events.csv", events_csv(run));
+  io::write_file_atomic(dir / "missed_pings.csv", missed_pings_csv(run));
+  // summary.json last: a directory that has it has every other file of the run
   io::write_file_atomic(dir / "summary.json", summary_json(run).dump(2) + "\n");
 }
 

@@ -73,6 +73,7 @@ RunOutput WorldDriver::finish(const Scenario& scenario) {
   out.trace = std::move(rows_);
   out.num_humans = model_.humans.size();
   out.events = metrics_.events();
+  out.missed_pings = metrics_.missed_pings();
   return out;
 }
 

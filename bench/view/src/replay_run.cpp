@@ -230,6 +230,30 @@ json geometry(const json& summary, double trace_period_s, int num_people,
   return g;
 }
 
+/// missed_pings.csv as [{t_s, sensor, person_m, reported_m (null: no echo)}]; an empty list
+/// for a run directory written before hribench kept the file.
+json load_missed_pings(const std::filesystem::path& path) {
+  json pings = json::array();
+  if (!std::filesystem::exists(path)) return pings;
+  const core::CsvTable table = core::parse_csv(read_text(path), path.string());
+  const size_t t_col = table.require("t_s"), sensor_col = table.require("sensor"),
+               person_col = table.require("person_m"), reported_col = table.require("reported_m");
+  for (size_t row = 0; row < table.rows.size(); ++row) {
+    const double sensor = table.number(row, sensor_col);
+    if (sensor != std::floor(sensor) || sensor < 1 || sensor > controller::kNumSensors) {
+      throw core::CsvError(table.source, table.lines[row], table.columns[row][sensor_col],
+                           fmt::format("sensor '{}' is not 1 to {}", table.rows[row][sensor_col],
+                                       controller::kNumSensors));
+    }
+    const std::optional<double> reported = table.number_or_empty(row, reported_col);
+    pings.push_back({{"t_s", table.number(row, t_col)},
+                     {"sensor", static_cast<int>(sensor)},
+                     {"person_m", table.number(row, person_col)},
+                     {"reported_m", reported ? json(*reported) : json(nullptr)}});
+  }
+  return pings;
+}
+
 }  // namespace
 
 json load_replay_run(const std::filesystem::path& dir, const core::Scenario* scenario) {
@@ -241,6 +265,7 @@ json load_replay_run(const std::filesystem::path& dir, const core::Scenario* sce
   double period_s = 0.0;
   json trace = load_trace(dir / "trace.csv", &num_people, &period_s);
   json events = load_events(dir / "events.csv");
+  json missed_pings = load_missed_pings(dir / "missed_pings.csv");
   const std::string name = summary_text(summary, "scenario");
   if (scenario) {
     if (!name.empty() && name != scenario->name) {
@@ -265,6 +290,7 @@ json load_replay_run(const std::filesystem::path& dir, const core::Scenario* sce
   run["geometry"] = geometry(summary, period_s, num_people, scenario, dir);
   run["summary"] = summary;
   run["events"] = std::move(events);
+  run["missed_pings"] = std::move(missed_pings);
   run["trace"] = std::move(trace);
   return run;
 }

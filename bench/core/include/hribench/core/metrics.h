@@ -47,6 +47,15 @@ struct ActuatorEvent {
   int8_t drive[controller::kNumWheels] = {};  ///< kBase: the wheel commands.
 };
 
+/// A missed ping: a person in the beam inside the safe distance, not reported so (the
+/// summary's missed_pings counts these; missed_pings.csv and the replay list them).
+struct MissedPing {
+  int64_t t_us = 0;                        ///< When the module sensed, µs.
+  int sensor = 0;                          ///< Sensor index, 0-based (s1 is 0).
+  double person_range_m = 0.0;             ///< The nearest person in the cone, m.
+  std::optional<double> reported_range_m;  ///< What the module reported; nullopt: no echo.
+};
+
 /// Accumulates the metrics; call on_step after every physics step.
 class Metrics {
  public:
@@ -54,8 +63,8 @@ class Metrics {
 
   /// After a physics step that ended at state.t_us and lasted dt_us.
   void on_step(const sim::WorldState& state, int64_t dt_us);
-  /// A ping fired at t_us.
-  void on_ping(const sim::Ping& ping);
+  /// Sensor `sensor` (0-based) sensed at t_us and gave `ping`.
+  void on_ping(const sim::Ping& ping, int sensor, int64_t t_us);
   /// The wheels were commanded (every call, even when unchanged).
   void on_wheels(const int8_t drive[controller::kNumWheels], int64_t t_us);
   /// The arm was commanded.
@@ -66,6 +75,8 @@ class Metrics {
   Summary finish(const sim::WorldState& state);
 
   const std::vector<ActuatorEvent>& events() const { return events_; }
+  /// Every missed ping so far, in time order.
+  const std::vector<MissedPing>& missed_pings() const { return missed_; }
   /// Clearance after the last on_step (or at the start).
   double clearance_m() const { return clearance_m_; }
   /// Arm clearance after the last on_step (or at the start).
@@ -87,6 +98,7 @@ class Metrics {
   controller::ArmPose arm_{90, 90};
   int8_t drive_[controller::kNumWheels] = {0, 0, 0};
   std::vector<ActuatorEvent> events_;
+  std::vector<MissedPing> missed_;
 };
 
 }  // namespace hribench::core

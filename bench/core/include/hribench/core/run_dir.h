@@ -1,4 +1,5 @@
-// Run directories: trace.csv, summary.json and events.csv, written whole or not at all.
+// Run directories: trace.csv, events.csv, missed_pings.csv and summary.json, each written
+// whole or not at all.
 #ifndef HRIBENCH_CORE_RUN_DIR_H_
 #define HRIBENCH_CORE_RUN_DIR_H_
 
@@ -18,7 +19,12 @@ nlohmann::ordered_json summary_json(const RunOutput& run);
 /// events.csv: one row per actuator command change (t_s, actuator, command).
 std::string events_csv(const RunOutput& run);
 
-/// Writes DIR/trace.csv (when traced), DIR/summary.json and DIR/events.csv, creating DIR.
+/// missed_pings.csv: one row per missed ping (t_s; sensor 1-6; person_m, the nearest person
+/// in the cone; reported_m, what the module reported, empty for no echo).
+std::string missed_pings_csv(const RunOutput& run);
+
+/// Writes DIR/trace.csv (when traced), DIR/events.csv, DIR/missed_pings.csv and, last,
+/// DIR/summary.json, creating DIR.
 void write_run_dir(const std::filesystem::path& dir, const RunOutput& run);
 
 }  // namespace hribench::core

@@ -27,6 +27,7 @@ struct RunOutput {
   std::vector<TraceRow> trace;  ///< One row per log period; empty when not traced.
   size_t num_humans = 0;        ///< People in the scenario: trace.csv's h columns.
   std::vector<ActuatorEvent> events;
+  std::vector<MissedPing> missed_pings;  ///< Pings that missed a person inside the safe distance.
   /// What ran the controller: "native" (the host build, run_native) or "fil" (the firmware
   /// ELF on simavr). summary.json carries it, so a result says how it was made.
   std::string runner = "native";
