@@ -1,5 +1,7 @@
 #include "command_support.h"
 
+#include <charconv>
+
 #include <fmt/format.h>
 
 #include "commands.h"
@@ -7,6 +9,36 @@
 #include "hribench/core/scenario_yaml.h"
 
 namespace hribench::cli {
+
+std::optional<uint64_t> parse_seed(std::string_view text) {
+  // from_chars alone would accept a prefix ("12abc") and a leading minus for signed types;
+  // digits only, all of them consumed, and no wrap past 2^64 - 1
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string_view::npos) {
+    return std::nullopt;
+  }
+  uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
+const CLI::Validator kNonEmpty(
+    [](const std::string& value) {
+      return value.empty() ? std::string("must not be empty") : std::string();
+    },
+    "NONEMPTY");
+
+namespace {
+
+const CLI::Validator kSeed(
+    [](const std::string& value) {
+      return parse_seed(value) ? std::string()
+                               : fmt::format("expected a decimal integer from 0 to {}, got '{}'",
+                                             UINT64_MAX, value);
+    },
+    "UINT64");
+
+}  // namespace
 
 void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides) {
   std::string names;
@@ -16,9 +48,12 @@ void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides) {
                          controller::algorithm_description(id));
   }
   cmd.add_option("--algorithm", overrides.algorithm,
-                 "Algorithm to run instead of the scenario's:" + names);
-  cmd.add_option("--seed", overrides.seed,
-                 "Seed of the run's random stream (default: the scenario's)");
+                 "Algorithm to run instead of the scenario's:" + names)
+      ->check(kNonEmpty);
+  cmd.add_option_function<std::string>(
+         "--seed", [&overrides](const std::string& text) { overrides.seed = parse_seed(text); },
+         "Seed of the run's random stream, a decimal integer (default: the scenario's)")
+      ->check(kSeed);
 }
 
 core::Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <CLI/CLI.hpp>
 
@@ -22,7 +23,15 @@ struct ScenarioOverrides {
   std::optional<uint64_t> seed;  ///< Unset: the scenario's.
 };
 
-/// Adds --algorithm NAME and --seed N to a subcommand.
+/// A seed given on the command line: a decimal integer in [0, 2^64 - 1], digits only (no
+/// sign, no 0x, no spaces); nullopt otherwise.
+std::optional<uint64_t> parse_seed(std::string_view text);
+
+/// Refuses an empty value ("--out ''"), which would otherwise read as "not given".
+extern const CLI::Validator kNonEmpty;
+
+/// Adds --algorithm NAME and --seed N to a subcommand. --seed is read by parse_seed; a
+/// malformed seed or an empty --algorithm is a command-line error (exit status 2).
 void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides);
 
 /// Loads and validates a scenario and applies the overrides. A bad file throws

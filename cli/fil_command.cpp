@@ -50,7 +50,8 @@ void add_fil_command(CLI::App& app) {
       ->required();
   cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
   add_override_options(*cmd, args->overrides);
-  cmd->add_option("--out", args->out, "Output directory (default: out/<scenario>-<algorithm>-fil)");
+  cmd->add_option("--out", args->out, "Output directory (default: out/<scenario>-<algorithm>-fil)")
+      ->check(kNonEmpty);
   cmd->callback([args] { run_fil_command(*args); });
 }
 

@@ -35,7 +35,8 @@ void add_run_command(CLI::App& app) {
       "run", "Run one scenario natively; write DIR/trace.csv, DIR/summary.json, DIR/events.csv");
   cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
   add_override_options(*cmd, args->overrides);
-  cmd->add_option("--out", args->out, "Output directory (default: out/<scenario>-<algorithm>)");
+  cmd->add_option("--out", args->out, "Output directory (default: out/<scenario>-<algorithm>)")
+      ->check(kNonEmpty);
   cmd->callback([args] { run(*args); });
 }
 

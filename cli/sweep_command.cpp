@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "command_support.h"
 #include "commands.h"
 #include "hribench/sweep/expansion.h"
 #include "hribench/sweep/runner.h"
@@ -17,6 +18,10 @@ namespace {
 
 /// Exit status of a sweep stopped by SIGINT or SIGTERM (128 + SIGINT, as shells report).
 constexpr int kInterrupted = 130;
+
+/// The most worker threads --jobs may ask for: beyond it the threads only queue for the
+/// cores, and thread creation itself can fail (which would end the process).
+constexpr int kMaxJobs = 256;
 
 std::atomic<bool> g_stop{false};
 
@@ -40,7 +45,8 @@ void run(const SweepArgs& args) {
   const auto shard = sweep::parse_shard(args.shard);
   if (!shard) {
     throw CommandError(kBadInput,
-                       fmt::format("--shard: expected K/N with 1 <= K <= N, got '{}'", args.shard));
+                       fmt::format("--shard: expected K/N with 1 <= K <= N <= {}, got '{}'",
+                                   sweep::kMaxShards, args.shard));
   }
   const sweep::Sweep sweep = sweep::load_sweep_file(args.sweep);
   const std::vector<sweep::Replicate> replicates = sweep::expand_sweep(sweep);
@@ -86,9 +92,11 @@ void add_sweep_command(CLI::App& app) {
       "Run a sweep (YAML: base scenario, algorithms, what varies); write DIR/results.csv, "
       "DIR/report.md with figures, DIR/sweep.expanded.yaml. Resumes an interrupted sweep.");
   cmd->add_option("sweep", args->sweep, "Sweep file (YAML); see docs/sweeps.md")->required();
-  cmd->add_option("--out", args->out, "Output directory (default: out/sweep-<name>)");
-  cmd->add_option("--jobs", args->jobs, "Worker threads (default: the core count)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", args->out, "Output directory (default: out/sweep-<name>)")
+      ->check(kNonEmpty);
+  cmd->add_option("--jobs", args->jobs,
+                  fmt::format("Worker threads, 1 to {} (default: the core count)", kMaxJobs))
+      ->check(CLI::Range(1, kMaxJobs));
   cmd->add_option("--shard", args->shard,
                   "Run only slice K of N (1-based), e.g. 2/4; merge the slices with "
                   "`hribench merge` (default: 1/1, the whole sweep)");

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -30,6 +31,21 @@ class InputErrorsCli : public ::testing::Test {
     EXPECT_EQ(r.err, "hribench: " + message + "\n") << args;
     EXPECT_EQ(r.out, "") << args;
     EXPECT_FALSE(fs::exists(dir_ / "x")) << args;
+  }
+  /// Expects a command-line error (exit status 2, nothing written) whose stderr holds `part`.
+  void expect_bad_option(const std::string& args, const std::string& part) {
+    const test_support::CommandResult r = run(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(part), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(r.out, "") << args;
+    EXPECT_FALSE(fs::exists(dir_ / "x")) << args;
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << args;
+  }
+  /// A valid five-second scenario, s.yaml.
+  void write_scenario() {
+    test_support::write(dir_ / "s.yaml",
+                        "name: s\nduration_s: 5\nrobot: {start: [0, 0], algorithm: arm-first}\n"
+                        "humans: [{start: [1, 0]}]\n");
   }
   fs::path dir_;
 };
@@ -66,6 +82,71 @@ TEST_F(InputErrorsCli, AResultsErrorNamesTheFile) {
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err.rfind("hribench: shard/", 0), 0u) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "x"));
+}
+
+TEST_F(InputErrorsCli, SeedsAreDecimalIntegersOfSixtyFourBits) {
+  write_scenario();
+  // each of these once became a seed: 2^64 - 1, 2^64 - 1, 2^64 - 1, 16, the default
+  std::vector<std::string> commands = {"run s.yaml --out x"};
+  // fil shares the option (built only with simavr); the seed is checked before the ELF
+  if (run("fil --help").status == 0) commands.push_back("fil none.elf s.yaml --out x");
+  for (const char* seed : {"-1", "18446744073709551616", "99999999999999999999999", "0x10", "''",
+                           "' 5'", "+5", "1e3"}) {
+    for (const std::string& command : commands) {
+      expect_bad_option(command + " --seed " + seed,
+                        "--seed: expected a decimal integer from 0 to 18446744073709551615");
+    }
+  }
+  const test_support::CommandResult max = run("run s.yaml --out x --seed 18446744073709551615");
+  EXPECT_EQ(max.status, 0) << max.err;
+  EXPECT_NE(max.out.find("seed 18446744073709551615"), std::string::npos) << max.out;
+}
+
+TEST_F(InputErrorsCli, EmptyOutAndAlgorithmAreErrorsNotTheDefault) {
+  write_scenario();
+  expect_bad_option("run s.yaml --out ''", "--out: must not be empty");
+  expect_bad_option("run s.yaml --out x --algorithm ''", "--algorithm: must not be empty");
+  expect_bad_option("sweep s.yaml --out ''", "--out: must not be empty");
+}
+
+TEST_F(InputErrorsCli, SweepJobsAndShardsAreBounded) {
+  write_scenario();
+  test_support::write(dir_ / "t.yaml", "name: t\nbase: s.yaml\n");
+  // 100000 threads ended in std::terminate
+  expect_bad_option("sweep t.yaml --out x --jobs 100000", "--jobs");
+  expect_bad_option("sweep t.yaml --out x --jobs 0", "--jobs");
+  expect_bad_input("sweep t.yaml --out x --shard 18446744073709551615/18446744073709551615",
+                   "--shard: expected K/N with 1 <= K <= N <= 1000000, got "
+                   "'18446744073709551615/18446744073709551615'");
+}
+
+TEST_F(InputErrorsCli, ASweepFileHoldsOneDocument) {
+  write_scenario();
+  test_support::write(dir_ / "two.yaml", "name: t\nbase: s.yaml\n---\nname: u\n");
+  expect_bad_input("sweep two.yaml --out x",
+                   "two.yaml:4:1: a sweep file holds one YAML document, found a second one");
+}
+
+TEST_F(InputErrorsCli, AnAlgorithmInsideAVariedMapIsRefused) {
+  write_scenario();
+  test_support::write(dir_ / "alg.yaml",
+                      "name: t\nbase: s.yaml\nvary:\n"
+                      "  robot: {grid: [{start: [0, 0], algorithm: base-first}]}\n");
+  expect_bad_input("sweep alg.yaml --out x",
+                   "alg.yaml:4:34: vary 'robot': 'robot.algorithm' cannot be varied: list the "
+                   "algorithms under `algorithms:` instead");
+}
+
+TEST_F(InputErrorsCli, AnOverlargeSweepIsRefusedBeforeAnythingIsWritten) {
+  write_scenario();
+  test_support::write(dir_ / "big.yaml",
+                      "name: t\nbase: s.yaml\nruns_per_point: 1000000\n"
+                      "vary:\n  robot.safe_distance_m: {grid: [0.3, 0.4, 0.5, 0.6, 0.7, 0.8, "
+                      "0.9, 1.0, 1.1, 1.2]}\n");
+  expect_bad_input("sweep big.yaml --out x",
+                   "big.yaml:3:1: the sweep expands to 10000000 runs (10 grid points x 1000000 "
+                   "runs_per_point x 1 algorithms); at most 1000000 are allowed: split it into "
+                   "several sweeps");
 }
 
 }  // namespace

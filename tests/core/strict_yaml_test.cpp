@@ -96,6 +96,40 @@ TEST(StrictYaml, NumbersAreFiniteUnquotedAndInRange) {
             "x.yaml:6:1: f must be a number, got nothing");
 }
 
+TEST(StrictYaml, NumbersHaveOneSignAndNoNanOrInfinitySpelling) {
+  const StrictReader r("x.yaml");
+  const YAML::Node root =
+      doc("a: +-1\nb: -+1\nc: nan\nd: inf\ne: -Infinity\nf: .NaN\ng: ++1\nh: -1\n");
+  // "+-1" was read as -1
+  EXPECT_EQ(error_of([&] { r.number(value_of(root, "a")); }),
+            "x.yaml:1:4: a must be a number, got '+-1'");
+  EXPECT_THAT(error_of([&] { r.number(value_of(root, "b")); }),
+              HasSubstr("b must be a number, got '-+1'"));
+  for (const char* key : {"c", "d", "e", "f"}) {
+    EXPECT_THAT(error_of([&] { r.number(value_of(root, key)); }),
+                HasSubstr(std::string(key) + " must be a finite number, got "));
+  }
+  EXPECT_THAT(error_of([&] { r.number(value_of(root, "g")); }),
+              HasSubstr("g must be a number, got '++1'"));
+  EXPECT_EQ(r.number(value_of(root, "h")), -1.0);
+}
+
+TEST(StrictYaml, HugeValuesAreEchoedShortened) {
+  const StrictReader r("x.yaml");
+  const std::string big = "1" + std::string(309, '0');  // 1e309, out of a double's range
+  const YAML::Node root = doc("a: " + big + "\nb: 1e308\nc: " + std::string(40, 'x') + "\n");
+  EXPECT_EQ(error_of([&] { r.number(value_of(root, "a")); }),
+            "x.yaml:1:4: a is out of the range of a double: 10000000000000000000... (310 "
+            "characters)");
+  EXPECT_EQ(error_of([&] { r.number(value_of(root, "b"), closed(0.0, 1e6)); }),
+            "x.yaml:2:4: b must be <= 1000000, got 1e308");
+  EXPECT_EQ(error_of([&] { r.count(value_of(root, "a")); }),
+            "x.yaml:1:4: a must be <= 18446744073709551615, got 10000000000000000000... (310 "
+            "characters)");
+  EXPECT_EQ(error_of([&] { r.number(value_of(root, "c")); }),
+            "x.yaml:3:4: c must be a number, got 'xxxxxxxxxxxxxxxxxxxx... (40 characters)'");
+}
+
 TEST(StrictYaml, CountsAreNonNegativeIntegersWithinTheirBounds) {
   const StrictReader r("x.yaml");
   const YAML::Node root = doc("a: 7\nb: 1.5\nc: -1\nd: 0\ne: 18446744073709551616\n");

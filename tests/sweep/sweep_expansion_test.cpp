@@ -244,5 +244,51 @@ TEST(SweepErrors, ErrorsInTheBaseScenarioNameTheBaseFile) {
   EXPECT_EQ(e.line(), 6);
 }
 
+TEST(SweepErrors, GridWhosePointCountOverflowsIsRefusedAtVary) {
+  // 64 axes of 2 values: 2^64 points, which wrapped to 0 runs in 64-bit arithmetic
+  std::string text = "name: t\nbase: ../scenarios/paper-s1.yaml\nvary:\n";
+  for (int i = 0; i < 64; ++i)
+    text += "  humans[0].path[" + std::to_string(i) + "]: {grid: [0, 1]}\n";
+  const core::ScenarioError e = error_of(text);
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.column(), 1);
+  EXPECT_EQ(e.message(),
+            "the sweep expands to more than 18446744073709551615 runs (more than "
+            "18446744073709551615 grid points x 1 runs_per_point x 1 algorithms); at most "
+            "1000000 are allowed: split it into several sweeps");
+}
+
+TEST(SweepErrors, TenMillionRunsAreRefusedAtRunsPerPointBeforeAnyExpansion) {
+  // 10 points x 500000 repetitions x 2 algorithms = 10^7 runs: refused by parse_sweep, so
+  // no scenario is built (the old limit let it start a run of hours)
+  const core::ScenarioError e = error_of(
+      "name: t\nbase: ../scenarios/paper-s1.yaml\nalgorithms: [arm-first, base-first]\n"
+      "runs_per_point: 500000\n"
+      "vary:\n  robot.safe_distance_m: {grid: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1]}\n");
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_EQ(e.column(), 1);
+  EXPECT_EQ(e.message(),
+            "the sweep expands to 10000000 runs (10 grid points x 500000 runs_per_point x 2 "
+            "algorithms); at most 1000000 are allowed: split it into several sweeps");
+}
+
+TEST(SweepExpansion, AMillionRunsAreStillAllowed) {
+  const Sweep s = parse("name: t\nbase: ../scenarios/paper-s1.yaml\nruns_per_point: 1000000\n");
+  EXPECT_EQ(s.num_runs(), 1'000'000u);
+}
+
+TEST(SweepExpansion, ShardArithmeticDoesNotWrapAndHugeShardsAreRefused) {
+  // (K - 1) * R overflowed 64 bits: shard 2^20 of 2^20 over 2^50 replicates began at 0
+  const size_t r = size_t{1} << 50;
+  const Shard last{size_t{1} << 20, size_t{1} << 20};
+  EXPECT_EQ(last.first_replicate(r), r - (size_t{1} << 30));
+  EXPECT_EQ(last.end_replicate(r), r);
+  EXPECT_EQ((Shard{kMaxShards, kMaxShards}.end_replicate(SIZE_MAX)), SIZE_MAX);
+  EXPECT_TRUE(parse_shard("1000000/1000000"));
+  EXPECT_FALSE(parse_shard("1000001/1000001"));
+  EXPECT_FALSE(parse_shard("18446744073709551615/18446744073709551615"));
+  EXPECT_FALSE(parse_shard("1/18446744073709551616"));
+}
+
 }  // namespace
 }  // namespace hribench::sweep

@@ -451,19 +451,9 @@ Scenario parse_scenario(const YAML::Node& root, const std::string& source) {
 }
 
 Scenario parse_scenario_text(const std::string& text, const std::string& source) {
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(text);
-  } catch (const YAML::ParserException& e) {
-    throw syntax_error(e, source);
-  }
-  if (docs.empty()) throw ScenarioError(source, 0, 0, "the scenario is empty");
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
-    throw ScenarioError(source, m.line + 1, m.column + 1,
-                        "a scenario file holds one YAML document, found a second one");
-  }
-  return parse_scenario(docs[0], source);
+  const std::optional<YAML::Node> doc = load_one_document(text, source, "scenario");
+  if (!doc) throw ScenarioError(source, 0, 0, "the scenario is empty");
+  return parse_scenario(*doc, source);
 }
 
 Scenario load_scenario_file(const std::string& path) {

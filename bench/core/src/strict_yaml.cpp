@@ -41,6 +41,16 @@ std::string_view without_plus(const std::string& text) {
   return digits;
 }
 
+/// The most characters of a value that a message repeats: a 309-digit number or a long
+/// string is cut to its first kEchoChars characters and "...".
+constexpr size_t kEchoChars = 20;
+
+/// `text` as a message repeats it.
+std::string echo(const std::string& text) {
+  if (text.size() <= kEchoChars) return text;
+  return text.substr(0, kEchoChars) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 }  // namespace
 
 std::string format_number(double v) {
@@ -59,8 +69,8 @@ std::string describe(const YAML::Node& n) {
     case YAML::NodeType::Map:
       return "a map";
     case YAML::NodeType::Scalar:
-      return is_quoted(n) ? fmt::format("the string \"{}\"", n.Scalar())
-                          : fmt::format("'{}'", n.Scalar());
+      return is_quoted(n) ? fmt::format("the string \"{}\"", echo(n.Scalar()))
+                          : fmt::format("'{}'", echo(n.Scalar()));
     default:
       return "nothing";
   }
@@ -165,25 +175,27 @@ double StrictReader::number(const YamlValue& v, const Range& range) const {
     fail(v.node, fmt::format("{} must be a finite number, got {}", v.name, text));
   }
   const std::string_view digits = without_plus(text);
+  // one sign at most: from_chars would read the "-1" of "+-1"
+  const bool two_signs = digits.size() < text.size() && (digits[0] == '-' || digits[0] == '+');
   double x = 0.0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), x);
   if (ec == std::errc::result_out_of_range) {
-    fail(v.node, fmt::format("{} is out of the range of a double: {}", v.name, text));
+    fail(v.node, fmt::format("{} is out of the range of a double: {}", v.name, echo(text)));
   }
-  if (ec != std::errc() || end != digits.data() + digits.size() || digits[0] == '+') {
-    fail(v.node, fmt::format("{} must be a number, got '{}'", v.name, text));
+  if (ec != std::errc() || end != digits.data() + digits.size() || two_signs) {
+    fail(v.node, fmt::format("{} must be a number, got '{}'", v.name, echo(text)));
   }
   if (!std::isfinite(x)) {
-    fail(v.node, fmt::format("{} must be a finite number, got {}", v.name, text));
+    fail(v.node, fmt::format("{} must be a finite number, got {}", v.name, echo(text)));
   }
   // report the violated end of the range
   if (x < range.lo || (range.lo_open && x == range.lo)) {
     fail(v.node, fmt::format("{} must be {} {}, got {}", v.name,
-                             range.lo_open ? ">" : ">=", format_number(range.lo), text));
+                             range.lo_open ? ">" : ">=", format_number(range.lo), echo(text)));
   }
   if (x > range.hi || (range.hi_open && x == range.hi)) {
     fail(v.node, fmt::format("{} must be {} {}, got {}", v.name,
-                             range.hi_open ? "<" : "<=", format_number(range.hi), text));
+                             range.hi_open ? "<" : "<=", format_number(range.hi), echo(text)));
   }
   return x;
 }
@@ -201,9 +213,9 @@ uint64_t StrictReader::count(const YamlValue& v, uint64_t lo, uint64_t hi) const
   uint64_t x = 0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), x);
   if (ec != std::errc() || x > hi) {
-    fail(v.node, fmt::format("{} must be <= {}, got {}", v.name, hi, text));
+    fail(v.node, fmt::format("{} must be <= {}, got {}", v.name, hi, echo(text)));
   }
-  if (x < lo) fail(v.node, fmt::format("{} must be >= {}, got {}", v.name, lo, text));
+  if (x < lo) fail(v.node, fmt::format("{} must be >= {}, got {}", v.name, lo, echo(text)));
   return x;
 }
 
@@ -266,6 +278,23 @@ std::string read_yaml_file(const std::string& path, const char* what) {
                                : fmt::format("cannot read the {}", what));
   }
   return std::move(*text);
+}
+
+std::optional<YAML::Node> load_one_document(const std::string& text, const std::string& source,
+                                            const char* what) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw syntax_error(e, source);
+  }
+  if (docs.empty()) return std::nullopt;
+  if (docs.size() > 1) {
+    const YAML::Mark m = docs[1].Mark();
+    throw YamlError(source, m.line + 1, m.column + 1,
+                    fmt::format("a {} file holds one YAML document, found a second one", what));
+  }
+  return docs[0];
 }
 
 }  // namespace hribench::core

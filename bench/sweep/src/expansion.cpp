@@ -192,7 +192,8 @@ std::optional<Shard> parse_shard(const std::string& text) {
   const auto [e1, ec1] = std::from_chars(b, b + slash, s.index);
   const auto [e2, ec2] = std::from_chars(b + slash + 1, b + text.size(), s.count);
   if (ec1 != std::errc() || e1 != b + slash || ec2 != std::errc() || e2 != b + text.size() ||
-      slash == 0 || slash + 1 == text.size() || s.index < 1 || s.count < 1 || s.index > s.count) {
+      slash == 0 || slash + 1 == text.size() || s.index < 1 || s.count < 1 || s.index > s.count ||
+      s.count > kMaxShards) {
     return std::nullopt;
   }
   return s;

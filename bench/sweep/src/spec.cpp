@@ -23,7 +23,9 @@ constexpr std::string_view kSweepKeys[] = {"name",           "base", "scenario",
                                            "runs_per_point", "seed", "vary",     "expanded"};
 constexpr std::string_view kKindKeys[] = {"grid", "uniform", "around", "radius_m"};
 constexpr uint64_t kMaxRunsPerPoint = 1'000'000;
-constexpr size_t kMaxRuns = 100'000'000;
+/// The most runs a sweep may expand to. Each run is held in memory as a scenario before the
+/// first one starts, and 10^6 runs already take hours; a larger sweep is split into several.
+constexpr uint64_t kMaxRuns = 1'000'000;
 constexpr const char* kSweepWhat = "the sweep";
 
 FileMark mark_of(const YAML::Node& n) {
@@ -31,6 +33,29 @@ FileMark mark_of(const YAML::Node& n) {
   const YAML::Mark m = n.Mark();
   if (m.line < 0) return {};
   return {m.line + 1, m.column + 1};
+}
+
+/// Why the scenario path `path` cannot be varied; nullptr when it can.
+const char* why_fixed(const std::string& path) {
+  if (path == "seed") return "run seeds derive from the sweep's `seed`";
+  if (path == "name") return "the scenario name labels every run of the sweep";
+  if (path == "robot.algorithm") return "list the algorithms under `algorithms:` instead";
+  return nullptr;
+}
+
+/// Refuses a grid value that is a map setting a path that cannot be varied, such as
+/// `robot: {grid: [{algorithm: base-first}]}` (which slipped past the check of the path).
+/// The fixed paths are at most one key below a varied path, so one level is enough.
+void check_no_fixed_key(const StrictReader& r, const std::string& path, const YAML::Node& value) {
+  if (!value.IsMap()) return;
+  for (auto it = value.begin(); it != value.end(); ++it) {
+    const YAML::Node key = it->first;  // a copy: `it->` returns a temporary proxy
+    if (!key.IsScalar()) continue;     // the scenario's own check reports it
+    const std::string inner = path + "." + key.Scalar();
+    if (const char* why = why_fixed(inner)) {
+      r.fail(key, fmt::format("vary '{}': '{}' cannot be varied: {}", path, inner, why));
+    }
+  }
 }
 
 VarySpec read_vary_entry(const StrictReader& r, const YAML::Node& key, const YAML::Node& value) {
@@ -42,12 +67,8 @@ VarySpec read_vary_entry(const StrictReader& r, const YAML::Node& key, const YAM
   if (!split_path(v.path, &why)) {
     r.fail(key, fmt::format("vary '{}': bad scenario path: {}", v.path, why));
   }
-  if (v.path == "name" || v.path == "seed" || v.path == "robot.algorithm") {
-    r.fail(key,
-           fmt::format("vary '{}': cannot be varied: {}", v.path,
-                       v.path == "seed"   ? "run seeds derive from the sweep's `seed`"
-                       : v.path == "name" ? "the scenario name labels every run of the sweep"
-                                          : "list the algorithms under `algorithms:` instead"));
+  if (const char* why = why_fixed(v.path)) {
+    r.fail(key, fmt::format("vary '{}': cannot be varied: {}", v.path, why));
   }
   const std::string what = fmt::format("vary '{}'", v.path);
   const YamlEntries e = r.entries({value, key, what}, what.c_str(), kKindKeys);
@@ -79,6 +100,7 @@ VarySpec read_vary_entry(const StrictReader& r, const YAML::Node& key, const YAM
                                               v.path, describe(spec)));
     }
     for (const auto& item : spec) {
+      check_no_fixed_key(r, v.path, item);
       v.grid.push_back(YAML::Clone(item));
       v.grid_marks.push_back(mark_of(item));
     }
@@ -103,6 +125,39 @@ VarySpec read_vary_entry(const StrictReader& r, const YAML::Node& key, const YAM
     v.radius_m = r.number(radius->value, core::positive_up_to(core::kInf));
   }
   return v;
+}
+
+/// a * b, or nullopt when it does not fit in 64 bits.
+std::optional<uint64_t> checked_product(std::optional<uint64_t> a, uint64_t b) {
+  uint64_t p = 0;
+  if (!a || __builtin_mul_overflow(*a, b, &p)) return std::nullopt;
+  return p;
+}
+
+std::string count_text(std::optional<uint64_t> n) {
+  return n ? fmt::format("{}", *n) : "more than 18446744073709551615";
+}
+
+/// Refuses a sweep that expands to more than kMaxRuns runs, computing the count without
+/// overflow; the error is at `vary` when the grid alone is too large, else at
+/// runs_per_point (the other factors).
+void check_run_count(const StrictReader& r, const Sweep& sw, const YamlEntries& e) {
+  std::optional<uint64_t> points = 1;
+  for (const auto& v : sw.vary) {
+    if (v.kind == VaryKind::kGrid) points = checked_product(points, v.grid.size());
+  }
+  const std::optional<uint64_t> runs = checked_product(
+      checked_product(points, static_cast<uint64_t>(sw.runs_per_point)), sw.algorithms.size());
+  if (runs && *runs <= kMaxRuns) return;
+  const YamlEntry* vary = e.find("vary");
+  const YamlEntry* reps = e.find("runs_per_point");
+  const bool grid_too_large = !points || *points > kMaxRuns;
+  const YamlEntry* at = (grid_too_large || reps == nullptr) ? vary : reps;
+  r.fail(at != nullptr ? at->value.key : e.map,
+         fmt::format("the sweep expands to {} runs ({} grid points x {} runs_per_point x {} "
+                     "algorithms); at most {} are allowed: split it into several sweeps",
+                     count_text(runs), count_text(points), sw.runs_per_point, sw.algorithms.size(),
+                     kMaxRuns));
 }
 
 }  // namespace
@@ -136,13 +191,9 @@ std::vector<size_t> Sweep::grid_indices(size_t point_id) const {
 
 Sweep load_sweep_file(const std::string& path) {
   const std::string text = core::read_yaml_file(path, "sweep");
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw core::syntax_error(e, path);
-  }
-  return parse_sweep(root, path, std::filesystem::path(path).parent_path());
+  // a second document was ignored; it is refused as in a scenario file
+  const std::optional<YAML::Node> root = core::load_one_document(text, path, "sweep");
+  return parse_sweep(root.value_or(YAML::Node()), path, std::filesystem::path(path).parent_path());
 }
 
 Sweep parse_sweep(const YAML::Node& root, const std::string& source,
@@ -234,9 +285,7 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
       sw.vary.push_back(read_vary_entry(r, key, it->second));
     }
   }
-  if (sw.num_points() > kMaxRuns || sw.num_runs() > kMaxRuns) {
-    r.fail(root, fmt::format("the sweep has more than {} runs", kMaxRuns));
-  }
+  check_run_count(r, sw, e);
   return sw;
 }
 

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -147,6 +148,12 @@ YamlError syntax_error(const YAML::Exception& e, const std::string& source);
 /// The text of a YAML input file; a directory or a file that cannot be read is a YamlError
 /// without a position ("cannot open the WHAT: REASON"); `what` is "scenario", "sweep".
 std::string read_yaml_file(const std::string& path, const char* what);
+
+/// The one YAML document of `text`, nullopt when it holds none. A syntax error, or a second
+/// document ("a WHAT file holds one YAML document, found a second one", at the second), is a
+/// YamlError in `source`; `what` is "scenario", "sweep".
+std::optional<YAML::Node> load_one_document(const std::string& text, const std::string& source,
+                                            const char* what);
 
 }  // namespace hribench::core
 

@@ -51,17 +51,29 @@ struct Shard {
   size_t index = 1;  ///< K, 1 .. count.
   size_t count = 1;  ///< N, >= 1.
 
-  /// First replicate of the shard.
-  size_t first_replicate(size_t replicates) const { return (index - 1) * replicates / count; }
+  /// First replicate of the shard. (The product is taken in 128 bits, so it cannot wrap.)
+  size_t first_replicate(size_t replicates) const { return slice_end(index - 1, replicates); }
   /// One past the last replicate of the shard.
-  size_t end_replicate(size_t replicates) const { return index * replicates / count; }
+  size_t end_replicate(size_t replicates) const { return slice_end(index, replicates); }
   /// Whether this is the whole sweep.
   bool whole() const { return count == 1; }
   /// Field-by-field equality.
   bool operator==(const Shard&) const = default;
+
+ private:
+  /// floor(k * replicates / count), exact for any k <= count.
+  size_t slice_end(size_t k, size_t replicates) const {
+    // __extension__: a GCC and Clang type that -Wpedantic would flag
+    __extension__ typedef unsigned __int128 Wide;
+    const Wide product = static_cast<Wide>(k) * replicates;
+    return static_cast<size_t>(product / count);
+  }
 };
 
-/// Parses "K/N" (1 <= K <= N); nullopt when malformed.
+/// The largest shard count N that parse_shard accepts (as many as a sweep may have runs).
+constexpr size_t kMaxShards = 1'000'000;
+
+/// Parses "K/N" (1 <= K <= N <= kMaxShards); nullopt when malformed.
 std::optional<Shard> parse_shard(const std::string& text);
 
 /// sweep.expanded.yaml: the sweep with the base scenario inline and every default written
