@@ -37,7 +37,8 @@ void add_run_command(CLI::App& app) {
       "DIR/missed_pings.csv");
   cmd->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
   add_override_options(*cmd, args->overrides);
-  cmd->add_option("--out", args->out, "Output directory (default: out/<scenario>-<algorithm>)");
+  cmd->add_option("--out", args->out, "Output directory (default: out/<scenario>-<algorithm>)")
+      ->check(kNonEmpty);
   cmd->callback([args] { run(*args); });
 }
 
