@@ -1,6 +1,6 @@
 #!/bin/sh
-# The golden determinism record: the size and SHA-256 of trace.csv, summary.json and
-# events.csv of every shipped scenario under both algorithms, kept in
+# The golden determinism record: the size and SHA-256 of trace.csv, summary.json,
+# events.csv and missed_pings.csv of every shipped scenario under both algorithms, kept in
 # tests/cli/golden/runs.csv. A change that moves one byte of any of them (physics, metrics,
 # formatting, the version in summary.json) fails `check` until the record is refreshed on
 # purpose (scripts/refresh-golden; the rule is in docs/testing.md).
@@ -19,7 +19,7 @@ set -eu
 export LC_ALL=C  # one glob and sort order everywhere
 
 algorithms="arm-first base-first"
-files="trace.csv summary.json events.csv"
+files="trace.csv summary.json events.csv missed_pings.csv"
 header="scenario,algorithm,file,bytes,sha256"
 refresh_hint="run scripts/refresh-golden (docs/testing.md says when that is right)"
 

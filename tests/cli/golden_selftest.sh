@@ -46,6 +46,7 @@ mkdir -p "$6"
 { cat "$2"; echo "$4"; } > "$6/trace.csv"
 echo "{\"algorithm\": \"$4\"}" > "$6/summary.json"
 echo "t_s,actuator,command" > "$6/events.csv"
+echo "t_s,sensor,person_m,reported_m" > "$6/missed_pings.csv"
 EOF
 chmod +x "$fake"
 mkdir -p "$work/scenarios"
@@ -56,7 +57,7 @@ record=$work/record.csv
 expect_fail "no record" "scripts/refresh-golden" \
   "$golden_sh" check "$fake" "$work/scenarios" "$record" "$work/check"
 expect_pass "first refresh" "$golden_sh" refresh "$fake" "$work/scenarios" "$record" "$work/refresh"
-[ "$(wc -l < "$record")" -eq 13 ] || fail "record of 2 scenarios x 2 algorithms x 3 files: $(cat "$record")"
+[ "$(wc -l < "$record")" -eq 17 ] || fail "record of 2 scenarios x 2 algorithms x 4 files: $(cat "$record")"
 expect_pass "check after refresh" "$golden_sh" check "$fake" "$work/scenarios" "$record" "$work/check"
 
 # one byte of one scenario's output changes (same size): only the hash can tell
@@ -75,7 +76,7 @@ echo "$out" | grep -q "no change" || fail "a refresh with nothing to do says: $o
 
 # a new scenario without entries, and entries without a scenario
 echo "name: c" > "$work/scenarios/c.yaml"
-expect_fail "new scenario" "no entry for c under base-first: events.csv; run scripts/refresh-golden" \
+expect_fail "new scenario" "no entry for c under base-first: missed_pings.csv; run scripts/refresh-golden" \
   "$golden_sh" check "$fake" "$work/scenarios" "$record" "$work/check"
 rm "$work/scenarios/c.yaml" "$work/scenarios/b.yaml"
 expect_fail "removed scenario" "entry for b under arm-first: trace.csv names no shipped scenario" \
