@@ -124,6 +124,33 @@ TEST_F(TraceFile, ABadNumberNamesItsLineAndColumn) {
             (dir_ / "trace.csv").string() + ":3:13: column 'robot_y_m': '-0.5x00' is not a number");
 }
 
+TEST_F(TraceFile, ATimeThatDoesNotRiseNamesItsLine) {
+  // both rows at t = 1.23 s: the second (line 3) does not come after the first
+  EXPECT_EQ(
+      error_of(trace_csv({example_row(), example_row()}, 1)),
+      (dir_ / "trace.csv").string() + ":3:1: t_s 1.23 does not come after the row before (1.23)");
+}
+
+TEST(TraceColumns, NameEveryColumnWithTheDecimalsItIsPrintedWith) {
+  const std::vector<TraceColumn> columns = trace_columns(2);
+  ASSERT_EQ(columns.size(), 24u);  // 20 fixed, two per person
+  EXPECT_EQ(columns[0].name, "t_s");
+  EXPECT_EQ(columns[0].decimals, 2);
+  EXPECT_EQ(columns[3].name, "robot_heading_rad");
+  EXPECT_EQ(columns[3].decimals, 5);
+  EXPECT_EQ(columns[11].name, "arm_reacting");
+  EXPECT_EQ(columns[11].decimals, 0);
+  EXPECT_EQ(columns[12].name, "s1_m");
+  EXPECT_EQ(columns[12].decimals, 3);
+  EXPECT_EQ(columns[23].name, "h2_y_m");
+  EXPECT_EQ(columns[23].decimals, 4);
+  // the values trace_value gives are the row's, in the columns' units
+  const TraceRow row = example_row();
+  EXPECT_DOUBLE_EQ(*trace_value(row, 0), static_cast<double>(row.t_us) * 1e-6);
+  EXPECT_DOUBLE_EQ(*trace_value(row, 4), row.drive[0] / 100.0);
+  EXPECT_EQ(trace_value(row, 12), row.reading_m[0]);
+}
+
 TEST_F(TraceFile, AMissingFileSaysSo) {
   EXPECT_THROW(read_trace_csv(dir_ / "none.csv"), CsvError);
 }

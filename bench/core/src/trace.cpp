@@ -39,7 +39,58 @@ double printed(double v, int decimals) {
   return out;
 }
 
+// Decimals of each fixed column, in kFixedColumns order: 0.01 s, 0.1 mm, 1e-5 rad, drives in
+// hundredths, 0.1 deg, 0.1 mm, 0/1, 1 mm readings, 0.1 mm clearances.
+constexpr int kFixedDecimals[] = {2, 4, 4, 5, 2, 2, 2, 1, 1, 4, 4, 0, 3, 3, 3, 3, 3, 3, 4, 4};
+static_assert(std::size(kFixedDecimals) == kNumFixed);
+constexpr int kPersonDecimals = 4;
+
 }  // namespace
+
+std::vector<TraceColumn> trace_columns(size_t num_humans) {
+  std::vector<TraceColumn> columns;
+  const std::vector<std::string> names = column_names(num_humans);
+  for (size_t c = 0; c < names.size(); ++c) {
+    columns.push_back({names[c], c < kNumFixed ? kFixedDecimals[c] : kPersonDecimals});
+  }
+  return columns;
+}
+
+std::optional<double> trace_value(const TraceRow& r, size_t col) {
+  switch (col) {
+    case 0:
+      return static_cast<double>(r.t_us) * 1e-6;
+    case 1:
+      return r.position_m.x();
+    case 2:
+      return r.position_m.y();
+    case 3:
+      return r.heading_rad;
+    case 4:
+    case 5:
+    case 6:
+      return r.drive[col - 4] / 100.0;
+    case 7:
+      return r.servo1_deg;
+    case 8:
+      return r.servo2_deg;
+    case 9:
+      return r.arm_tip_m.x();
+    case 10:
+      return r.arm_tip_m.y();
+    case 11:
+      return r.arm_reacting ? 1.0 : 0.0;
+    case 18:
+      return r.clearance_m;
+    case 19:
+      return r.arm_clearance_m;
+    default:
+      break;
+  }
+  if (col < kNumFixed) return r.reading_m[col - 12];  // s1_m .. s6_m
+  const sim::Vec2& h = r.people_m[(col - kNumFixed) / 2];
+  return (col - kNumFixed) % 2 == 0 ? h.x() : h.y();
+}
 
 TraceRow make_trace_row(const sim::WorldModel& model, const sim::WorldState& state,
                         const std::array<std::optional<double>, controller::kNumSensors>& readings,
@@ -68,21 +119,15 @@ std::string trace_csv(const std::vector<TraceRow>& rows, size_t num_humans) {
   }
   text += '\n';
   auto out = std::back_inserter(text);
+  const std::vector<TraceColumn> columns = trace_columns(num_humans);
   for (const TraceRow& r : rows) {
-    fmt::format_to(
-        out, "{:.2f},{:.4f},{:.4f},{:.5f},{:.2f},{:.2f},{:.2f},{:.1f},{:.1f},{:.4f},{:.4f},{:d}",
-        static_cast<double>(r.t_us) * 1e-6, r.position_m.x(), r.position_m.y(), r.heading_rad,
-        r.drive[0] / 100.0, r.drive[1] / 100.0, r.drive[2] / 100.0, r.servo1_deg, r.servo2_deg,
-        r.arm_tip_m.x(), r.arm_tip_m.y(), r.arm_reacting ? 1 : 0);
-    for (const auto& reading : r.reading_m) {
-      if (reading) {
-        fmt::format_to(out, ",{:.3f}", *reading);
-      } else {
-        text += ',';
+    for (size_t c = 0; c < columns.size(); ++c) {
+      if (c > 0) text += ',';
+      // an empty field is a reading without echo
+      if (const std::optional<double> v = trace_value(r, c)) {
+        fmt::format_to(out, "{:.{}f}", *v, columns[c].decimals);
       }
     }
-    fmt::format_to(out, ",{:.4f},{:.4f}", r.clearance_m, r.arm_clearance_m);
-    for (const sim::Vec2& h : r.people_m) fmt::format_to(out, ",{:.4f},{:.4f}", h.x(), h.y());
     text += '\n';
   }
   return text;
@@ -162,6 +207,12 @@ std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
     row.arm_clearance_m = num(19);
     for (size_t k = 0; k < people; ++k) {
       row.people_m.emplace_back(num(kNumFixed + 2 * k), num(kNumFixed + 2 * k + 1));
+    }
+    // after the whole row is read, so a malformed field is named before the order
+    if (r > 0 && !(row.t_us > rows.back().t_us)) {
+      throw CsvError(t.source, t.lines[r], t.columns[r][0],
+                     fmt::format("t_s {} does not come after the row before ({})", t.rows[r][0],
+                                 t.rows[r - 1][0]));
     }
     rows.push_back(std::move(row));
   }

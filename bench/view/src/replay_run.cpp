@@ -11,6 +11,7 @@
 
 #include "hribench/controller/platform.h"
 #include "hribench/core/csv.h"
+#include "hribench/core/trace.h"
 #include "hribench/io/files.h"
 #include "hribench/sim/kinematics.h"
 #include "hribench/view/replay.h"
@@ -22,17 +23,6 @@ using nlohmann::json;
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// trace.csv columns the player needs, before the people's (the output contract, README).
-const char* const kTraceColumns[] = {
-    "t_s",         "robot_x_m",    "robot_y_m",   "robot_heading_rad", "wheel1",
-    "wheel2",      "wheel3",       "servo1_deg",  "servo2_deg",        "arm_tip_x_m",
-    "arm_tip_y_m", "arm_reacting", "clearance_m", "arm_clearance_m"};
-
-/// Sensor columns: empty when the sensor has heard no echo (or not yet fired).
-std::string sensor_column(int k) {
-  return fmt::format("s{}_m", k + 1);
-}
-
 /// The last component of a directory path, also when it ends in '/'.
 std::string dir_name(const std::filesystem::path& dir) {
   const std::filesystem::path normal = dir.lexically_normal();
@@ -40,39 +30,17 @@ std::string dir_name(const std::filesystem::path& dir) {
   return name.empty() ? normal.parent_path().filename().string() : name;
 }
 
-/// Digits after the decimal point of a plain decimal ("0.8536": 4); nullopt for a number
-/// written with an exponent or with more digits than an exact integer scaling allows.
-std::optional<int> decimals_of(const std::string& text) {
-  if (text.find_first_of("eE") != std::string::npos) return std::nullopt;
-  const size_t dot = text.find('.');
-  const int digits = dot == std::string::npos ? 0 : static_cast<int>(text.size() - dot - 1);
-  return digits <= 9 ? std::optional<int>(digits) : std::nullopt;
-}
-
-/// A trace column for the page. trace.csv writes each column with a fixed number of decimals,
-/// so the column goes as {"decimals": D, "deltas": [...]}: the values times 10^D as integers,
-/// each as the change from the value before (null stays null). A 600 s trace shrinks to
-/// about a third, which is most of the page and of its load time. The player divides by
-/// 10^D, which gives the very double the CSV text parses to (both are correctly rounded).
-/// A column written otherwise (an exponent, too many digits) goes as a plain array.
-json encode_column(const core::CsvTable& table, size_t col,
-                   const std::vector<std::optional<double>>& values) {
-  int decimals = 0;
-  bool fixed = true;
-  for (size_t row = 0; row < values.size() && fixed; ++row) {
-    if (!values[row]) continue;
-    const std::optional<int> d = decimals_of(table.rows[row][col]);
-    fixed = d.has_value();
-    if (d) decimals = std::max(decimals, *d);
-  }
+/// A trace column for the page: {"decimals": D, "deltas": [...]}, the values times 10^D as
+/// integers (D the column's printed decimals, core::trace_columns), each as the change from
+/// the value before (null stays null). A 600 s trace shrinks to about a third, which is most
+/// of the page and of its load time. The player divides by 10^D, which gives the very double
+/// the CSV text parses to (both are correctly rounded).
+json encode_column(const std::vector<core::TraceRow>& rows, size_t col, int decimals) {
   json out = json::array();
-  if (!fixed) {
-    for (const std::optional<double>& v : values) out.push_back(v ? json(*v) : json(nullptr));
-    return out;
-  }
   const double scale = std::pow(10.0, decimals);
   int64_t previous = 0;
-  for (const std::optional<double>& v : values) {
+  for (const core::TraceRow& row : rows) {
+    const std::optional<double> v = core::trace_value(row, col);
     if (!v) {
       out.push_back(nullptr);
       continue;
@@ -90,44 +58,22 @@ std::string read_text(const std::filesystem::path& path) {
   return *text;
 }
 
-/// trace.csv as one encoded column per name (encode_column); checks that time rises row by
-/// row. Sets the number of people and the first row-to-row period, s (0 with one row).
+/// trace.csv, read by the one reader (core::read_trace_csv), as one encoded column per
+/// name. Sets the number of people and the first row-to-row period, s (0 with one row).
 json load_trace(const std::filesystem::path& path, int* num_people, double* period_s) {
-  const core::CsvTable table = core::parse_csv(read_text(path), path.string());
-  if (table.rows.empty()) throw core::CsvError(table.source, 0, 0, "the trace has no rows");
-  std::vector<std::pair<std::string, bool>> columns;  // name, may be empty
-  for (const char* name : kTraceColumns) columns.emplace_back(name, false);
-  for (int k = 0; k < controller::kNumSensors; ++k) columns.emplace_back(sensor_column(k), true);
-  *num_people = 0;
-  while (table.find(fmt::format("h{}_x_m", *num_people + 1))) {
-    ++*num_people;
-    columns.emplace_back(fmt::format("h{}_x_m", *num_people), false);
-    columns.emplace_back(fmt::format("h{}_y_m", *num_people), false);
-  }
+  const std::vector<core::TraceRow> rows = core::read_trace_csv(path);
+  if (rows.empty()) throw core::CsvError(path.string(), 0, 0, "the trace has no rows");
+  *num_people = static_cast<int>(rows.front().people_m.size());
   if (*num_people == 0) {
-    throw core::CsvError(table.source, table.header_line, 0,
-                         "no person in the trace (columns h1_x_m, h1_y_m)");
+    throw core::CsvError(path.string(), 1, 0, "no person in the trace (columns h1_x_m, h1_y_m)");
   }
   json trace = json::object();
-  std::vector<std::optional<double>> times;
-  for (const auto& [name, optional] : columns) {
-    const size_t col = table.require(name, "to draw the run");
-    std::vector<std::optional<double>> values(table.rows.size());
-    for (size_t row = 0; row < table.rows.size(); ++row) {
-      values[row] = optional ? table.number_or_empty(row, col) : table.number(row, col);
-    }
-    trace[name] = encode_column(table, col, values);
-    if (name == "t_s") times = std::move(values);
+  const std::vector<core::TraceColumn> columns = core::trace_columns(rows.front().people_m.size());
+  for (size_t c = 0; c < columns.size(); ++c) {
+    trace[columns[c].name] = encode_column(rows, c, columns[c].decimals);
   }
-  const size_t t_col = *table.find("t_s");
-  for (size_t row = 1; row < times.size(); ++row) {
-    if (!(*times[row] > *times[row - 1])) {
-      throw core::CsvError(table.source, table.lines[row], table.columns[row][t_col],
-                           fmt::format("t_s {} does not come after the row before ({})",
-                                       table.rows[row][t_col], table.rows[row - 1][t_col]));
-    }
-  }
-  *period_s = times.size() > 1 ? *times[1] - *times[0] : 0.0;
+  *period_s =
+      rows.size() > 1 ? core::printed_t_s(rows[1].t_us) - core::printed_t_s(rows[0].t_us) : 0.0;
   return trace;
 }
 

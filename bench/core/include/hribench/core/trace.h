@@ -41,6 +41,20 @@ TraceRow make_trace_row(const sim::WorldModel& model, const sim::WorldState& sta
                         const std::array<std::optional<double>, controller::kNumSensors>& readings,
                         double clearance_m, double arm_clearance_m);
 
+/// One column of trace.csv: its name and the number of decimals it is printed with.
+struct TraceColumn {
+  std::string name;  ///< e.g. "robot_x_m"; people's columns are h1_x_m, h1_y_m, h2_x_m, ...
+  int decimals = 0;  ///< Digits after the point (wheelN: 2, in -1..1; arm_reacting: 0).
+};
+
+/// The columns of trace.csv for `num_humans` people, in file order.
+std::vector<TraceColumn> trace_columns(size_t num_humans);
+
+/// The value of column `col` (an index into trace_columns) of `row`, in the column's units
+/// (t_s in s, wheelN in -1..1, arm_reacting 0 or 1); nullopt for an empty field (a reading
+/// without echo).
+std::optional<double> trace_value(const TraceRow& row, size_t col);
+
 /// trace.csv for `num_humans` people: the header, then one line per row. Every row must
 /// hold `num_humans` people.
 std::string trace_csv(const std::vector<TraceRow>& rows, size_t num_humans);
@@ -56,8 +70,9 @@ double printed_t_s(int64_t t_us);
 TraceRow as_printed(const TraceRow& row);
 
 /// Reads a trace.csv that trace_csv wrote: its columns exactly (any number of people), every
-/// field a number except empty readings. Throws CsvError "FILE:LINE:COL: ..." when the file
-/// cannot be read, a column is missing or out of place, or a field is not a number.
+/// field a number except empty readings, time rising from row to row. Throws CsvError
+/// "FILE:LINE:COL: ..." when the file cannot be read, a column is missing or out of place, a
+/// field is not a number or a time does not come after the one before.
 std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path);
 
 }  // namespace hribench::core
