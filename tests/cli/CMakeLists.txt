@@ -12,6 +12,17 @@ hribench_test(repro_cli_test repro_cli_test.cpp)
 target_compile_definitions(repro_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>")
 add_dependencies(repro_cli_test hribench)
 
+# compare: two simulated runs, a run against itself, a run without ground truth, bad input
+hribench_test(compare_cli_test compare_cli_test.cpp)
+target_compile_definitions(compare_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>")
+add_dependencies(compare_cli_test hribench)
+
+# flash without a board: the avrdude line, ports, and avrdude failing on a pseudo-terminal
+hribench_test(flash_cli_test flash_cli_test.cpp)
+target_compile_definitions(flash_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>")
+target_link_libraries(flash_cli_test PRIVATE hribench_lab)
+add_dependencies(flash_cli_test hribench)
+
 # sweep: kill and resume, bad input
 hribench_test(sweep_cli_test sweep_cli_test.cpp)
 target_compile_definitions(sweep_cli_test PRIVATE HRIBENCH_BINARY="$<TARGET_FILE:hribench>")

@@ -203,10 +203,12 @@ std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
     row.arm_reacting = reacting == 1.0;
     for (int k = 0; k < controller::kNumSensors; ++k)
       row.reading_m[k] = t.number_or_empty(r, 12 + k);
-    row.clearance_m = num(18);
-    row.arm_clearance_m = num(19);
+    // an empty clearance or person field is a value the run could not know (NaN)
+    auto known = [&](size_t c) { return t.number_or_empty(r, c).value_or(std::nan("")); };
+    row.clearance_m = known(18);
+    row.arm_clearance_m = known(19);
     for (size_t k = 0; k < people; ++k) {
-      row.people_m.emplace_back(num(kNumFixed + 2 * k), num(kNumFixed + 2 * k + 1));
+      row.people_m.emplace_back(known(kNumFixed + 2 * k), known(kNumFixed + 2 * k + 1));
     }
     // after the whole row is read, so a malformed field is named before the order
     if (r > 0 && !(row.t_us > rows.back().t_us)) {

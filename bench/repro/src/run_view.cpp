@@ -80,9 +80,16 @@ std::vector<Circle> safe_circles(const TraceView& v, const FigureRun& run) {
     const double t = static_cast<double>(*run.first_reaction_us) * 1e-6;
     instants.emplace_back(t, fmt::format("first reaction {:.1f} s", t));
   }
-  const size_t closest = static_cast<size_t>(
-      std::min_element(v.clearance_m.begin(), v.clearance_m.end()) - v.clearance_m.begin());
-  instants.emplace_back(v.t_s[closest], fmt::format("closest {:.1f} s", v.t_s[closest]));
+  // the closest approach among the known clearances (a recorded run without a track knows
+  // none: NaN)
+  size_t closest = v.rows();
+  for (size_t i = 0; i < v.rows(); ++i) {
+    if (std::isnan(v.clearance_m[i])) continue;
+    if (closest == v.rows() || v.clearance_m[i] < v.clearance_m[closest]) closest = i;
+  }
+  if (closest < v.rows()) {
+    instants.emplace_back(v.t_s[closest], fmt::format("closest {:.1f} s", v.t_s[closest]));
+  }
   std::vector<Circle> drawn;
   for (const auto& [t, label] : instants) {
     const size_t i = v.row_at(t);

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -11,6 +10,7 @@
 
 #include "hribench/controller/platform.h"
 #include "hribench/core/csv.h"
+#include "hribench/core/run_dir_reader.h"
 #include "hribench/core/trace.h"
 #include "hribench/io/files.h"
 #include "hribench/sim/kinematics.h"
@@ -77,51 +77,19 @@ json load_trace(const std::filesystem::path& path, int* num_people, double* peri
   return trace;
 }
 
-/// events.csv as [{t_s, actuator, command}].
+/// events.csv as [{t_s, actuator, command}], read by core::read_events_csv.
 json load_events(const std::filesystem::path& path) {
-  const core::CsvTable table = core::parse_csv(read_text(path), path.string());
-  const size_t t_col = table.require("t_s"), actuator_col = table.require("actuator"),
-               command_col = table.require("command");
   json events = json::array();
-  for (size_t row = 0; row < table.rows.size(); ++row) {
-    const std::string& actuator = table.rows[row][actuator_col];
-    if (actuator != "arm" && actuator != "base") {
-      throw core::CsvError(table.source, table.lines[row], table.columns[row][actuator_col],
-                           fmt::format("actuator '{}' is neither arm nor base", actuator));
-    }
-    events.push_back({{"t_s", table.number(row, t_col)},
-                      {"actuator", actuator},
-                      {"command", table.rows[row][command_col]}});
+  for (const core::EventRow& e : core::read_events_csv(path)) {
+    events.push_back({{"t_s", e.t_s}, {"actuator", e.actuator}, {"command", e.command}});
   }
   return events;
 }
 
-/// summary.json; a syntax error names its line and column.
+/// summary.json, read by core::read_summary_json (a syntax error names its line and
+/// column), with its keys sorted as the page has always held them.
 json load_summary(const std::filesystem::path& path) {
-  const std::string text = read_text(path);
-  json summary;
-  try {
-    summary = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // e.byte is 1-based and points just past the offending character
-    const size_t at = e.byte == 0 ? 0 : std::min(e.byte - 1, text.size());
-    int line = 1, column = 1;
-    for (size_t i = 0; i < at; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    // nlohmann's message is "[json.exception...] parse error at line L, column C: WHY"
-    std::string why = e.what();
-    std::smatch m;
-    if (std::regex_search(why, m, std::regex(R"(column \d+: (.*)$)"))) why = m[1];
-    throw ViewError(path.string(), line, column, fmt::format("not JSON: {}", why));
-  }
-  if (!summary.is_object()) throw ViewError(path.string(), 0, 0, "not a JSON object");
-  return summary;
+  return json(core::read_summary_json(path));
 }
 
 std::string summary_text(const json& summary, const char* key) {

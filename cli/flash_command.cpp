@@ -1,0 +1,124 @@
+// hribench flash [--port PORT] [--elf FILE] [--dry-run]
+//
+// Uploads the firmware ELF to the Mega 2560 through its bootloader with avrdude
+// (docs/lab.md). Without --port it takes the one /dev/ttyACM* or /dev/ttyUSB* there is.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "command_support.h"
+#include "commands.h"
+#include "hribench/core/input_error.h"
+#include "hribench/io/files.h"
+#include "hribench/lab/flash.h"
+
+namespace hribench::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Exit status when the board, its port or avrdude let the upload down.
+constexpr int kFlashFailed = 1;
+
+struct FlashArgs {
+  std::string port;
+  std::string elf;
+  bool dry_run = false;
+};
+
+// The ELF the build writes beside this binary (the binary sits at the top of the build
+// tree, the firmware in firmware/mega2560/, as README and scripts/record-outputs expect).
+fs::path default_elf() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  return (ec ? fs::path(".") : self.parent_path()) / "firmware" / "mega2560" /
+         "hribench-firmware.elf";
+}
+
+fs::path choose_port(const std::string& given) {
+  if (!given.empty()) return given;
+  const std::vector<fs::path> ports = lab::find_serial_ports();
+  if (ports.empty()) {
+    throw CommandError(kFlashFailed,
+                       "no serial port found (looked for /dev/ttyACM* and /dev/ttyUSB*): plug "
+                       "the Mega in by USB, or give --port PORT");
+  }
+  if (ports.size() > 1) {
+    std::vector<std::string> names;
+    for (const fs::path& p : ports) names.push_back(p.string());
+    throw CommandError(kFlashFailed, fmt::format("several serial ports: {}; give --port PORT",
+                                                 fmt::join(names, ", ")));
+  }
+  return ports.front();
+}
+
+void flash(const FlashArgs& args) {
+  // the ELF first: a wrong file is bad input, whatever the board does
+  const fs::path elf = args.elf.empty() ? default_elf() : fs::path(args.elf);
+  const std::optional<std::string> head = io::read_file(elf);
+  if (!head) {
+    throw core::InputError(elf.string(), 0, 0,
+                           args.elf.empty()
+                               ? "cannot read the firmware (build it: the build writes it "
+                                 "when gcc-avr is installed; or give --elf FILE)"
+                               : "cannot read the firmware");
+  }
+  if (head->compare(0, 4,
+                    "\x7f"
+                    "ELF") != 0) {
+    throw core::InputError(elf.string(), 0, 0, "not an ELF file (give the firmware's .elf)");
+  }
+  const fs::path port = choose_port(args.port);
+  const std::vector<std::string> arguments = lab::avrdude_arguments(port, elf);
+  std::vector<std::string> line = {"avrdude"};
+  line.insert(line.end(), arguments.begin(), arguments.end());
+  if (args.dry_run) {
+    fmt::print("{}\n", lab::shell_line(line));
+    return;
+  }
+  if (const std::optional<std::string> problem = lab::port_problem(port)) {
+    throw CommandError(kFlashFailed, *problem);
+  }
+  const std::optional<fs::path> avrdude = lab::find_on_path("avrdude");
+  if (!avrdude) {
+    throw CommandError(kFlashFailed,
+                       "avrdude is not installed (Debian package avrdude; scripts/install-deps "
+                       "installs it)");
+  }
+  fmt::print("{}\n", lab::shell_line(line));
+  const int status = lab::run_program(*avrdude, arguments);
+  if (status != 0) {
+    throw CommandError(kFlashFailed,
+                       status < 0 ? fmt::format("could not start {}", avrdude->string())
+                                  : fmt::format("avrdude failed (exit status {}); its messages "
+                                                "are above",
+                                                status));
+  }
+  fmt::print("{}: flashed {}\n", port.string(), elf.string());
+}
+
+void add_flash_command(CLI::App& app) {
+  auto args = std::make_shared<FlashArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "flash",
+      "Upload the firmware to the Mega 2560 with avrdude through its bootloader (docs/lab.md)");
+  cmd->add_option("--port", args->port,
+                  "Serial port (default: the one /dev/ttyACM* or /dev/ttyUSB* there is)")
+      ->check(kNonEmpty);
+  cmd->add_option("--elf", args->elf,
+                  "Firmware ELF (default: firmware/mega2560/hribench-firmware.elf beside this "
+                  "binary, which the build writes)")
+      ->check(kNonEmpty);
+  cmd->add_flag("--dry-run", args->dry_run, "Print the avrdude command line and run nothing");
+  cmd->callback([args] { flash(*args); });
+}
+
+const CommandRegistration kRegistration{45, add_flash_command};
+
+}  // namespace
+}  // namespace hribench::cli
