@@ -1,6 +1,7 @@
 // hribench compare as a user runs it: two simulated runs of the paper's scenario 1 (arm-first
 // and base-first), a run against itself, a run without ground truth (nulls and empty
 // cells, as a lab run recorded without a track has), and bad run directories.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -94,7 +95,9 @@ TEST_F(CompareCli, TwoAlgorithmsGiveTheirSummariesTheirEventsAndOverlaidPanels) 
         got.push_back(row[4]);
       }
     }
-    std::sort(got.begin(), got.end());
+    std::sort(got.begin(), got.end(), [](const std::string& x, const std::string& y) {
+      return std::stod(x) < std::stod(y);
+    });
     EXPECT_EQ(got, expected) << label;
   }
   // first arm tilt: arm-first at 1.601922 s, base-first at 2.121922 s (events.csv)
@@ -156,10 +159,10 @@ TEST_F(CompareCli, ARunWithoutGroundTruthIsNotApplicableNotACrash) {
   }
   test_support::write(dir_ / "lab" / "trace.csv", blanked);
 
-  const Result r = run("compare base-first lab --scenario '" + scenario() + "' --out c");
+  const Result r = run("compare arm-first lab --scenario '" + scenario() + "' --out c");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string md = test_support::read(dir_ / "c" / "compare.md");
-  EXPECT_NE(md.find("| min_clearance_m | m | 0.2823 | n/a | n/a |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| min_clearance_m | m | 0.2421 | n/a | n/a |"), std::string::npos) << md;
   EXPECT_NE(md.find("| intrusion 1 |"), std::string::npos) << md;
   const core::CsvTable e = table(dir_ / "c" / "compare-events.csv");
   int unknown = 0;
@@ -200,7 +203,7 @@ TEST_F(CompareCli, BadRunDirectoriesExitTwoNamingTheFileAndWriteNothing) {
       {"compare badjson arm-first --out c", "badjson/summary.json:3:3: not JSON"},
       {"compare arm-first noevents --out c", "noevents/events.csv: cannot be read"},
       {"compare arm-first s2 --out c", "s2/summary.json: the run is of scenario 'paper-s2'"},
-      {"compare arm-first --out c", "runs: 2 required"},
+      {"compare arm-first --out c", "runs: At least 2 required"},
       {"compare arm-first base-first --scenario '" +
            (test_support::source_dir() / "scenarios" / "paper-s2.yaml").string() + "' --out c",
        "paper-s2.yaml: scenario 'paper-s2', but arm-first/summary.json says the run is of "

@@ -39,7 +39,8 @@ std::string step_tics(double step_s, double end_s) {
   for (int n = 1; n <= steps; n += every) {
     tics += fmt::format("{}'{}' {:.3f}", tics.empty() ? "" : ", ", n, (n - 1) * step_s);
   }
-  return fmt::format("set x2tics ({}) nomirror\nset xtics nomirror\nset x2label 'step' offset 0,-0.5\n", tics);
+  return fmt::format(
+      "set x2tics ({}) nomirror\nset xtics nomirror\nset x2label 'step' offset 0,-0.5\n", tics);
 }
 
 // One body's path and its numbered steps: three plot elements, no leading comma.
@@ -129,11 +130,20 @@ std::vector<plot::FigureFiles> draw_overlaid_panels(const std::filesystem::path&
              body_path(d, "robot_x_m", "robot_y_m", "robot", c, "lw 2", name + ": robot");
     for (size_t k = 1; k <= humans; ++k) {
       const std::string who = humans == 1 ? "person" : fmt::format("person {}", k);
+      const std::vector<core::TraceRow>& trace = runs[i].figure.trace;
+      const bool known = std::any_of(trace.begin(), trace.end(), [k](const core::TraceRow& row) {
+        return !std::isnan(row.people_m[k - 1].x());
+      });
+      if (!known) {
+        // no path to draw; gnuplot would drop an empty file's key entry, so name it here
+        paths += fmt::format(
+            ", \\\n     NaN with lines lw 1.5 dt 2 lc rgb '{}' title '{}: {} not tracked'", c, name,
+            who);
+        continue;
+      }
       paths += ", \\\n     " + body_path(d, fmt::format("h{}_x_m", k), fmt::format("h{}_y_m", k),
                                          fmt::format("h{}", k), c, "lw 1.5 dt 2",
-                                         runs[i].knows_clearance
-                                             ? fmt::format("{}: {}", name, who)
-                                             : fmt::format("{}: {} not tracked", name, who));
+                                         fmt::format("{}: {}", name, who));
     }
   }
   paths += "\n";
