@@ -1,4 +1,4 @@
-# The bench: six libraries with one-way dependencies (docs/architecture.md).
+# The bench: seven libraries with one-way dependencies (docs/architecture.md).
 #   io     whole-file reads and atomic writes                      (leaf)
 #   plot   gnuplot runner and the common look of every figure     -> io
 #   core   scenarios, strict YAML, the native board and world driver, metrics, traces,
@@ -7,6 +7,8 @@
 #          theory                                                  -> core, plot
 #   sweep  sweep files, expansion, runner, results, statistics, report, merge -> core, plot
 #   view   run directories as one self-contained HTML replay, and as MCAP  -> core, io
+#   lab    the real robot: serial port, frame stream, recordings and tracks -> core, io,
+#          controller
 # Each library globs its own src/, so a new module lands in one file.
 function(hribench_bench_library name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -22,3 +24,4 @@ add_subdirectory(core)
 add_subdirectory(repro)
 add_subdirectory(sweep)
 add_subdirectory(view)
+add_subdirectory(lab)

@@ -58,6 +58,11 @@ void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides) {
 
 core::Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides) {
   core::Scenario scenario = core::load_scenario_file(path);
+  apply_overrides(scenario, overrides);
+  return scenario;
+}
+
+void apply_overrides(core::Scenario& scenario, const ScenarioOverrides& overrides) {
   if (!overrides.algorithm.empty()) {
     controller::AlgorithmId id;
     if (!controller::find_algorithm(overrides.algorithm.c_str(), &id)) {
@@ -69,7 +74,6 @@ core::Scenario load_scenario(const std::string& path, const ScenarioOverrides& o
     scenario.robot.algorithm = id;
   }
   if (overrides.seed) scenario.seed = *overrides.seed;
-  return scenario;
 }
 
 std::filesystem::path default_run_dir(const core::Scenario& scenario) {

@@ -39,6 +39,9 @@ void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides);
 /// written.
 core::Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides);
 
+/// Applies the overrides to a scenario; an unknown algorithm throws CommandError(kBadInput).
+void apply_overrides(core::Scenario& scenario, const ScenarioOverrides& overrides);
+
 /// out/<scenario-name>-<algorithm>.
 std::filesystem::path default_run_dir(const core::Scenario& scenario);
 

@@ -1,8 +1,9 @@
-// hribench fil FIRMWARE.elf SCENARIO.yaml [--algorithm NAME] [--seed N] [--out DIR]
+// hribench fil FIRMWARE.elf SCENARIO.yaml [--algorithm NAME] [--seed N] [--out DIR] [--pty]
 //
 // Runs the firmware binary on simavr against the scenario's world and writes the same
 // trace.csv, summary.json and events.csv as `hribench run`. Built only when the FIL
 // library is (it needs libsimavr): cli/CMakeLists.txt adds it then.
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -13,6 +14,7 @@
 #include "commands.h"
 #include "hribench/core/run_dir.h"
 #include "hribench/fil/fil_runner.h"
+#include "hribench/fil/pty_link.h"
 
 namespace hribench::cli {
 namespace {
@@ -22,6 +24,7 @@ struct FilArgs {
   std::string scenario;
   ScenarioOverrides overrides;
   std::string out;
+  bool pty = false;
 };
 
 void run_fil_command(const FilArgs& args) {
@@ -30,7 +33,18 @@ void run_fil_command(const FilArgs& args) {
   const std::filesystem::path dir =
       args.out.empty() ? std::filesystem::path(default_run_dir(scenario).string() + "-fil")
                        : std::filesystem::path(args.out);
-  const fil::FilOutput result = fil::run_fil(scenario, args.firmware);
+  fil::FilOptions options;
+  std::unique_ptr<fil::PtyLink> pty;
+  if (args.pty) {
+    pty = std::make_unique<fil::PtyLink>();
+    options.pty = pty.get();
+    // the path first and alone on its line: scripts and tests read it from here
+    fmt::print("{}\n", pty->path());
+    fmt::print("  fil: UART0 on {}; the AVR starts when a program opens it (hribench record)\n",
+               pty->path());
+    std::fflush(stdout);
+  }
+  const fil::FilOutput result = fil::run_fil(scenario, args.firmware, options);
   core::write_run_dir(dir, result.run);
   print_run_line(dir, result.run);
   const fil::FilStats& s = result.stats;
@@ -52,6 +66,10 @@ void add_fil_command(CLI::App& app) {
   add_override_options(*cmd, args->overrides);
   cmd->add_option("--out", args->out, "Output directory (default: out/<scenario>-<algorithm>-fil)")
       ->check(kNonEmpty);
+  cmd->add_flag("--pty", args->pty,
+                "Expose UART0 as a pseudo-terminal (its path is printed first) for `hribench "
+                "record`: the AVR starts when the port is opened and takes the Config sent "
+                "over it");
   cmd->callback([args] { run_fil_command(*args); });
 }
 

@@ -26,7 +26,7 @@ endif()
 set(HRIBENCH_HAVE_FIL ON CACHE INTERNAL "")
 
 # the ELF loader and the harness that wires the models to simavr and the world
-add_library(hribench_fil STATIC src/elf_loader.cpp src/fil_runner.cpp)
+add_library(hribench_fil STATIC src/elf_loader.cpp src/fil_runner.cpp src/pty_link.cpp)
 target_include_directories(hribench_fil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${PROJECT_SOURCE_DIR}/firmware/include)
 # simavr's headers are C; SYSTEM keeps their warnings out of ours

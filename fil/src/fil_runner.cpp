@@ -18,6 +18,7 @@
 #include "avr_clock.h"
 #include "elf_loader.h"
 #include "hribench/controller/telemetry.h"
+#include "hribench/fil/pty_link.h"
 #include "hribench/firmware/pins.h"
 #include "motor_driver_model.h"
 #include "servo_model.h"
@@ -37,6 +38,8 @@ using Drive = std::array<int8_t, ctl::kNumWheels>;
 constexpr uint64_t kLockstepCycles = 1000 * kCyclesPerUs;
 // a firmware that has not lit its run LED by then is broken
 constexpr uint64_t kBootLimitCycles = 5 * kAvrHz;
+// --pty: longest wait for a program to open the port, s
+constexpr double kPtyOpenTimeoutS = 120.0;
 
 class Harness;
 
@@ -57,7 +60,8 @@ class Harness {
         elf_path_(elf_path),
         model_(scenario.world_model()),
         world_(scenario, model_, options.trace),
-        uart_(options.send_config),
+        uart_(options.send_config && options.pty == nullptr),
+        pty_(options.pty),
         avr_(load_avr_elf(elf_path)) {
     attach();
   }
@@ -66,6 +70,11 @@ class Harness {
   Harness& operator=(const Harness&) = delete;
 
   FilOutput run() {
+    // --pty: the AVR comes out of reset when a program opens the port, as a Mega does
+    if (pty_ != nullptr && !pty_->wait_for_open(kPtyOpenTimeoutS)) {
+      throw FilError("no program opened " + pty_->path() + " within " +
+                     std::to_string(static_cast<int>(kPtyOpenTimeoutS)) + " s");
+    }
     for (;;) {
       const int state = avr_run(avr_.get());
       // callbacks run inside simavr's C code: they record a failure rather than throw
@@ -83,6 +92,7 @@ class Harness {
     FilOutput out;
     out.run = world_.finish(scenario_);
     out.run.runner = "fil";
+    if (pty_ != nullptr) serve_pty_after_run();
     stats_.cycles = avr_->cycle;
     stats_.frames = uart_.frames();
     stats_.rejected_frames = uart_.rejected();
@@ -128,6 +138,28 @@ class Harness {
     notify(pins::kServoPins[0], &Harness::on_servo_pin, 0);
     notify(pins::kServoPins[1], &Harness::on_servo_pin, 1);
     notify(pins::kRunLedPin, &Harness::on_run_led, 0);
+    if (pty_ != nullptr)
+      avr_cycle_timer_register(avr, kLockstepCycles, &Harness::on_pty_tick, this);
+  }
+
+  // --- UART0 on a pty (pty_link.h) ----------------------------------------------------
+
+  // bytes both ways once per lockstep period; real time until the run LED lights
+  static avr_cycle_count_t on_pty_tick(avr_t* avr, avr_cycle_count_t when, void* param) {
+    Harness& h = *static_cast<Harness*>(param);
+    const double avr_s = static_cast<double>(avr->cycle) / static_cast<double>(kAvrHz);
+    for (const uint8_t byte : h.pty_->exchange(avr_s, !h.started_)) avr_raise_irq(h.uart_in_, byte);
+    return when + kLockstepCycles;
+  }
+
+  // the outputs are taken; the board keeps running (against a world that no longer moves)
+  // until the program closes the port, so it reads every frame of the run
+  void serve_pty_after_run() {
+    pty_->end_of_run();
+    while (!pty_->host_closed()) {
+      const int state = avr_run(avr_.get());
+      if (state == cpu_Done || state == cpu_Crashed) break;
+    }
   }
 
   // --- time ---------------------------------------------------------------------------
@@ -259,6 +291,7 @@ class Harness {
 
   static void on_uart_byte(avr_irq_t* /*irq*/, uint32_t value, void* param) {
     Harness& h = *static_cast<Harness*>(param);
+    if (h.pty_ != nullptr) h.pty_->send(static_cast<uint8_t>(value & 0xFF));
     tm::Frame f;
     if (h.uart_.receive(static_cast<uint8_t>(value & 0xFF), &f)) h.on_frame(f);
   }
@@ -289,7 +322,7 @@ class Harness {
       case tm::Type::kConfigAck:
         stats_.config_from_host = f.config_from_host;
         stats_.config = f.config;
-        stats_.config_acked = uart_.acknowledges(f);
+        stats_.config_acked = pty_ != nullptr ? pty_->acknowledges(f) : uart_.acknowledges(f);
         if (!stats_.config_acked) fail("firmware did not acknowledge the configuration sent");
         break;
       case tm::Type::kStart:
@@ -346,6 +379,7 @@ class Harness {
   MotorDriverModel motors_;
   ServoModel servos_;
   UartModel uart_;
+  PtyLink* pty_;  // --pty: the host's end of UART0, or null
 
   std::vector<std::unique_ptr<PinRef>> refs_;
   avr_irq_t* uart_in_ = nullptr;

@@ -123,8 +123,9 @@ std::string trace_csv(const std::vector<TraceRow>& rows, size_t num_humans) {
   for (const TraceRow& r : rows) {
     for (size_t c = 0; c < columns.size(); ++c) {
       if (c > 0) text += ',';
-      // an empty field is a reading without echo
-      if (const std::optional<double> v = trace_value(r, c)) {
+      // an empty field is a reading without echo, or a value the run cannot know (NaN: a
+      // clearance or a person of a recorded run without a track)
+      if (const std::optional<double> v = trace_value(r, c); v && !std::isnan(*v)) {
         fmt::format_to(out, "{:.{}f}", *v, columns[c].decimals);
       }
     }
@@ -203,10 +204,12 @@ std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
     row.arm_reacting = reacting == 1.0;
     for (int k = 0; k < controller::kNumSensors; ++k)
       row.reading_m[k] = t.number_or_empty(r, 12 + k);
-    row.clearance_m = num(18);
-    row.arm_clearance_m = num(19);
+    // an empty clearance or person field is a value the run could not know (NaN)
+    auto known = [&](size_t c) { return t.number_or_empty(r, c).value_or(std::nan("")); };
+    row.clearance_m = known(18);
+    row.arm_clearance_m = known(19);
     for (size_t k = 0; k < people; ++k) {
-      row.people_m.emplace_back(num(kNumFixed + 2 * k), num(kNumFixed + 2 * k + 1));
+      row.people_m.emplace_back(known(kNumFixed + 2 * k), known(kNumFixed + 2 * k + 1));
     }
     // after the whole row is read, so a malformed field is named before the order
     if (r > 0 && !(row.t_us > rows.back().t_us)) {

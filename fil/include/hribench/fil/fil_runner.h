@@ -49,11 +49,17 @@ struct FilOutput {
   FilStats stats;
 };
 
+class PtyLink;  // pty_link.h
+
 /// How to run the firmware.
 struct FilOptions {
   bool trace = true;        ///< Build trace.csv (off: faster, for tests and sweeps).
   bool send_config = true;  ///< Answer Hello with the scenario's Config; off: the firmware
                             ///< waits out kConfigTimeoutMs and runs its defaults.
+  /// UART0 on this pseudo-terminal (fil --pty, pty_link.h): the run waits for a program to
+  /// open it, the program's Config is the one sent (send_config is ignored), and after the
+  /// run the firmware runs on until the program closes the port. Null: no pty.
+  PtyLink* pty = nullptr;
 };
 
 /// Runs `scenario` with the firmware at `elf_path`: sends the scenario's algorithm and

@@ -29,9 +29,12 @@ struct TraceRow {
   bool arm_reacting = false;      ///< Either servo is commanded away from upright.
   /// Each sensor's latest range, m; nullopt when it had no echo (an empty field).
   std::array<std::optional<double>, controller::kNumSensors> reading_m{};
-  double clearance_m = 0.0;         ///< Rim to the nearest person's surface, m.
-  double arm_clearance_m = 0.0;     ///< Arm tip to the nearest person's surface, m.
-  std::vector<sim::Vec2> people_m;  ///< Each person's centre, world frame, m (h1, h2, ...).
+  /// Rim to the nearest person's surface, m. NaN when the run cannot know it (a recorded
+  /// run without a track, bench/lab): trace.csv leaves the field empty.
+  double clearance_m = 0.0;
+  double arm_clearance_m = 0.0;  ///< Arm tip to the nearest person's surface, m; NaN likewise.
+  /// Each person's centre, world frame, m (h1, h2, ...); NaN likewise (an empty field).
+  std::vector<sim::Vec2> people_m;
 
   bool operator==(const TraceRow&) const = default;
 };
@@ -70,7 +73,8 @@ double printed_t_s(int64_t t_us);
 TraceRow as_printed(const TraceRow& row);
 
 /// Reads a trace.csv that trace_csv wrote: its columns exactly (any number of people), every
-/// field a number except empty readings, time rising from row to row. Throws CsvError
+/// field a number except empty readings (nullopt) and empty clearance, arm clearance and
+/// person fields (NaN: a recorded run's unknowns), time rising from row to row. Throws CsvError
 /// "FILE:LINE:COL: ..." when the file cannot be read, a column is missing or out of place, a
 /// field is not a number or a time does not come after the one before.
 std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path);
