@@ -130,12 +130,13 @@ TEST(DecodeRecording, TheDurationAndARobotResetEndTheRun) {
 
   r.duration_s = 10.0;
   const RecordedRun reset =
-      decode_recording(handshake() + wire(timed(tm::Type::kLoop, kT0 + 400000)) + wire(hello()) +
+      decode_recording(handshake() + wire(timed(tm::Type::kLoop, kT0 + 200000)) +
+                           wire(timed(tm::Type::kLoop, kT0 + 400000)) + wire(hello()) +
                            wire(timed(tm::Type::kLoop, kT0 + 900000)),
                        r);
   EXPECT_EQ(reset.stop, StopReason::kRobotReset);
-  EXPECT_EQ(reset.run.summary.duration_s, 0.4);
-  EXPECT_EQ(reset.run.summary.loops, 1);
+  EXPECT_NEAR(reset.run.summary.duration_s, 0.4, 1e-12);
+  EXPECT_EQ(reset.run.summary.loops, 1);  // the one at the run's end is not counted
 }
 
 TEST(DecodeRecording, RefusesBytesWithoutARun) {

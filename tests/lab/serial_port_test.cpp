@@ -211,13 +211,14 @@ TEST(Recorder, OutlivesAVanishedPortAndKeepsTheBytes) {
   EXPECT_TRUE(got_config);
   EXPECT_EQ(rec.stop, StopReason::kVanished);
 
-  // the bytes hold the whole run up to the cable pull: 50 loops, 0.5 s
+  // the bytes hold the whole run up to the cable pull, 0.5 s: 50 loops, the last of which
+  // ends with the run (a loop ending at the run's end is not counted, as in a FIL run)
   RecordingSettings settings;
   settings.scenario.name = "lab";
   settings.duration_s = 60.0;
   settings.stop = rec.stop;
   const RecordedRun run = decode_recording(rec.bytes, settings);
-  EXPECT_EQ(run.run.summary.loops, 50);
+  EXPECT_EQ(run.run.summary.loops, 49);
   EXPECT_DOUBLE_EQ(run.run.summary.duration_s, 0.5);
   EXPECT_TRUE(run.stats.config_from_host);
   EXPECT_EQ(run.stats.config.algorithm, controller::AlgorithmId::kBaseFirst);

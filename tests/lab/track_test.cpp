@@ -44,7 +44,8 @@ TEST(Track, ReadsBodiesAndAlignsByTheOffset) {
 
 TEST(Track, BadFilesNameFileLineAndColumn) {
   EXPECT_EQ(error_of("t_s,body,x_m\n0,robot,1\n"),
-            "t.csv:1: missing column 'y_m' (a track file has columns t_s,body,x_m,y_m)")
+            "t.csv:1:1: no column 'y_m' in the header, a track file has columns t_s,body,x_m,y_m "
+            "(columns: t_s, body, x_m)")
       << error_of("t_s,body,x_m\n0,robot,1\n");
   EXPECT_EQ(error_of("t_s,body,x_m,y_m\n0,robot,0,0\n0,persn1,1,1\n"),
             "t.csv:3:3: body 'persn1' is not robot or person1, person2, ...");

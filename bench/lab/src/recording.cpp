@@ -222,7 +222,8 @@ RecordedRun decode_recording(const std::string& bytes, const RecordingSettings& 
     } else if (const auto* a = std::get_if<Arm>(&h.what)) {
       world.command_arm(a->pose);
     } else if (const auto* l = std::get_if<Loop>(&h.what)) {
-      if (!world.finished()) world.metrics().on_loop(l->duration_us);
+      // a pass that ends with the run is not counted, as in a simulated run
+      if (h.t_us < last_us) world.metrics().on_loop(l->duration_us);
     }
   }
   advance_to(last_us);
