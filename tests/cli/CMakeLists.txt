@@ -32,6 +32,12 @@ if(HRIBENCH_HAVE_FIL)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fil_command_test.sh $<TARGET_FILE:hribench>
             ${HRIBENCH_FIRMWARE_ELF} ${PROJECT_SOURCE_DIR}/scenarios ${HRIBENCH_CHECK_OUTPUTS}
             ${CMAKE_CURRENT_BINARY_DIR}/fil_command_runs)
+  # record and replay from `fil --pty`, held to the FIL run's own outputs (docs/lab.md)
+  add_test(NAME lab_record_replay_from_fil_pty
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lab_record_test.sh $<TARGET_FILE:hribench>
+            ${HRIBENCH_FIRMWARE_ELF} ${PROJECT_SOURCE_DIR}/scenarios ${HRIBENCH_CHECK_OUTPUTS}
+            ${CMAKE_CURRENT_BINARY_DIR}/lab_record_runs)
+  set_tests_properties(lab_record_replay_from_fil_pty PROPERTIES TIMEOUT 180)
 endif()
 
 # the golden record: every shipped scenario under both algorithms, byte for byte, against

@@ -1,0 +1,129 @@
+#!/usr/bin/env bash
+# record and replay end to end without hardware: `hribench fil --pty` runs the firmware on
+# simavr behind a pseudo-terminal, `hribench record` records it as it would the Mega, and
+# the recording is held to the FIL run's own outputs (commands, readings, events, the
+# dead-reckoned pose within 2 cm), replayed to identical files, and, with the FIL run's
+# ground truth as a track file, scored to the same clearance metrics. Then bad input.
+#
+# usage: lab_record_test.sh HRIBENCH FIRMWARE.elf SCENARIO_DIR CHECK_OUTPUTS WORK_DIR
+set -euo pipefail
+exe=$1 elf=$2 scenarios=$3 checker=$4 work=$5
+scenario=$scenarios/paper-s1.yaml
+rm -rf "$work"
+mkdir -p "$work"
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+
+for alg in arm-first base-first; do
+  d=$work/$alg
+  mkdir -p "$d"
+  "$exe" fil "$elf" "$scenario" --algorithm "$alg" --pty --out "$d/fil" >"$d/fil.out" 2>"$d/fil.err" &
+  fil_pid=$!
+  # the pty's path is the first line fil prints
+  for _ in $(seq 100); do
+    [ -s "$d/fil.out" ] && break
+    sleep 0.1
+  done
+  pty=$(head -n1 "$d/fil.out")
+  [[ $pty == /dev/* ]] || fail "fil --pty printed no pty path: $(cat "$d/fil.out" "$d/fil.err")"
+  "$exe" record "$pty" "$scenario" --algorithm "$alg" --out "$d/rec" >"$d/rec.out" 2>&1 ||
+    fail "record from $pty: $(cat "$d/rec.out")"
+  wait "$fil_pid" || fail "fil --pty: $(cat "$d/fil.err")"
+  grep -q "stopped: duration" "$d/rec.out" || fail "record did not stop at the duration: $(cat "$d/rec.out")"
+
+  # the recording against the FIL run's own outputs
+  python3 - "$d/fil" "$d/rec" <<'PY' || fail "$alg: recorded trace differs from the FIL run"
+import csv, json, math, sys
+fil, rec = sys.argv[1], sys.argv[2]
+def rows(d):
+    with open(f"{d}/trace.csv") as f:
+        return list(csv.DictReader(f))
+def events(d):
+    with open(f"{d}/events.csv") as f:
+        return list(csv.DictReader(f))
+a, b = rows(fil), rows(rec)
+assert len(a) == len(b), f"{len(a)} FIL rows, {len(b)} recorded"
+ea, eb = events(fil), events(rec)
+assert [(e["actuator"], e["command"]) for e in ea] == [(e["actuator"], e["command"]) for e in eb], \
+    f"event sequences differ:\n{ea}\n{eb}"
+worst_dt = max((abs(float(x["t_s"]) - float(y["t_s"])) for x, y in zip(ea, eb)), default=0.0)
+assert worst_dt <= 0.025, f"an event is {worst_dt:.4f} s off"
+# a command a row apart where it changes near a row boundary, nowhere else
+wheel_off = sum(any(x[w] != y[w] for w in ("wheel1", "wheel2", "wheel3")) for x, y in zip(a, b))
+base_events = sum(e["actuator"] == "base" for e in ea)
+assert wheel_off <= base_events, f"wheels differ on {wheel_off} rows ({base_events} base events)"
+def same_reading(x, y):
+    return (x == "" and y == "") or (x != "" and y != "" and abs(float(x) - float(y)) <= 0.002)
+reading_off = sum(not same_reading(x[f"s{k}_m"], y[f"s{k}_m"]) for x, y in zip(a, b) for k in range(1, 7))
+assert reading_off <= len(a) * 6 // 100, f"{reading_off} readings differ"
+pose = max(math.hypot(float(x["robot_x_m"]) - float(y["robot_x_m"]),
+                      float(x["robot_y_m"]) - float(y["robot_y_m"])) for x, y in zip(a, b))
+assert pose <= 0.02, f"dead-reckoned pose {pose:.4f} m from the simulated one"
+assert all(y["clearance_m"] == "" and y["h1_x_m"] == "" for y in b), "a recorded run knows no clearance"
+sa, sb = (json.load(open(f"{d}/summary.json")) for d in (fil, rec))
+assert sb["pose"] == "dead-reckoned" and sb["runner"] == "robot" and sb["min_clearance_m"] is None
+assert sb["bad_frames"] == 0 and sb["dropped_frames"] == 0 and sb["time_gaps"] == 0, sb
+for k in ("arm_reactions", "base_moves"):
+    assert sa[k] == sb[k], f"{k}: FIL {sa[k]}, recorded {sb[k]}"
+for k in ("pings", "loops"):
+    assert abs(sa[k] - sb[k]) <= 1, f"{k}: FIL {sa[k]}, recorded {sb[k]}"
+print(f"  {len(a)} rows, {len(ea)} events (worst {worst_dt * 1e3:.2f} ms), wheels differ on "
+      f"{wheel_off} rows, {reading_off} readings differ, pose within {pose * 1e3:.2f} mm")
+PY
+
+  # replay gives the same files
+  "$exe" replay "$d/rec/serial.bin" --out "$d/rep" >"$d/rep.out" 2>&1 || fail "replay: $(cat "$d/rep.out")"
+  diff -r "$d/rec" "$d/rep" >/dev/null || fail "replay differs from the recording: $(diff -r "$d/rec" "$d/rep" | head)"
+
+  # the FIL run's ground truth as a track: the same clearance metrics
+  python3 - "$d/fil/trace.csv" "$d/track.csv" <<'PY'
+import csv, sys
+with open(sys.argv[1]) as f, open(sys.argv[2], "w") as out:
+    out.write("t_s,body,x_m,y_m\n")
+    for r in csv.DictReader(f):
+        out.write(f"{r['t_s']},robot,{r['robot_x_m']},{r['robot_y_m']}\n")
+        k = 1
+        while f"h{k}_x_m" in r:
+            out.write(f"{r['t_s']},person{k},{r[f'h{k}_x_m']},{r[f'h{k}_y_m']}\n")
+            k += 1
+PY
+  "$exe" replay "$d/rec/serial.bin" --out "$d/trk" --track "$d/track.csv" >"$d/trk.out" 2>&1 ||
+    fail "replay --track: $(cat "$d/trk.out")"
+  [ "$("$checker" "$d/trk" "$scenario")" = ok ] || fail "checker on $d/trk: $("$checker" "$d/trk" "$scenario")"
+  python3 - "$d/fil" "$d/trk" <<'PY' || fail "$alg: tracked metrics differ from the FIL run's"
+import json, sys
+sa, sb = (json.load(open(f"{d}/summary.json")) for d in sys.argv[1:])
+assert sb["people"] == "tracked" and sb["pose"] == "tracked"
+for k in ("min_clearance_m", "min_arm_clearance_m"):
+    assert abs(sa[k] - sb[k]) <= 0.002, f"{k}: FIL {sa[k]}, tracked {sb[k]}"
+for k in ("contact_time_s", "time_unsafe_s"):
+    assert abs(sa[k] - sb[k]) <= 0.03, f"{k}: FIL {sa[k]}, tracked {sb[k]}"
+for k in ("contacts", "intrusions", "unanswered_intrusions"):
+    assert sa[k] == sb[k], f"{k}: FIL {sa[k]}, tracked {sb[k]}"
+print(f"  tracked: min clearance {sb['min_clearance_m']:.4f} m (FIL {sa['min_clearance_m']:.4f}), "
+      f"{sb['contacts']} contact(s), {sb['intrusions']} intrusion(s)")
+PY
+  echo "$alg: ok"
+done
+
+# a bad track file: FILE:LINE:COL, exit status 2, nothing written
+printf 't_s,body,x_m,y_m\n0,robot,0,0\n0,persn1,1,1\n' >"$work/bad.csv"
+set +e
+"$exe" replay "$work/arm-first/rec/serial.bin" --out "$work/bad" --track "$work/bad.csv" 2>"$work/bad.err"
+status=$?
+set -e
+[ $status -eq 2 ] || fail "bad track: exit status $status, not 2"
+grep -q "bad.csv:3:3: body 'persn1' is not robot or person1" "$work/bad.err" || fail "bad track: $(cat "$work/bad.err")"
+[ ! -e "$work/bad" ] || fail "bad track: $work/bad was written"
+
+# a port that does not exist: a clear message, exit status 2, nothing written
+set +e
+"$exe" record /dev/ttyNO_SUCH_PORT "$scenario" --out "$work/none" 2>"$work/none.err"
+status=$?
+set -e
+[ $status -eq 2 ] || fail "missing port: exit status $status, not 2"
+grep -q "no such port" "$work/none.err" || fail "missing port: $(cat "$work/none.err")"
+[ ! -e "$work/none" ] || fail "missing port: $work/none was written"
+echo ok
