@@ -46,16 +46,29 @@ def events(d):
 a, b = rows(fil), rows(rec)
 assert len(a) == len(b), f"{len(a)} FIL rows, {len(b)} recorded"
 ea, eb = events(fil), events(rec)
+# an arm command in the last servo frames is in the recording, but its pulses come too late
+# for the FIL run (below: FIL applies a pose up to two servo frames after the command)
+end_s = float(a[-1]["t_s"])
+while len(eb) > len(ea) and eb[-1]["actuator"] == "arm" and float(eb[-1]["t_s"]) > end_s - 0.045:
+    eb.pop()
 assert [(e["actuator"], e["command"]) for e in ea] == [(e["actuator"], e["command"]) for e in eb], \
     f"event sequences differ:\n{ea}\n{eb}"
-worst_dt = max((abs(float(x["t_s"]) - float(y["t_s"])) for x, y in zip(ea, eb)), default=0.0)
-assert worst_dt <= 0.025, f"an event is {worst_dt:.4f} s off"
+# the recording has the firmware's command times; FIL applies a wheel command 20 µs after the
+# pins settle, and an arm pose when a whole servo frame (20 ms) of both pulses has ended
+def worst(kind):
+    return max((abs(float(x["t_s"]) - float(y["t_s"])) for x, y in zip(ea, eb)
+                if x["actuator"] == kind), default=0.0)
+worst_dt = worst("base")
+assert worst_dt <= 0.001, f"a base event is {worst_dt:.4f} s off"
+assert worst("arm") <= 0.045, f"an arm event is {worst('arm'):.4f} s off"
 # a command a row apart where it changes near a row boundary, nowhere else
 wheel_off = sum(any(x[w] != y[w] for w in ("wheel1", "wheel2", "wheel3")) for x, y in zip(a, b))
 base_events = sum(e["actuator"] == "base" for e in ea)
 assert wheel_off <= base_events, f"wheels differ on {wheel_off} rows ({base_events} base events)"
+# the recording has the echo the firmware measured, FIL's trace the model's range: they may
+# differ by the harness's own echo tolerance (20 us, 3.4 mm; its echo mismatches count more)
 def same_reading(x, y):
-    return (x == "" and y == "") or (x != "" and y != "" and abs(float(x) - float(y)) <= 0.002)
+    return (x == "" and y == "") or (x != "" and y != "" and abs(float(x) - float(y)) <= 0.0035)
 reading_off = sum(not same_reading(x[f"s{k}_m"], y[f"s{k}_m"]) for x, y in zip(a, b) for k in range(1, 7))
 assert reading_off <= len(a) * 6 // 100, f"{reading_off} readings differ"
 pose = max(math.hypot(float(x["robot_x_m"]) - float(y["robot_x_m"]),
@@ -69,7 +82,8 @@ for k in ("arm_reactions", "base_moves"):
     assert sa[k] == sb[k], f"{k}: FIL {sa[k]}, recorded {sb[k]}"
 for k in ("pings", "loops"):
     assert abs(sa[k] - sb[k]) <= 1, f"{k}: FIL {sa[k]}, recorded {sb[k]}"
-print(f"  {len(a)} rows, {len(ea)} events (worst {worst_dt * 1e3:.2f} ms), wheels differ on "
+print(f"  {len(a)} rows, {len(ea)} events (base {worst_dt * 1e3:.3f} ms, arm "
+      f"{worst('arm') * 1e3:.1f} ms off at worst), wheels differ on "
       f"{wheel_off} rows, {reading_off} readings differ, pose within {pose * 1e3:.2f} mm")
 PY
 
@@ -96,13 +110,16 @@ PY
 import json, sys
 sa, sb = (json.load(open(f"{d}/summary.json")) for d in sys.argv[1:])
 assert sb["people"] == "tracked" and sb["pose"] == "tracked"
-for k in ("min_clearance_m", "min_arm_clearance_m"):
-    assert abs(sa[k] - sb[k]) <= 0.002, f"{k}: FIL {sa[k]}, tracked {sb[k]}"
+assert abs(sa["min_clearance_m"] - sb["min_clearance_m"]) <= 0.002, (sa, sb)
+# the arm tip follows the servos, which the recording moves from the firmware's Arm frames,
+# up to a servo frame (20 ms) before FIL's pulses do: a few mm of tip at 300 deg/s
+assert abs(sa["min_arm_clearance_m"] - sb["min_arm_clearance_m"]) <= 0.01, (sa, sb)
 for k in ("contact_time_s", "time_unsafe_s"):
     assert abs(sa[k] - sb[k]) <= 0.03, f"{k}: FIL {sa[k]}, tracked {sb[k]}"
 for k in ("contacts", "intrusions", "unanswered_intrusions"):
     assert sa[k] == sb[k], f"{k}: FIL {sa[k]}, tracked {sb[k]}"
 print(f"  tracked: min clearance {sb['min_clearance_m']:.4f} m (FIL {sa['min_clearance_m']:.4f}), "
+      f"arm {sb['min_arm_clearance_m']:.4f} m (FIL {sa['min_arm_clearance_m']:.4f}), "
       f"{sb['contacts']} contact(s), {sb['intrusions']} intrusion(s)")
 PY
   echo "$alg: ok"

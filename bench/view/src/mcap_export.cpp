@@ -385,11 +385,13 @@ std::string run_mcap(const std::filesystem::path& dir, const core::Scenario* sce
           sensor_ch[k], ns,
           json{{"range_m", sensors[k][i] ? json(*sensors[k][i]) : json(nullptr)}}.dump());
     }
-    mcap.add_message(clear_ch, ns,
-                     json{{"clearance_m", *clearance[i]},
-                          {"arm_clearance_m", *arm_clearance[i]},
-                          {"safe_distance_m", safe_m}}
-                         .dump());
+    mcap.add_message(
+        clear_ch, ns,
+        // null: a recorded run without a track (bench/lab) does not know it
+        json{{"clearance_m", clearance[i] ? json(*clearance[i]) : json(nullptr)},
+             {"arm_clearance_m", arm_clearance[i] ? json(*arm_clearance[i]) : json(nullptr)},
+             {"safe_distance_m", safe_m}}
+            .dump());
   }
   events_until(1e300);
   return mcap.finish();

@@ -41,7 +41,8 @@ json encode_column(const std::vector<core::TraceRow>& rows, size_t col, int deci
   int64_t previous = 0;
   for (const core::TraceRow& row : rows) {
     const std::optional<double> v = core::trace_value(row, col);
-    if (!v) {
+    // a NaN (what a recorded run cannot know, bench/lab) is a missing value as well
+    if (!v || std::isnan(*v)) {
       out.push_back(nullptr);
       continue;
     }
