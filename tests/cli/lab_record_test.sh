@@ -125,6 +125,33 @@ PY
   echo "$alg: ok"
 done
 
+# Ctrl-C, and a port that vanishes (fil killed): the recording ends with its data kept
+for ending in interrupted vanished; do
+  d=$work/$ending
+  mkdir -p "$d"
+  "$exe" fil "$elf" "$scenario" --pty --out "$d/fil" >"$d/fil.out" 2>"$d/fil.err" &
+  fil_pid=$!
+  for _ in $(seq 100); do
+    [ -s "$d/fil.out" ] && break
+    sleep 0.1
+  done
+  pty=$(head -n1 "$d/fil.out")
+  "$exe" record "$pty" "$scenario" --duration 600 --out "$d/rec" >"$d/rec.out" 2>&1 &
+  rec_pid=$!
+  for _ in $(seq 100); do
+    grep -q "started" "$d/rec.out" && break
+    sleep 0.1
+  done
+  sleep 0.5
+  if [ $ending = interrupted ]; then kill -INT $rec_pid; else kill $fil_pid; fi
+  wait $rec_pid || fail "$ending: record failed: $(cat "$d/rec.out")"
+  wait $fil_pid || true
+  want=$([ $ending = interrupted ] && echo interrupted || echo "port vanished")
+  grep -q "\"stopped\": \"$want\"" "$d/rec/summary.json" || fail "$ending: $(cat "$d/rec.out")"
+  [ -s "$d/rec/serial.bin" ] && [ -s "$d/rec/trace.csv" ] || fail "$ending: the data was not kept"
+  echo "$ending: ok ($(grep -o '[0-9.]* s (stopped[^)]*)' "$d/rec.out"))"
+done
+
 # a bad track file: FILE:LINE:COL, exit status 2, nothing written
 printf 't_s,body,x_m,y_m\n0,robot,0,0\n0,persn1,1,1\n' >"$work/bad.csv"
 set +e
