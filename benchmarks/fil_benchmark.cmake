@@ -19,7 +19,7 @@ target_link_libraries(bench_fil PRIVATE hribench_fil benchmark::benchmark)
 
 find_library(SIMAVR_SHARED_LIBRARY NAMES libsimavr.so)
 add_library(hribench_fil_shared STATIC EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/fil/src/elf_loader.cpp
-  ${PROJECT_SOURCE_DIR}/fil/src/fil_runner.cpp)
+  ${PROJECT_SOURCE_DIR}/fil/src/fil_runner.cpp ${PROJECT_SOURCE_DIR}/fil/src/pty_link.cpp)
 target_include_directories(hribench_fil_shared PUBLIC ${PROJECT_SOURCE_DIR}/fil/include
   PRIVATE ${PROJECT_SOURCE_DIR}/firmware/include)
 target_include_directories(hribench_fil_shared SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIR})
