@@ -92,11 +92,11 @@ class Harness {
     FilOutput out;
     out.run = world_.finish(scenario_);
     out.run.runner = "fil";
-    if (pty_ != nullptr) serve_pty_after_run();
     stats_.cycles = avr_->cycle;
     stats_.frames = uart_.frames();
     stats_.rejected_frames = uart_.rejected();
     out.stats = stats_;
+    if (pty_ != nullptr) serve_pty_after_run();  // after the stats: they are the run's
     return out;
   }
 

@@ -1,6 +1,7 @@
 // trace.csv: what one row prints, the way back from the file, and what a bad file says.
 #include "hribench/core/trace.h"
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -50,6 +51,17 @@ TEST(Trace, NoRowsIsTheHeaderAlone) {
   header.erase(header.find(",h1_x_m,h1_y_m"), std::string(",h1_x_m,h1_y_m").size());
   EXPECT_EQ(trace_csv({}, 0), header);
   EXPECT_EQ(trace_csv({}, 1), kHeader1);
+}
+
+TEST(Trace, UnknownValuesAreEmptyFields) {
+  // a recorded run without a track (bench/lab) knows no clearance and no person: NaN
+  TraceRow r = example_row();
+  r.clearance_m = std::nan("");
+  r.arm_clearance_m = std::nan("");
+  r.people_m = {{std::nan(""), std::nan("")}};
+  EXPECT_EQ(trace_csv({r}, 1), std::string(kHeader1) +
+                                   "1.23,0.1235,-0.5000,0.78540,0.00,1.00,-1.00,90.0,45.3,0.1000,"
+                                   "0.2000,1,0.457,,4.000,,,0.020,,,,\n");
 }
 
 class TraceFile : public ::testing::Test {
@@ -103,6 +115,22 @@ TEST_F(TraceFile, TheExampleRowReadsBack) {
   EXPECT_DOUBLE_EQ(*back[0].reading_m[0], 0.457);
   ASSERT_EQ(back[0].people_m.size(), 1u);
   EXPECT_DOUBLE_EQ(back[0].people_m[0].y(), 2.0);
+}
+
+TEST_F(TraceFile, EmptyClearanceAndPersonFieldsReadBackAsNaN) {
+  TraceRow r = example_row();
+  r.clearance_m = r.arm_clearance_m = std::nan("");
+  r.people_m = {{std::nan(""), std::nan("")}};
+  const std::vector<TraceRow> back = read_trace_csv(write(trace_csv({r}, 1)));
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_TRUE(std::isnan(back[0].clearance_m));
+  EXPECT_TRUE(std::isnan(back[0].arm_clearance_m));
+  EXPECT_TRUE(std::isnan(back[0].people_m[0].x()));
+  EXPECT_TRUE(std::isnan(back[0].people_m[0].y()));
+  // other fields stay required: an empty time is still an error
+  EXPECT_THROW(
+      read_trace_csv(write(std::string(kHeader1) + ",0,0,0,0,0,0,90,90,0,0,0,,,,,,,,,,\n")),
+      CsvError);
 }
 
 TEST_F(TraceFile, AMissingColumnNamesItsPlaceInTheHeader) {
