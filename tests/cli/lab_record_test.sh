@@ -162,6 +162,15 @@ set -e
 grep -q "bad.csv:3:3: body 'persn1' is not robot or person1" "$work/bad.err" || fail "bad track: $(cat "$work/bad.err")"
 [ ! -e "$work/bad" ] || fail "bad track: $work/bad was written"
 
+# record checks a track file that exists before it opens the port
+set +e
+"$exe" record /dev/ttyNO_SUCH_PORT "$scenario" --track "$work/bad.csv" --out "$work/bad" 2>"$work/bad.err"
+status=$?
+set -e
+[ $status -eq 2 ] || fail "record, bad track: exit status $status, not 2"
+grep -q "bad.csv:3:3: body" "$work/bad.err" || fail "record, bad track: $(cat "$work/bad.err")"
+[ ! -e "$work/bad" ] || fail "record, bad track: $work/bad was written"
+
 # a port that does not exist: a clear message, exit status 2, nothing written
 set +e
 "$exe" record /dev/ttyNO_SUCH_PORT "$scenario" --out "$work/none" 2>"$work/none.err"
