@@ -21,6 +21,10 @@ foreach(t fil_runner_test fil_referee_test)
   add_dependencies(${t} firmware)
 endforeach()
 
+# fil --pty's link, with the test as the program on the other end (no ELF needed)
+hribench_test(pty_link_test pty_link_test.cpp)
+target_link_libraries(pty_link_test PRIVATE hribench_fil)
+
 # the firmware's size guard: the real ELF fits the ATmega2560, and the same check fails
 # when the limits are set below its size
 find_program(HRIBENCH_AVR_SIZE_TEST avr-size)
