@@ -123,8 +123,9 @@ std::string trace_csv(const std::vector<TraceRow>& rows, size_t num_humans) {
   for (const TraceRow& r : rows) {
     for (size_t c = 0; c < columns.size(); ++c) {
       if (c > 0) text += ',';
-      // an empty field is a reading without echo
-      if (const std::optional<double> v = trace_value(r, c)) {
+      // an empty field is a reading without echo, or a value the run cannot know (NaN: a
+      // clearance or a person of a recorded run without a track)
+      if (const std::optional<double> v = trace_value(r, c); v && !std::isnan(*v)) {
         fmt::format_to(out, "{:.{}f}", *v, columns[c].decimals);
       }
     }
