@@ -14,6 +14,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(HRIBENCH_WARNINGS -Wall -Wextra -Wpedantic)
+# HRIBENCH_SANITIZE (ASan + UBSan) and HRIBENCH_FUZZ (libFuzzer targets, clang)
+include(cmake/sanitizers.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -100,8 +100,16 @@ AvrPtr load_avr_elf(const std::string& elf_path) {
   if (avr == nullptr) throw FilError("simavr has no atmega2560 core");
   avr_init(avr.get());
   avr_load_firmware(avr.get(), fw.get());
+  // the simulated part holds copies of flash and EEPROM; the rest of what the ELF reader
+  // allocated (the symbol table, fuses, lock bits) is ours to free
   std::free(fw->flash);
   std::free(fw->eeprom);
+  std::free(fw->fuse);
+  std::free(fw->lockbits);
+#if ELF_SYMBOLS
+  for (uint32_t i = 0; i < fw->symbolcount; ++i) std::free(fw->symbol[i]);
+  std::free(fw->symbol);
+#endif
   avr->frequency = static_cast<uint32_t>(kAvrHz);
   avr->sleep = &no_sleep;
   avr->log = LOG_NONE;

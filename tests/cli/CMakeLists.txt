@@ -12,8 +12,9 @@ hribench_test(repro_cli_test repro_cli_test.cpp)
 target_compile_definitions(repro_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>")
 add_dependencies(repro_cli_test hribench)
 
-# sweep: kill and resume, bad input
-hribench_test(sweep_cli_test sweep_cli_test.cpp)
+# sweep: kill and resume (slow under the sanitizers: docs/testing.md, "Labels"), bad input
+hribench_test(sweep_cli_test sweep_cli_test.cpp SLOW_CASES
+  "SweepCli.KilledSweepKeepsWholeRowsAndResumesToTheSameResults:SweepCli.InterruptedSweepSaysHowToResumeAndDoes")
 target_compile_definitions(sweep_cli_test PRIVATE HRIBENCH_BINARY="$<TARGET_FILE:hribench>")
 add_dependencies(sweep_cli_test hribench)
 

@@ -7,10 +7,19 @@
 
 #include <fmt/format.h>
 
-#include "hribench/io/files.h"
+#include "hribench/core/text_input.h"
 
 namespace hribench::core {
 namespace {
+
+/// The most characters of a field that a message repeats.
+constexpr size_t kEchoChars = 20;
+
+/// `field` as a message repeats it: a 309-digit number is cut short.
+std::string echo(const std::string& field) {
+  if (field.size() <= kEchoChars) return field;
+  return field.substr(0, kEchoChars) + "... (" + std::to_string(field.size()) + " characters)";
+}
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -44,7 +53,9 @@ std::optional<size_t> CsvTable::find(const std::string& name) const {
 size_t CsvTable::require(const std::string& name, const std::string& why) const {
   if (auto i = find(name)) return *i;
   std::string have;
-  for (const auto& h : header) have += (have.empty() ? "" : ", ") + h;
+  // at most 20 names, each cut short: a hostile header may hold thousands
+  for (size_t i = 0; i < header.size() && i < 20; ++i) have += (i ? ", " : "") + echo(header[i]);
+  if (header.size() > 20) have += fmt::format(" and {} more", header.size() - 20);
   throw CsvError(source, header_line, 1,
                  fmt::format("no column '{}' in the header{} (columns: {})", name,
                              why.empty() ? "" : ", " + why, have));
@@ -58,7 +69,13 @@ std::optional<double> CsvTable::number_or_empty(size_t row, size_t col) const {
   const auto [ptr, ec] = std::from_chars(field.data(), end, value);
   if (ec != std::errc() || ptr != end || !std::isfinite(value)) {
     throw CsvError(source, lines[row], columns[row][col],
-                   fmt::format("column '{}': '{}' is not a number", header[col], field));
+                   fmt::format("column '{}': '{}' is not a number", header[col], echo(field)));
+  }
+  if (std::fabs(value) > kMaxCsvMagnitude) {
+    throw CsvError(source, lines[row], columns[row][col],
+                   fmt::format("column '{}': {} is out of range (no value the bench reads is "
+                               "larger than 1e9 in magnitude)",
+                               header[col], echo(field)));
   }
   return value;
 }
@@ -69,9 +86,15 @@ double CsvTable::number(size_t row, size_t col) const {
                  fmt::format("column '{}' is empty", header[col]));
 }
 
-CsvTable parse_csv(const std::string& text, const std::string& source) {
+CsvTable parse_csv(const std::string& raw, const std::string& source) {
   CsvTable table;
   table.source = source;
+  std::string text;
+  try {
+    text = checked_text(raw, source, "CSV table");
+  } catch (const InputError& e) {
+    throw CsvError(e.file(), e.line(), e.column(), e.message());
+  }
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
@@ -94,7 +117,7 @@ CsvTable parse_csv(const std::string& text, const std::string& source) {
         for (size_t j = 0; j < i; ++j) {
           if (fields[j] == fields[i]) {
             throw CsvError(source, line_no, columns[i],
-                           fmt::format("column '{}' appears twice in the header", fields[i]));
+                           fmt::format("column '{}' appears twice in the header", echo(fields[i])));
           }
         }
       }
@@ -121,9 +144,13 @@ CsvTable parse_csv(const std::string& text, const std::string& source) {
 }
 
 CsvTable read_csv_file(const std::string& path) {
-  const std::optional<std::string> text = io::read_file(path);
-  if (!text) throw CsvError(path, 0, 0, "cannot read the file");
-  return parse_csv(*text, path);
+  std::string text;
+  try {
+    text = read_text_file(path, kMaxCsvBytes, "CSV table");
+  } catch (const InputError& e) {
+    throw CsvError(e.file(), e.line(), e.column(), e.message());
+  }
+  return parse_csv(text, path);
 }
 
 }  // namespace hribench::core

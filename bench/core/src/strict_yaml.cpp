@@ -3,16 +3,14 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
 #include <optional>
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
 
-#include "hribench/io/files.h"
+#include "hribench/core/text_input.h"
 
 namespace hribench::core {
 namespace {
@@ -49,6 +47,38 @@ constexpr size_t kEchoChars = 20;
 std::string echo(const std::string& text) {
   if (text.size() <= kEchoChars) return text;
   return text.substr(0, kEchoChars) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
+/// Most values a document may hold with its aliases expanded. An alias shares its node, so
+/// a "billion laughs" file of nested aliases loads quickly, but every walk over it (the
+/// checks, the expansion of a sweep, writing scenario.yaml) would visit each copy.
+constexpr size_t kMaxExpandedNodes = 100000;
+
+/// Counts the values of `n` with aliases expanded, up to `budget`; false when over it.
+bool within_budget(const YAML::Node& n, size_t* budget) {
+  if (*budget == 0) return false;
+  --*budget;
+  if (n.IsSequence()) {
+    for (const YAML::Node& item : n) {
+      if (!within_budget(item, budget)) return false;
+    }
+  } else if (n.IsMap()) {
+    for (const auto& kv : n) {
+      if (!within_budget(kv.first, budget) || !within_budget(kv.second, budget)) return false;
+    }
+  }
+  return true;
+}
+
+/// Refuses a document that expands to more than kMaxExpandedNodes values.
+void check_expanded_size(const YAML::Node& doc, const std::string& source, const char* what) {
+  size_t budget = kMaxExpandedNodes;
+  if (!within_budget(doc, &budget)) {
+    throw YamlError(source, 0, 0,
+                    fmt::format("the {} expands to more than {} values (aliases of aliases?); "
+                                "write it out instead",
+                                what, kMaxExpandedNodes));
+  }
 }
 
 }  // namespace
@@ -197,6 +227,12 @@ double StrictReader::number(const YamlValue& v, const Range& range) const {
     fail(v.node, fmt::format("{} must be {} {}, got {}", v.name,
                              range.hi_open ? "<" : "<=", format_number(range.hi), echo(text)));
   }
+  if (std::fabs(x) > kMaxMagnitude) {
+    fail(v.node, fmt::format("{} must be between -{} and {} (no quantity the bench reads is "
+                             "larger), got {}",
+                             v.name, format_number(kMaxMagnitude), format_number(kMaxMagnitude),
+                             echo(text)));
+  }
   return x;
 }
 
@@ -266,25 +302,31 @@ YamlError syntax_error(const YAML::Exception& e, const std::string& source) {
 }
 
 std::string read_yaml_file(const std::string& path, const char* what) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw YamlError(path, 0, 0, fmt::format("cannot read the {}: it is a directory", what));
+  try {
+    return read_text_file(path, kMaxYamlBytes, what);
+  } catch (const InputError& e) {
+    throw YamlError(e.file(), e.line(), e.column(), e.message());
   }
-  errno = 0;
-  std::optional<std::string> text = io::read_file(path);
-  if (!text) {
-    throw YamlError(path, 0, 0,
-                    errno != 0 ? fmt::format("cannot open the {}: {}", what, std::strerror(errno))
-                               : fmt::format("cannot read the {}", what));
-  }
-  return std::move(*text);
 }
 
 std::optional<YAML::Node> load_one_document(const std::string& text, const std::string& source,
                                             const char* what) {
+  if (text.size() > kMaxYamlBytes) {
+    throw YamlError(
+        source, 0, 0,
+        fmt::format("the {} is {} bytes; at most {} are read", what, text.size(), kMaxYamlBytes));
+  }
   std::vector<YAML::Node> docs;
   try {
-    docs = YAML::LoadAll(text);
+    docs = YAML::LoadAll(checked_text(text, source, what));
+  } catch (const InputError& e) {
+    throw YamlError(e.file(), e.line(), e.column(), e.message());
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for this is "bad file"
+    throw YamlError(source, e.mark.line + 1, e.mark.column + 1,
+                    fmt::format("lists and maps nest too deeply (more than {} levels; a {} "
+                                "needs a few)",
+                                e.depth() - 1, what));
   } catch (const YAML::Exception& e) {
     throw syntax_error(e, source);
   }
@@ -294,6 +336,7 @@ std::optional<YAML::Node> load_one_document(const std::string& text, const std::
     throw YamlError(source, m.line + 1, m.column + 1,
                     fmt::format("a {} file holds one YAML document, found a second one", what));
   }
+  check_expanded_size(docs[0], source, what);
   return docs[0];
 }
 

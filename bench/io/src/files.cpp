@@ -25,6 +25,33 @@ std::optional<std::string> read_file(const std::filesystem::path& path) {
   return std::move(text).str();
 }
 
+std::optional<std::string> read_file(const std::filesystem::path& path, size_t max_bytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > max_bytes) {
+      errno = EFBIG;
+      return std::nullopt;
+    }
+  }
+  // read in blocks, so that a file that grows, a pipe or a device stops at the limit too
+  std::string text;
+  char block[1 << 16];
+  while (in) {
+    in.read(block, sizeof block);
+    text.append(block, static_cast<size_t>(in.gcount()));
+    if (text.size() > max_bytes) {
+      errno = EFBIG;
+      return std::nullopt;
+    }
+  }
+  if (in.bad()) return std::nullopt;
+  return text;
+}
+
 void write_all(int fd, const std::string& text, const std::filesystem::path& path) {
   size_t done = 0;
   while (done < text.size()) {

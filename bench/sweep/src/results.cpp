@@ -280,8 +280,11 @@ ResultsFile read_results_file(const std::filesystem::path& path, const Sweep& sw
   const std::string file = path.string();
   const std::optional<std::string> read = io::read_file(path);
   if (!read) throw ResultsError(file, 0, "cannot open the results file");
-  const std::string& text = *read;
+  return parse_results_text(*read, file, sweep, allow_torn_tail);
+}
 
+ResultsFile parse_results_text(std::string_view text, const std::string& file, const Sweep& sweep,
+                               bool allow_torn_tail) {
   const std::vector<std::string> header = results_header(sweep);
   ResultsFile out;
   std::vector<bool> seen(sweep.num_runs(), false);
@@ -297,6 +300,11 @@ ResultsFile read_results_file(const std::filesystem::path& path, const Sweep& sw
       break;
     }
     const std::string_view line(text.data() + pos, nl - pos);
+    if (!line.empty() && line.back() == '\r') {
+      throw ResultsError(file, line_no,
+                         "the line ends in CRLF, as another program saves a file: hribench "
+                         "writes results.csv with LF line ends and reads it back only so");
+    }
     if (line_no == 1) {
       const auto cells = split_csv_line(line);
       if (!cells || *cells != header) {

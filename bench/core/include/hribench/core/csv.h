@@ -17,6 +17,9 @@ class CsvError : public InputError {
   using InputError::InputError;
 };
 
+/// Largest magnitude of a number read from a table (as core::kMaxMagnitude for YAML).
+inline constexpr double kMaxCsvMagnitude = 1e9;
+
 /// A parsed table: fields kept as text, numbers parsed on request.
 struct CsvTable {
   std::string source;                          ///< File name, for messages.
@@ -32,8 +35,9 @@ struct CsvTable {
   /// Index of column `name`; throws CsvError naming the header line when it is missing.
   /// `why` (e.g. "needed to fit the speed") is added to the message when not empty.
   size_t require(const std::string& name, const std::string& why = "") const;
-  /// Field (row, col) as a finite number; throws CsvError naming the row's line when it is
-  /// not one. An empty field throws too; use number_or_empty for optional values.
+  /// Field (row, col) as a finite number of magnitude at most kMaxCsvMagnitude; throws
+  /// CsvError naming the row's line and column when it is not one. An empty field throws too; use
+  /// number_or_empty for optional values.
   double number(size_t row, size_t col) const;
   /// Field (row, col) as a number, or nullopt when empty; throws when it is not a number.
   std::optional<double> number_or_empty(size_t row, size_t col) const;
@@ -41,10 +45,13 @@ struct CsvTable {
 
 /// Parses CSV text: comma separated, no quoting (none of our tables need it); blank lines
 /// and lines starting with '#' are skipped; a row with the wrong number of fields, a quote
-/// character or a repeated column name throws.
+/// character or a repeated column name throws. The text is checked first (checked_text,
+/// text_input.h): binary data and bytes that are not UTF-8 throw, a byte order mark is
+/// dropped, CR-only line ends read as lines.
 CsvTable parse_csv(const std::string& text, const std::string& source);
 
-/// Reads and parses a CSV file; a file that cannot be read throws CsvError (line 0).
+/// Reads and parses a CSV file of at most kMaxCsvBytes; a file that cannot be read or is
+/// larger throws CsvError (line 0).
 CsvTable read_csv_file(const std::string& path);
 
 }  // namespace hribench::core

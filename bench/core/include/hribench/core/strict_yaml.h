@@ -42,7 +42,11 @@ struct Range {
   bool lo_open = false;
   bool hi_open = false;
 };
-/// Any finite number.
+/// Largest magnitude of any number read, whatever its range: 1e9 is beyond every
+/// quantity of a scenario or sweep (in m, s, deg, ...), and bounding it keeps 1e308 out of
+/// the geometry, where its square overflows.
+inline constexpr double kMaxMagnitude = 1e9;
+/// Any finite number (of magnitude at most kMaxMagnitude, as every number).
 inline constexpr Range kAnyFinite{};
 /// (0, hi]
 constexpr Range positive_up_to(double hi) {
@@ -123,7 +127,8 @@ class StrictReader {
 
   /// A scalar's text; fails with "NAME must be KIND, got ..." for anything else.
   const std::string& scalar(const YamlValue& v, const char* kind) const;
-  /// A finite, unquoted number in `range`; a failure names the violated end of the range.
+  /// A finite, unquoted number in `range` and of magnitude at most kMaxMagnitude; a
+  /// failure names the violated end of the range.
   double number(const YamlValue& v, const Range& range = kAnyFinite) const;
   /// A non-negative integer in [lo, hi].
   uint64_t count(const YamlValue& v, uint64_t lo = 0,

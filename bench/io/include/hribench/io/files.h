@@ -14,6 +14,11 @@ namespace hribench::io {
 /// included). errno tells why when the open failed.
 std::optional<std::string> read_file(const std::filesystem::path& path);
 
+/// read_file of at most `max_bytes`: a longer file (or a pipe or device that gives more) is
+/// nullopt with errno EFBIG, found without reading it (its size, for a regular file) or
+/// after max_bytes + 1 bytes, so a huge or endless input cannot exhaust memory.
+std::optional<std::string> read_file(const std::filesystem::path& path, size_t max_bytes);
+
 /// How hard write_file_atomic works for the file to survive a crash.
 enum class Durability {
   kAtomic,  ///< A reader never sees a torn file; a power cut may lose the new contents.

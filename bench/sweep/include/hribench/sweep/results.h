@@ -94,6 +94,10 @@ struct ResultsFile {
 ResultsFile read_results_file(const std::filesystem::path& path, const Sweep& sweep,
                               bool allow_torn_tail);
 
+/// read_results_file of `text`, the contents of a file that errors name `file`.
+ResultsFile parse_results_text(std::string_view text, const std::string& file, const Sweep& sweep,
+                               bool allow_torn_tail);
+
 }  // namespace hribench::sweep
 
 #endif  // HRIBENCH_SWEEP_RESULTS_H_
