@@ -62,6 +62,12 @@ class Harness {
     attach();
   }
 
+  // simavr frees the hooks of some IRQs only: take ours off before the part is freed, so
+  // that a run leaves nothing behind (LeakSanitizer in the sanitizer pass)
+  ~Harness() {
+    for (const Hook& h : hooks_) avr_irq_unregister_notify(h.irq, h.fn, h.param);
+  }
+
   Harness(const Harness&) = delete;
   Harness& operator=(const Harness&) = delete;
 
@@ -99,9 +105,14 @@ class Harness {
     return irq;
   }
 
+  void hook(avr_irq_t* irq, avr_irq_notify_t fn, void* param) {
+    avr_irq_register_notify(irq, fn, param);
+    hooks_.push_back({irq, fn, param});
+  }
+
   void notify(const pins::PortBit& pin, avr_irq_notify_t fn, int index) {
     refs_.push_back(std::make_unique<PinRef>(PinRef{this, index}));
-    avr_irq_register_notify(port_irq(pin.port, pin.bit), fn, refs_.back().get());
+    hook(port_irq(pin.port, pin.bit), fn, refs_.back().get());
   }
 
   void attach() {
@@ -112,8 +123,8 @@ class Harness {
     flags &= ~static_cast<uint32_t>(AVR_UART_FLAG_STDIO | AVR_UART_FLAG_POLL_SLEEP);
     avr_ioctl(avr, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
     uart_in_ = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
-    avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT),
-                            &Harness::on_uart_byte, this);
+    hook(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), &Harness::on_uart_byte,
+         this);
 
     for (int k = 0; k < ctl::kNumSensors; ++k) {
       notify(pins::kTriggerPins[k], &Harness::on_trigger_pin, k);
@@ -348,6 +359,12 @@ class Harness {
   UartModel uart_;
 
   std::vector<std::unique_ptr<PinRef>> refs_;
+  struct Hook {
+    avr_irq_t* irq;
+    avr_irq_notify_t fn;
+    void* param;
+  };
+  std::vector<Hook> hooks_;  // every notify hook registered, taken off by ~Harness
   avr_irq_t* uart_in_ = nullptr;
   std::array<avr_irq_t*, ctl::kNumSensors> echo_irq_{};
 

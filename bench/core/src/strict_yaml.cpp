@@ -6,9 +6,12 @@
 #include <charconv>
 #include <cmath>
 #include <optional>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include "hribench/core/text_input.h"
 
@@ -48,6 +51,41 @@ std::string echo(const std::string& text) {
   if (text.size() <= kEchoChars) return text;
   return text.substr(0, kEchoChars) + "... (" + std::to_string(text.size()) + " characters)";
 }
+
+/// Records where each document starts (at its first node, else at its start), and
+/// nothing else: enough to count documents and to point at the second one.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;  ///< Of each document handled.
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    marks.push_back(mark);
+    fresh_ = true;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (fresh_) marks.back() = mark;
+    fresh_ = false;
+  }
+  bool fresh_ = false;
+};
 
 /// Most values a document may hold with its aliases expanded. An alias shares its node, so
 /// a "billion laughs" file of nested aliases loads quickly, but every walk over it (the
@@ -316,11 +354,25 @@ std::optional<YAML::Node> load_one_document(const std::string& text, const std::
         source, 0, 0,
         fmt::format("the {} is {} bytes; at most {} are read", what, text.size(), kMaxYamlBytes));
   }
-  std::vector<YAML::Node> docs;
+  const std::string checked = [&] {
+    try {
+      return checked_text(text, source, what);
+    } catch (const InputError& e) {
+      throw YamlError(e.file(), e.line(), e.column(), e.message());
+    }
+  }();
+  YAML::Node doc;
+  std::optional<YAML::Mark> second;
   try {
-    docs = YAML::LoadAll(checked_text(text, source, what));
-  } catch (const InputError& e) {
-    throw YamlError(e.file(), e.line(), e.column(), e.message());
+    // Not YAML::LoadAll: yaml-cpp 0.7 loops for ever on a ',' at a document's top level
+    // (each call makes an empty document without moving on), so at most two documents are
+    // read: the first is the file, a second one is an error
+    std::istringstream in(checked);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    if (!parser.HandleNextDocument(starts)) return std::nullopt;
+    if (parser.HandleNextDocument(starts)) second = starts.marks.back();
+    doc = YAML::Load(checked);
   } catch (const YAML::DeepRecursion& e) {
     // yaml-cpp's own message for this is "bad file"
     throw YamlError(source, e.mark.line + 1, e.mark.column + 1,
@@ -330,14 +382,18 @@ std::optional<YAML::Node> load_one_document(const std::string& text, const std::
   } catch (const YAML::Exception& e) {
     throw syntax_error(e, source);
   }
-  if (docs.empty()) return std::nullopt;
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
-    throw YamlError(source, m.line + 1, m.column + 1,
-                    fmt::format("a {} file holds one YAML document, found a second one", what));
+  if (second) {
+    const bool stray_comma = second->pos >= 0 &&
+                             static_cast<size_t>(second->pos) < checked.size() &&
+                             checked[static_cast<size_t>(second->pos)] == ',';
+    throw YamlError(
+        source, second->line + 1, second->column + 1,
+        stray_comma ? std::string("YAML syntax error: a ',' outside [a, list] or {a: map} "
+                                  "(quote a text that holds one)")
+                    : fmt::format("a {} file holds one YAML document, found a second one", what));
   }
-  check_expanded_size(docs[0], source, what);
-  return docs[0];
+  check_expanded_size(doc, source, what);
+  return doc;
 }
 
 }  // namespace hribench::core
