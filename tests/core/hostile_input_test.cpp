@@ -117,7 +117,8 @@ TEST(HostileInput, BinaryDataIsNotATextFile) {
   EXPECT_EQ(scenario_error("name: caf\xC3\n"),
             "s.yaml:1:10: byte 0xC3 is not UTF-8 text (save the scenario file as UTF-8)");
   // an image, as someone might pass a figure for a scenario
-  EXPECT_THAT(scenario_error("\x89PNG\r\n\x1a\n"), HasSubstr("not a text file"));
+  EXPECT_EQ(scenario_error("\x89PNG\r\n\x1a\n"),
+            "s.yaml:1:1: byte 0x89 is not UTF-8 text (save the scenario file as UTF-8)");
 }
 
 TEST(HostileInput, ByteOrderMarkCrlfAndCrOnlyLineEndsRead) {
@@ -154,6 +155,21 @@ TEST(HostileInput, DeepNestingSaysHowDeep) {
       "name: x\nduration_s: " + std::string(1000, '[') + std::string(1000, ']') + "\n";
   EXPECT_THAT(scenario_error(deep), HasSubstr("lists and maps nest too deeply"));
   EXPECT_THAT(scenario_error(deep), StartsWith("s.yaml:2:"));
+}
+
+TEST(HostileInput, AStrayCommaIsASyntaxErrorNotAHang) {
+  // yaml-cpp's LoadAll looped for ever on these (found by fuzz_scenario)
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(scenario_error(","),
+            "s.yaml:1:1: YAML syntax error: a ',' outside [a, list] or {a: map} (quote a text "
+            "that holds one)");
+  EXPECT_THAT(scenario_error("# a comment\n, about 0.4 s after crossing\n"),
+              StartsWith("s.yaml:2:1: YAML syntax error: a ','"));
+  EXPECT_THAT(scenario_error("[1, 2],"), StartsWith("s.yaml:1:7: YAML syntax error: a ','"));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  // a second document is still named as one
+  EXPECT_EQ(scenario_error(kScenario + "---\nname: y\n"),
+            "s.yaml:9:1: a scenario file holds one YAML document, found a second one");
 }
 
 TEST(HostileInput, AnAliasBombIsRefusedQuickly) {

@@ -58,7 +58,7 @@ TEST(HostileSweepInput, NanInfinityAndHugeNumbersInAGridOrARangeAreErrorsAtTheir
 TEST(HostileSweepInput, BinaryDataAndDeepNestingInASweepFileSaySo) {
   EXPECT_EQ(sweep_error("name: t\n\x01\x02"),
             "t.yaml:2:1: not a text file: byte 0x01 (a sweep file is text)");
-  EXPECT_THAT(sweep_error("name: " + std::string(800, '{') + std::string(800, '}')),
+  EXPECT_THAT(sweep_error("name: " + std::string(800, '[') + std::string(800, ']')),
               HasSubstr("lists and maps nest too deeply"));
   EXPECT_EQ(sweep_error(""), "t.yaml: the sweep is empty");
 }
