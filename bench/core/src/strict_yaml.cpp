@@ -3,16 +3,17 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
 #include <optional>
+#include <sstream>
 
 #include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
-#include "hribench/io/files.h"
+#include "hribench/core/text_input.h"
 
 namespace hribench::core {
 namespace {
@@ -49,6 +50,73 @@ constexpr size_t kEchoChars = 20;
 std::string echo(const std::string& text) {
   if (text.size() <= kEchoChars) return text;
   return text.substr(0, kEchoChars) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
+/// Records where each document starts (at its first node, else at its start), and
+/// nothing else: enough to count documents and to point at the second one.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;  ///< Of each document handled.
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    marks.push_back(mark);
+    fresh_ = true;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (fresh_) marks.back() = mark;
+    fresh_ = false;
+  }
+  bool fresh_ = false;
+};
+
+/// Most values a document may hold with its aliases expanded. An alias shares its node, so
+/// a "billion laughs" file of nested aliases loads quickly, but every walk over it (the
+/// checks, the expansion of a sweep, writing scenario.yaml) would visit each copy.
+constexpr size_t kMaxExpandedNodes = 100000;
+
+/// Counts the values of `n` with aliases expanded, up to `budget`; false when over it.
+bool within_budget(const YAML::Node& n, size_t* budget) {
+  if (*budget == 0) return false;
+  --*budget;
+  if (n.IsSequence()) {
+    for (const YAML::Node& item : n) {
+      if (!within_budget(item, budget)) return false;
+    }
+  } else if (n.IsMap()) {
+    for (const auto& kv : n) {
+      if (!within_budget(kv.first, budget) || !within_budget(kv.second, budget)) return false;
+    }
+  }
+  return true;
+}
+
+/// Refuses a document that expands to more than kMaxExpandedNodes values.
+void check_expanded_size(const YAML::Node& doc, const std::string& source, const char* what) {
+  size_t budget = kMaxExpandedNodes;
+  if (!within_budget(doc, &budget)) {
+    throw YamlError(source, 0, 0,
+                    fmt::format("the {} expands to more than {} values (aliases of aliases?); "
+                                "write it out instead",
+                                what, kMaxExpandedNodes));
+  }
 }
 
 }  // namespace
@@ -197,6 +265,12 @@ double StrictReader::number(const YamlValue& v, const Range& range) const {
     fail(v.node, fmt::format("{} must be {} {}, got {}", v.name,
                              range.hi_open ? "<" : "<=", format_number(range.hi), echo(text)));
   }
+  if (std::fabs(x) > kMaxMagnitude) {
+    fail(v.node, fmt::format("{} must be between -{} and {} (no quantity the bench reads is "
+                             "larger), got {}",
+                             v.name, format_number(kMaxMagnitude), format_number(kMaxMagnitude),
+                             echo(text)));
+  }
   return x;
 }
 
@@ -266,35 +340,60 @@ YamlError syntax_error(const YAML::Exception& e, const std::string& source) {
 }
 
 std::string read_yaml_file(const std::string& path, const char* what) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw YamlError(path, 0, 0, fmt::format("cannot read the {}: it is a directory", what));
+  try {
+    return read_text_file(path, kMaxYamlBytes, what);
+  } catch (const InputError& e) {
+    throw YamlError(e.file(), e.line(), e.column(), e.message());
   }
-  errno = 0;
-  std::optional<std::string> text = io::read_file(path);
-  if (!text) {
-    throw YamlError(path, 0, 0,
-                    errno != 0 ? fmt::format("cannot open the {}: {}", what, std::strerror(errno))
-                               : fmt::format("cannot read the {}", what));
-  }
-  return std::move(*text);
 }
 
 std::optional<YAML::Node> load_one_document(const std::string& text, const std::string& source,
                                             const char* what) {
-  std::vector<YAML::Node> docs;
+  if (text.size() > kMaxYamlBytes) {
+    throw YamlError(
+        source, 0, 0,
+        fmt::format("the {} is {} bytes; at most {} are read", what, text.size(), kMaxYamlBytes));
+  }
+  const std::string checked = [&] {
+    try {
+      return checked_text(text, source, what);
+    } catch (const InputError& e) {
+      throw YamlError(e.file(), e.line(), e.column(), e.message());
+    }
+  }();
+  YAML::Node doc;
+  std::optional<YAML::Mark> second;
   try {
-    docs = YAML::LoadAll(text);
+    // Not YAML::LoadAll: yaml-cpp 0.7 loops for ever on a ',' at a document's top level
+    // (each call makes an empty document without moving on), so at most two documents are
+    // read: the first is the file, a second one is an error
+    std::istringstream in(checked);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    if (!parser.HandleNextDocument(starts)) return std::nullopt;
+    if (parser.HandleNextDocument(starts)) second = starts.marks.back();
+    doc = YAML::Load(checked);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for this is "bad file"
+    throw YamlError(source, e.mark.line + 1, e.mark.column + 1,
+                    fmt::format("lists and maps nest too deeply (more than {} levels; a {} "
+                                "needs a few)",
+                                e.depth() - 1, what));
   } catch (const YAML::Exception& e) {
     throw syntax_error(e, source);
   }
-  if (docs.empty()) return std::nullopt;
-  if (docs.size() > 1) {
-    const YAML::Mark m = docs[1].Mark();
-    throw YamlError(source, m.line + 1, m.column + 1,
-                    fmt::format("a {} file holds one YAML document, found a second one", what));
+  if (second) {
+    const bool stray_comma = second->pos >= 0 &&
+                             static_cast<size_t>(second->pos) < checked.size() &&
+                             checked[static_cast<size_t>(second->pos)] == ',';
+    throw YamlError(
+        source, second->line + 1, second->column + 1,
+        stray_comma ? std::string("YAML syntax error: a ',' outside [a, list] or {a: map} "
+                                  "(quote a text that holds one)")
+                    : fmt::format("a {} file holds one YAML document, found a second one", what));
   }
-  return docs[0];
+  check_expanded_size(doc, source, what);
+  return doc;
 }
 
 }  // namespace hribench::core
