@@ -1,8 +1,12 @@
 add_library(hribench_sim STATIC
   src/geometry.cpp
   src/human_track.cpp
+  src/human_behavior.cpp
   src/kinematics.cpp
+  src/orca.cpp
+  src/people.cpp
   src/platform_spec.cpp
+  src/social_force.cpp
   src/sonar.cpp
   src/world.cpp)
 target_include_directories(hribench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

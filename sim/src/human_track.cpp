@@ -4,7 +4,10 @@
 
 namespace hribench::sim {
 
-HumanTrack::HumanTrack(const HumanSpec& spec) : rest_(spec.start), radius_m_(spec.radius_m) {
+HumanTrack::HumanTrack(const HumanSpec& spec)
+    : rest_(spec.start), radius_m_(spec.radius_m), spec_(spec) {
+  max_speed_mps_ = spec.model == HumanModelKind::kScripted ? 0.0 : spec.desired_speed_mps;
+  for (const Leg& leg : spec.path) max_speed_mps_ = std::max(max_speed_mps_, leg.speed_mps);
   double t_s = 0.0;
   Vec2 at = spec.start;
   for (const Leg& leg : spec.path) {
@@ -34,6 +37,22 @@ Vec2 HumanTrack::position_at(double t_s, size_t* hint) const {
   if (t_s <= s.t0_s) return s.p0;
   const double f = (t_s - s.t0_s) / (s.t1_s - s.t0_s);
   return s.p0 + f * (s.p1 - s.p0);
+}
+
+double behavior_dist_m(const HumanSpec& spec) {
+  if (spec.behavior_dist_m > 0.0) return spec.behavior_dist_m;
+  switch (spec.behavior) {
+    case Behavior::kSurprised:
+      return 4.0;
+    case Behavior::kCurious:
+      return 1.5;
+    case Behavior::kScared:
+      return 3.0;
+    case Behavior::kThreatening:
+      return 1.4;
+    default:
+      return 0.0;
+  }
 }
 
 }  // namespace hribench::sim

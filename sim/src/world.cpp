@@ -49,7 +49,8 @@ Vec2 to_world(const WorldState& s, double heading_rad, const Vec2& v) {
     m.cos_heading = std::cos(heading_rad);
     m.sin_heading = std::sin(heading_rad);
   }
-  return {m.cos_heading * v.x() - m.sin_heading * v.y(), m.sin_heading * v.x() + m.cos_heading * v.y()};
+  return {m.cos_heading * v.x() - m.sin_heading * v.y(),
+          m.sin_heading * v.x() + m.cos_heading * v.y()};
 }
 
 }  // namespace
@@ -87,12 +88,9 @@ void step(const WorldModel& model, WorldState& s, int64_t dt_us) {
   s.servo1_deg = slew(s.servo1_deg, s.servo1_cmd_deg, servo_step_deg);
   s.servo2_deg = slew(s.servo2_deg, s.servo2_cmd_deg, servo_step_deg);
 
-  // people
+  // people (people.cpp)
   s.t_us += dt_us;
-  const double t_s = static_cast<double>(s.t_us) * 1e-6;
-  for (size_t h = 0; h < model.humans.size(); ++h) {
-    s.humans[h] = model.humans[h].position_at(t_s, &s.human_hint[h]);
-  }
+  step_people(model, s, dt_us);
 }
 
 WorldState make_state(const WorldModel& model, uint64_t seed) {
@@ -100,10 +98,7 @@ WorldState make_state(const WorldModel& model, uint64_t seed) {
   s.position = model.robot_start;
   s.heading_rad = model.robot_heading_rad;
   s.rng.seed(seed);
-  s.human_hint.assign(model.humans.size(), 0);
-  for (size_t h = 0; h < model.humans.size(); ++h) {
-    s.humans.push_back(model.humans[h].position_at(0.0, &s.human_hint[h]));
-  }
+  init_people(model, s);
   return s;
 }
 

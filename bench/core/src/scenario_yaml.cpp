@@ -12,6 +12,8 @@
 
 #include <fmt/format.h>
 
+#include "human_yaml.h"
+
 namespace hribench::core {
 namespace {
 
@@ -49,6 +51,18 @@ class Reader : public StrictReader {
     out = algorithm(v);
   }
   void read(const Value& v, const Range& range, controller::ArmMapping& out) const;
+  void read(const Value& v, const Range&, bool& out) const {
+    out = choose(v, kBoolNames, "true or false") == 1;
+  }
+  void read(const Value& v, const Range&, sim::HumanModelKind& out) const {
+    out = static_cast<sim::HumanModelKind>(choose(v, kHumanModelNames, "model"));
+  }
+  void read(const Value& v, const Range&, sim::RobotAs& out) const {
+    out = static_cast<sim::RobotAs>(choose(v, kRobotAsNames, "robot_as"));
+  }
+  void read(const Value& v, const Range&, sim::Behavior& out) const {
+    out = static_cast<sim::Behavior>(choose(v, kBehaviorNames, "behavior"));
+  }
   void read(const Value& v, const Range& range, sim::Leg& out) const;
   void read(const Value& v, const Range& range, sim::Box& out) const;
   void read(const Value& v, const Range& range, sim::HumanSpec& out) const;
@@ -66,6 +80,18 @@ YAML::Node to_node(const std::string& v);
 YAML::Node to_node(const sim::Vec2& v);
 YAML::Node to_node(controller::AlgorithmId v);
 YAML::Node to_node(controller::ArmMapping v);
+YAML::Node to_node(bool v) {
+  return YAML::Node(std::string(kBoolNames[v ? 1 : 0]));
+}
+YAML::Node to_node(sim::HumanModelKind v) {
+  return YAML::Node(std::string(kHumanModelNames[static_cast<size_t>(v)]));
+}
+YAML::Node to_node(sim::RobotAs v) {
+  return YAML::Node(std::string(kRobotAsNames[static_cast<size_t>(v)]));
+}
+YAML::Node to_node(sim::Behavior v) {
+  return YAML::Node(std::string(kBehaviorNames[static_cast<size_t>(v)]));
+}
 YAML::Node to_node(const sim::Leg& v);
 YAML::Node to_node(const sim::Box& v);
 YAML::Node to_node(const sim::HumanSpec& v);
@@ -136,7 +162,8 @@ const Field<RobotSpec> kRobotFields[] = {
 
 const Field<sim::Leg> kGoLegFields[] = {
     field<&sim::Leg::target>("go", kAnyFinite, kRequired),
-    field<&sim::Leg::speed_mps>("speed_mps", positive_up_to(10.0), kRequired),
+    // required for scripted people (check_person), optional for reactive ones
+    field<&sim::Leg::speed_mps>("speed_mps", positive_up_to(10.0)),
 };
 const Field<sim::Leg> kWaitLegFields[] = {
     field<&sim::Leg::wait_s>("wait_s", closed(0.0, kInf), kRequired),
@@ -148,6 +175,13 @@ const Field<sim::HumanSpec> kHumanFields[] = {
     field<&sim::HumanSpec::start>("start", kAnyFinite, kRequired),
     field<&sim::HumanSpec::radius_m>("radius_m", positive_up_to(2.0)),
     field<&sim::HumanSpec::path>("path"),
+    field<&sim::HumanSpec::model>("model"),
+    field<&sim::HumanSpec::desired_speed_mps>("desired_speed_mps", positive_up_to(5.0)),
+    field<&sim::HumanSpec::robot_as>("robot_as"),
+    field<&sim::HumanSpec::behavior>("behavior"),
+    field<&sim::HumanSpec::behavior_dist_m>("behavior_dist_m", closed(0.0, 20.0)),
+    field<&sim::HumanSpec::behavior_duration_s>("behavior_duration_s", positive_up_to(3600.0)),
+    field<&sim::HumanSpec::behavior_once>("behavior_once"),
 };
 
 const Field<sim::SonarSpec> kSonarFields[] = {
@@ -280,6 +314,7 @@ void Reader::read(const Value& v, const Range&, sim::Box& out) const {
 
 void Reader::read(const Value& v, const Range&, sim::HumanSpec& out) const {
   read_fields(v, kHuman, out);
+  check_person(*this, v, out);  // human_yaml.cpp
 }
 void Reader::read(const Value& v, const Range&, RobotSpec& out) const {
   read_fields(v, kRobot, out);
@@ -328,7 +363,9 @@ YAML::Node to_node(controller::ArmMapping v) {
   return YAML::Node(std::string(kArmMappingNames[static_cast<size_t>(v)]));
 }
 YAML::Node to_node(const sim::Leg& v) {
-  return write_fields(v.is_wait ? kWaitLeg : kGoLeg, v);
+  YAML::Node n = write_fields(v.is_wait ? kWaitLeg : kGoLeg, v);
+  if (!v.is_wait && v.speed_mps == 0.0) n.remove("speed_mps");  // a reactive person's leg
+  return n;
 }
 YAML::Node to_node(const sim::Box& v) {
   YAML::Node corners(YAML::NodeType::Sequence);

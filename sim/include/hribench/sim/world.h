@@ -11,6 +11,7 @@
 #include "hribench/controller/platform.h"
 #include "hribench/sim/geometry.h"
 #include "hribench/sim/kinematics.h"
+#include "hribench/sim/people.h"
 #include "hribench/sim/sonar.h"
 #include "hribench/sim/world_model.h"
 
@@ -26,10 +27,15 @@ struct WorldState {
   double servo1_deg = 90.0, servo2_deg = 90.0;                ///< Actual servo angles.
   double servo1_cmd_deg = 90.0, servo2_cmd_deg = 90.0;        ///< Commanded angles.
   std::vector<Vec2> humans;                                   ///< People's positions at t_us.
-  std::vector<size_t> human_hint;  ///< Segment cache for HumanTrack::position_at.
-  bool blocked = false;            ///< The last step was stopped by an obstacle.
-  double travel_m = 0.0;           ///< Path length of the robot so far.
-  std::mt19937_64 rng;             ///< The run's one random stream (sensor noise, dropout).
+  std::vector<size_t> human_hint;     ///< Segment cache for HumanTrack::position_at.
+  std::vector<PersonState> people;    ///< Each person's state besides the position.
+  Vec2 robot_prev_m{0.0, 0.0};        ///< Robot centre before the last step (people's view).
+  Vec2 robot_velocity_mps{0.0, 0.0};  ///< Robot velocity over the last step, m/s.
+  int64_t people_decide_us = 0;       ///< When reactive people next choose a velocity.
+  std::vector<Body> people_view;      ///< Scratch: the people as they perceive each other.
+  bool blocked = false;               ///< The last step was stopped by an obstacle.
+  double travel_m = 0.0;              ///< Path length of the robot so far.
+  std::mt19937_64 rng;                ///< The run's one random stream (sensor noise, dropout).
 
   /// Memo of trigonometry that only changes when the servos or the heading do (most
   /// steps): the arm tip in the robot frame and the heading's cosine and sine. Keyed by

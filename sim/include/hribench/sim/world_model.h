@@ -60,11 +60,47 @@ struct Leg {
   bool operator==(const Leg&) const = default;
 };
 
-/// A person: a vertical cylinder on a scripted path. After the last leg the person stands.
+/// How a person chooses where to walk (docs/people.md).
+enum class HumanModelKind {
+  kScripted,     ///< "scripted": the path's legs at their speeds, ignoring everything.
+  kSocialForce,  ///< "social-force": Moussaid-Helbing 2009 forces, as in lightsfm.
+  kOrca,         ///< "orca": optimal reciprocal collision avoidance (van den Berg 2011).
+};
+
+/// How a reactive person perceives the robot.
+enum class RobotAs {
+  kAgent,     ///< "agent": another walker, with its velocity (default).
+  kObstacle,  ///< "obstacle": a static disc.
+  kIgnored,   ///< "ignored": not at all (CrowdNav's invisible robot).
+};
+
+/// HuNavSim's behaviours on top of the social force model (docs/people.md).
+enum class Behavior {
+  kRegular,      ///< Walks its path, avoiding the robot as robot_as says.
+  kImpassive,    ///< Treats the robot as an obstacle, whatever robot_as says.
+  kSurprised,    ///< Stops and faces the robot.
+  kCurious,      ///< Walks up to the robot and stops at behavior_dist_m.
+  kScared,       ///< Keeps away: the robot's repulsion times kScaredFactor.
+  kThreatening,  ///< Cuts in front of the robot, behavior_dist_m ahead of it.
+};
+
+/// A person: a vertical cylinder that walks its path, scripted (default) or reactive.
+/// After the last leg the person stands.
 struct HumanSpec {
   Vec2 start{0.0, 0.0};   ///< start: [x, y], m.
   double radius_m = 0.2;  ///< radius_m: > 0.
   std::vector<Leg> path;  ///< path: legs in order; may be empty (standing person).
+  HumanModelKind model = HumanModelKind::kScripted;  ///< model: scripted | social-force | orca.
+  /// desired_speed_mps: walking speed of a reactive person, m/s (a leg's speed_mps wins
+  /// for that leg); the top speed too. Default 1.2 (social-force), 1.0 (orca, CrowdNav).
+  double desired_speed_mps = 1.2;
+  RobotAs robot_as = RobotAs::kAgent;      ///< robot_as: agent | obstacle | ignored.
+  Behavior behavior = Behavior::kRegular;  ///< behavior: social-force only.
+  /// behavior_dist_m: the behaviour's distance, edge to edge, m; 0: its default
+  /// (surprised 4, curious 1.5, scared 3, threatening 1.4).
+  double behavior_dist_m = 0.0;
+  double behavior_duration_s = 40.0;  ///< behavior_duration_s: how long it lasts once seen, s.
+  bool behavior_once = false;         ///< behavior_once: at most one time per run.
 
   /// Field-by-field equality.
   bool operator==(const HumanSpec&) const = default;
@@ -78,6 +114,10 @@ class HumanTrack {
   Vec2 position_at(double t_s, size_t* hint) const;
   /// Body radius, m.
   double radius_m() const { return radius_m_; }
+  /// The person as specified (model, speeds, behaviour).
+  const HumanSpec& spec() const { return spec_; }
+  /// Fastest this person walks, m/s: the largest leg speed, or the desired speed.
+  double max_speed_mps() const { return max_speed_mps_; }
 
  private:
   struct Segment {
@@ -87,7 +127,15 @@ class HumanTrack {
   std::vector<Segment> segments_;
   Vec2 rest_;
   double radius_m_;
+  HumanSpec spec_;
+  double max_speed_mps_ = 0.0;
 };
+
+/// The behaviour's distance for `spec`: behavior_dist_m, or the behaviour's default, m.
+double behavior_dist_m(const HumanSpec& spec);
+
+/// Scared people feel the robot's social force this many times stronger (HuNavSim).
+inline constexpr double kScaredFactor = 20.0;
 
 /// Everything fixed during a run.
 struct WorldModel {
@@ -99,6 +147,9 @@ struct WorldModel {
   double robot_heading_rad = 0.0;
   /// Largest physics step, s. 1 ms keeps a 2 m/s closing speed to 2 mm per step.
   double max_step_s = 0.001;
+  /// How often reactive people choose a new velocity, s. Between decisions they walk
+  /// straight; 0.05 s (20 Hz) is finer than CrowdNav's 0.25 s and keeps six people cheap.
+  double people_period_s = 0.05;
 };
 
 }  // namespace hribench::sim

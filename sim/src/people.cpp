@@ -1,0 +1,252 @@
+// People's stepping: decisions of the reactive models at people_period_s, the scripted
+// clock, and the solid-body rule (nobody presses deeper than kContactDepth_m into anyone
+// or anything). docs/people.md.
+#include "hribench/sim/people.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hribench/sim/world.h"
+#include "people_internal.h"
+
+namespace hribench::sim {
+
+const HumanModel& social_force_model();
+const HumanModel& orca_model();
+
+namespace {
+
+constexpr bool kSolidBodies = false;
+
+/// Reactive people slow down over this time before a point they stop at, s.
+constexpr double kArrive_s = 0.5;
+/// A goal they walk through counts as reached this close (centre to point), m.
+constexpr double kPassGoal_m = 0.3;
+/// A goal they stop at counts as reached this close, m.
+constexpr double kStopGoal_m = 0.05;
+
+// Fraction of the move p0 -> p1 before g(f) = distance - limit turns negative, for a
+// distance that is convex along the move (disc, box): bisection on the one crossing.
+template <class Dist>
+double first_crossing(const Vec2& p0, const Vec2& p1, double limit, Dist dist) {
+  const double g0 = dist(p0) - limit, g1 = dist(p1) - limit;
+  if (g1 >= 0.0) return 1.0;
+  if (g0 < 0.0) return g1 >= g0 ? 1.0 : 0.0;  // already deeper: only not deeper still
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (dist(p0 + mid * (p1 - p0)) >= limit ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+// Clearance of a disc at p (radius r) to everything but person `self`, m.
+double free_space_m(const WorldModel& model, const WorldState& s, size_t self, const Vec2& p,
+                    double r) {
+  double best = (p - s.position).norm() - r - model.platform.base_radius_m;
+  for (size_t j = 0; j < model.humans.size(); ++j) {
+    if (j != self) best = std::min(best, (p - s.humans[j]).norm() - r - model.humans[j].radius_m());
+  }
+  for (const Box& box : model.obstacles) best = std::min(best, distance_to_box(box, p) - r);
+  return best;
+}
+
+// The fraction of person h's move p0 -> p1 that keeps every body solid.
+double allowed_fraction(const WorldModel& model, const WorldState& s, size_t h, const Vec2& p0,
+                        const Vec2& p1) {
+  const double r = model.humans[h].radius_m();
+  double f = allowed_fraction_disc(p0, p1, r, s.position, model.platform.base_radius_m);
+  for (size_t j = 0; j < model.humans.size() && f > 0.0; ++j) {
+    if (j != h)
+      f = std::min(f, allowed_fraction_disc(p0, p1, r, s.humans[j], model.humans[j].radius_m()));
+  }
+  for (const Box& box : model.obstacles) {
+    if (f > 0.0) f = std::min(f, allowed_fraction_box(p0, p1, r, box));
+  }
+  return f;
+}
+
+// The people as they perceive each other at a decision.
+void fill_view(const WorldModel& model, WorldState& s) {
+  s.people_view.resize(model.humans.size());
+  for (size_t h = 0; h < model.humans.size(); ++h) {
+    s.people_view[h] = {s.humans[h], s.people[h].velocity_mps, model.humans[h].radius_m()};
+  }
+}
+
+void decide(const WorldModel& model, WorldState& s, double period_s) {
+  fill_view(model, s);
+  Surroundings around;
+  around.robot = {s.position, s.robot_velocity_mps, model.platform.base_radius_m};
+  around.robot_heading_rad = s.heading_rad;
+  around.people = s.people_view;
+  around.obstacles = model.obstacles;
+  around.t_us = s.t_us;
+  for (size_t h = 0; h < model.humans.size(); ++h) {
+    const HumanModel* mind = human_model(model.humans[h].spec().model);
+    if (mind == nullptr) continue;
+    PersonState& p = s.people[h];
+    // a person faces where it walks, and keeps its facing while standing
+    if (p.velocity_mps.squaredNorm() > 1e-4) {
+      p.heading_rad = std::atan2(p.velocity_mps.y(), p.velocity_mps.x());
+    }
+    around.self = h;
+    s.people[h].command_mps =
+        mind->next_velocity(model.humans[h].spec(), s.people[h], around, period_s);
+  }
+}
+
+}  // namespace
+
+double allowed_fraction_disc(const Vec2& p0, const Vec2& p1, double r, const Vec2& c, double rc) {
+  return first_crossing(p0, p1, r + rc - kContactDepth_m,
+                        [&c](const Vec2& p) { return (p - c).norm(); });
+}
+
+double allowed_fraction_box(const Vec2& p0, const Vec2& p1, double r, const Box& box) {
+  return first_crossing(p0, p1, r - kContactDepth_m,
+                        [&box](const Vec2& p) { return distance_to_box(box, p); });
+}
+
+const HumanModel* human_model(HumanModelKind kind) {
+  switch (kind) {
+    case HumanModelKind::kSocialForce:
+      return &social_force_model();
+    case HumanModelKind::kOrca:
+      return &orca_model();
+    default:
+      return nullptr;
+  }
+}
+
+void init_people(const WorldModel& model, WorldState& s) {
+  s.human_hint.assign(model.humans.size(), 0);
+  s.people.assign(model.humans.size(), PersonState{});
+  s.robot_prev_m = s.position;
+  for (size_t h = 0; h < model.humans.size(); ++h) {
+    s.humans.push_back(model.humans[h].position_at(0.0, &s.human_hint[h]));
+    const HumanSpec& spec = model.humans[h].spec();
+    if (spec.model != HumanModelKind::kScripted) s.people[h].path_us = -1;  // no wait begun
+    // face the first goal
+    for (const Leg& leg : spec.path) {
+      if (!leg.is_wait && leg.target != spec.start) {
+        const Vec2 d = leg.target - spec.start;
+        s.people[h].heading_rad = std::atan2(d.y(), d.x());
+        break;
+      }
+    }
+  }
+}
+
+void step_people(const WorldModel& model, WorldState& s, int64_t dt_us) {
+  const size_t n = model.humans.size();
+  if (n == 0) return;
+  const double dt_s = static_cast<double>(dt_us) * 1e-6;
+
+  // the robot as the people see it: its motion over this step
+  const Vec2 robot_step = s.position - s.robot_prev_m;
+  s.robot_prev_m = s.position;
+  s.robot_velocity_mps = robot_step / dt_s;
+
+  // reactive people decide at their own period, from the state at the start of the step
+  const int64_t period_us = std::max<int64_t>(1, std::llround(model.people_period_s * 1e6));
+  if (s.t_us - dt_us >= s.people_decide_us) {
+    decide(model, s, model.people_period_s);
+    while (s.people_decide_us <= s.t_us - dt_us) s.people_decide_us += period_us;
+  }
+
+  // how far any other body may have come this step: the robot's move plus the fastest person
+  double fastest_mps = 0.0;
+  for (const HumanTrack& t : model.humans) fastest_mps = std::max(fastest_mps, t.max_speed_mps());
+  const double others_m = robot_step.norm() + fastest_mps * dt_s;
+
+  for (size_t h = 0; h < n; ++h) {
+    const HumanTrack& track = model.humans[h];
+    PersonState& p = s.people[h];
+    const Vec2 p0 = s.humans[h];
+    const bool scripted = track.spec().model == HumanModelKind::kScripted;
+    const Vec2 p1 = scripted ? track.position_at(static_cast<double>(p.path_us + dt_us) * 1e-6,
+                                                 &s.human_hint[h])
+                             : p0 + p.command_mps * dt_s;
+    // solid bodies: check contacts only once the free space around the person is used up
+    const double move_m = (p1 - p0).norm();
+    p.free_m -= move_m + others_m;
+    double f = 1.0;
+    if (kSolidBodies && p.free_m < 0.0) {
+      f = allowed_fraction(model, s, h, p0, p1);
+      p.free_m = free_space_m(model, s, h, p0 + f * (p1 - p0), track.radius_m()) - kContactDepth_m;
+      if (p.free_m < 0.0) p.free_m = 0.0;
+    }
+    Vec2 next = p1;
+    if (scripted) {
+      if (f >= 1.0) {
+        p.path_us += dt_us;
+      } else {
+        // the path clock runs only as far as the body could go: a walker waits at a contact
+        const int64_t part_us = static_cast<int64_t>(std::floor(f * static_cast<double>(dt_us)));
+        const Vec2 at =
+            track.position_at(static_cast<double>(p.path_us + part_us) * 1e-6, &s.human_hint[h]);
+        if (allowed_fraction(model, s, h, p0, at) >= 1.0) {
+          p.path_us += part_us;
+          next = at;
+        } else {
+          next = p0;
+        }
+        p.free_m = 0.0;
+      }
+    } else if (f < 1.0) {
+      next = p0 + f * (p1 - p0);
+      p.free_m = 0.0;
+    }
+    p.velocity_mps = (next - p0) / dt_s;
+    s.humans[h] = next;
+  }
+}
+
+bool robot_presses_person(const WorldModel& model, const WorldState& s, const Vec2& next) {
+  for (size_t h = 0; h < model.humans.size(); ++h) {
+    const double limit =
+        model.platform.base_radius_m + model.humans[h].radius_m() - kContactDepth_m;
+    const double d_next = (next - s.humans[h]).squaredNorm();
+    if (d_next < limit * limit && d_next < (s.position - s.humans[h]).squaredNorm()) return true;
+  }
+  return false;
+}
+
+namespace detail {
+
+Aim path_aim(const HumanSpec& spec, PersonState& st, const Vec2& pos, int64_t t_us) {
+  while (st.goal < spec.path.size()) {
+    const Leg& leg = spec.path[st.goal];
+    const bool last = st.goal + 1 == spec.path.size();
+    if (leg.is_wait) {
+      // path_us holds when the wait ends; set on arrival
+      if (st.path_us < 0) st.path_us = t_us + std::llround(leg.wait_s * 1e6);
+      if (t_us < st.path_us) return {pos, 0.0, true, 0.0};
+      ++st.goal;
+      st.path_us = -1;
+      continue;
+    }
+    const bool stop = last || spec.path[st.goal + 1].is_wait;
+    if ((leg.target - pos).norm() <= (stop ? kStopGoal_m : kPassGoal_m)) {
+      ++st.goal;
+      st.path_us = -1;
+      continue;
+    }
+    const double speed = leg.speed_mps > 0.0 ? leg.speed_mps : spec.desired_speed_mps;
+    return {leg.target, speed, stop, 0.0};
+  }
+  return {pos, 0.0, true, 0.0};
+}
+
+Vec2 preferred_velocity(const Aim& aim, const Vec2& pos) {
+  const Vec2 d = aim.point - pos;
+  const double dist = d.norm() - aim.stop_short_m;
+  if (d.norm() < 1e-9 || aim.speed_mps <= 0.0) return {0.0, 0.0};
+  double speed = aim.speed_mps;
+  if (aim.stop) speed = std::min(speed, std::max(0.0, dist) / kArrive_s);
+  return d / d.norm() * speed;
+}
+
+}  // namespace detail
+}  // namespace hribench::sim
