@@ -1,5 +1,6 @@
 # How fast may a person walk at the robot before it cannot get away? The fast-walker
-# scenario (a straight approach along sensor 1's axis, on through where the robot stood)
+# scenario (a straight approach along sensor 1's axis, on a path through where the robot stands; the
+# walker stops at the contact)
 # at five walking speeds, with range noise and dropout drawn per repetition. The robot's
 # top speed is 0.2045 m/s: slower walkers never reach it, a 1.2 m/s walker always does.
 # Run: hribench sweep sweeps/walker-speed.yaml --out out/walker-speed

@@ -16,8 +16,6 @@ const HumanModel& orca_model();
 
 namespace {
 
-constexpr bool kSolidBodies = false;
-
 /// Reactive people slow down over this time before a point they stop at, s.
 constexpr double kArrive_s = 0.5;
 /// A goal they walk through counts as reached this close (centre to point), m.
@@ -172,7 +170,7 @@ void step_people(const WorldModel& model, WorldState& s, int64_t dt_us) {
     const double move_m = (p1 - p0).norm();
     p.free_m -= move_m + others_m;
     double f = 1.0;
-    if (kSolidBodies && p.free_m < 0.0) {
+    if (p.free_m < 0.0) {
       f = allowed_fraction(model, s, h, p0, p1);
       p.free_m = free_space_m(model, s, h, p0 + f * (p1 - p0), track.radius_m()) - kContactDepth_m;
       if (p.free_m < 0.0) p.free_m = 0.0;

@@ -7,8 +7,9 @@ set -eu
 hribench=$1 scenarios=$2 checker=$3 work=$4
 rm -rf "$work" && mkdir -p "$work"
 status=0
-for scenario in "$scenarios"/*.yaml; do
-  name=$(basename "$scenario" .yaml)
+for scenario in "$scenarios"/*.yaml "$scenarios"/*/*.yaml; do
+  [ -f "$scenario" ] || continue
+  name=$(echo "${scenario#"$scenarios"/}" | sed 's/\.yaml$//; s|/|-|g')
   for algorithm in arm-first base-first; do
     dir="$work/$name-$algorithm"
     "$hribench" run "$scenario" --algorithm "$algorithm" --out "$dir" >/dev/null

@@ -28,6 +28,16 @@ usage() {
   exit 2
 }
 
+# Shipped scenarios: SCENARIO_DIR/*.yaml and one folder down (scenarios/people/*.yaml); a
+# scenario in a folder is named FOLDER-NAME (people-crowd).
+scenario_files() {
+  for f in "$1"/*.yaml "$1"/*/*.yaml; do [ -f "$f" ] && echo "$f"; done
+}
+scenario_name() {
+  rel=${1#"$2"/}
+  echo "$rel" | sed 's/\.yaml$//; s|/|-|g'
+}
+
 # The functions run in subshells, ( ) not { }: sh has no local variables, and the
 # commands below reuse their names.
 
@@ -35,8 +45,8 @@ usage() {
 run_all() (
   hribench=$1 scenarios=$2 work=$3
   rm -rf "$work" && mkdir -p "$work"
-  for scenario in "$scenarios"/*.yaml; do
-    name=$(basename "$scenario" .yaml)
+  for scenario in $(scenario_files "$scenarios"); do
+    name=$(scenario_name "$scenario" "$scenarios")
     for algorithm in $algorithms; do
       "$hribench" run "$scenario" --algorithm "$algorithm" --out "$work/$name/$algorithm" \
         > /dev/null
@@ -69,8 +79,8 @@ compare() (
   [ "$(head -n 1 "$golden")" = "$header" ] ||
     { echo "golden: $golden does not start with the header $header"; exit 1; }
   # the keys every shipped scenario must have
-  expected=$(for scenario in "$scenarios"/*.yaml; do
-    name=$(basename "$scenario" .yaml)
+  expected=$(for scenario in $(scenario_files "$scenarios"); do
+    name=$(scenario_name "$scenario" "$scenarios")
     for algorithm in $algorithms; do
       for f in $files; do echo "$name,$algorithm,$f"; done
     done
