@@ -70,6 +70,7 @@ Effect behave(const HumanSpec& spec, PersonState& st, const Vec2& pos, const Sur
       break;
     case Behavior::kScared:
       e.robot_factor = kScaredFactor;
+      e.shun_robot = true;
       if (e.robot_as == RobotAs::kIgnored) e.robot_as = RobotAs::kAgent;
       break;
     case Behavior::kThreatening: {

@@ -17,6 +17,7 @@ constexpr size_t kMaxNeighbors = 10;        // CrowdNav max_neighbors
 constexpr double kTimeHorizon_s = 5.0;      // CrowdNav time_horizon
 constexpr double kTimeHorizonObst_s = 5.0;  // CrowdNav time_horizon_obst
 constexpr double kEps = 1e-9;
+constexpr double kKeepRight_rad = 0.05;  // symmetry breaking, see next_velocity
 
 double det(const Vec2& a, const Vec2& b) {
   return a.x() * b.y() - a.y() * b.x();
@@ -223,8 +224,14 @@ class Orca final : public HumanModel {
                          spec.radius_m + around.robot.radius_m, kTimeHorizon_s, dt_s, 0.5));
     }
 
+    // Exactly symmetric encounters (a head-on swap) stall ORCA: each agent's best velocity
+    // is straight on at reduced speed. RVO2's examples add a random perturbation to the
+    // preferred velocity; to keep decisions free of random draws, a person with agents
+    // around turns its preferred velocity kKeepRight_rad to its right instead.
+    Vec2 wish = preferred;
+    if (lines.size() > hard) wish = rotate(preferred, -kKeepRight_rad);
     Vec2 result;
-    const size_t failed = solve_2d(lines, v_max, preferred, false, result);
+    const size_t failed = solve_2d(lines, v_max, wish, false, result);
     if (failed < lines.size()) solve_3d(lines, hard, failed, v_max, result);
     return result;
   }

@@ -28,6 +28,7 @@ struct Effect {
   RobotAs robot_as = RobotAs::kAgent;  ///< How the robot is perceived now.
   double robot_factor = 1.0;           ///< Scale of the robot's social force.
   bool override_aim = false;           ///< `aim` replaces the path's aim.
+  bool shun_robot = false;             ///< Drop the preferred velocity's part toward the robot.
   Aim aim;
 };
 

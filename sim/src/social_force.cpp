@@ -60,8 +60,16 @@ class SocialForce final : public HumanModel {
     const detail::Aim aim = fx.override_aim ? fx.aim : detail::path_aim(spec, st, pos, around.t_us);
     const double v_max = std::max(aim.speed_mps, spec.desired_speed_mps);
 
-    // goal: relax toward the preferred velocity
-    Vec2 force = kGoalFactor * (detail::preferred_velocity(aim, pos) - v) / kRelaxation_s;
+    // goal: relax toward the preferred velocity (a scared person's never toward the robot)
+    Vec2 preferred = detail::preferred_velocity(aim, pos);
+    if (fx.shun_robot) {
+      const Vec2 to_robot = around.robot.position_m - pos;
+      if (to_robot.norm() > 1e-9) {
+        const Vec2 u = to_robot / to_robot.norm();
+        preferred -= std::max(0.0, preferred.dot(u)) * u;
+      }
+    }
+    Vec2 force = kGoalFactor * (preferred - v) / kRelaxation_s;
     // other people
     for (size_t j = 0; j < around.people.size(); ++j) {
       if (j != around.self) {
