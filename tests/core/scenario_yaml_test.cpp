@@ -105,6 +105,16 @@ Scenario rich_scenario() {
   walker.path = {go, wait, go};
   sim::HumanSpec stander;
   stander.start = {-2.0, 1.0};
+  stander.model = sim::HumanModelKind::kSocialForce;
+  stander.desired_speed_mps = 1.3;
+  stander.robot_as = sim::RobotAs::kObstacle;
+  stander.behavior = sim::Behavior::kCurious;
+  stander.behavior_dist_m = 2.5;
+  stander.behavior_duration_s = 12.5;
+  stander.behavior_once = true;
+  sim::Leg free_go;  // a reactive person's leg needs no speed
+  free_go.target = {-2.0, -1.0};
+  stander.path = {free_go};
   s.humans = {walker, stander};
   s.obstacles = {{{-3.0, 2.9}, {3.0, 3.0}}, {{5.0, -1.0}, {5.1, 1.0}}};
   s.sensors = {0.26, 25.0, 0.03, 3.5, 0.001, -5.5, 0.01, 0.05, 0.04, 12e-6, 2.5e-4};
@@ -379,6 +389,31 @@ const ErrorCase kErrorCases[] = {
      "17:9",
      {"either {go, speed_mps} or {wait_s}, not both"}},
     {"EmptyLeg", {{"- wait_s: 2", "- {}"}}, "19:9", {"a path leg needs either"}},
+    // people's models and behaviours
+    {"UnknownModel",
+     {{"    radius_m: 0.2", "    radius_m: 0.2\n    model: social"}},
+     "16:12",
+     {"unknown model 'social'", "(expected: scripted, social-force, orca)"}},
+    {"BehaviorNeedsSocialForce",
+     {{"    radius_m: 0.2", "    radius_m: 0.2\n    model: orca\n    behavior: scared"}},
+     "17:15",
+     {"behavior 'scared' needs model: social-force (this person is orca)"}},
+    {"BehaviorDistanceOutOfRange",
+     {{"    radius_m: 0.2", "    radius_m: 0.2\n    model: social-force\n    behavior_dist_m: 30"}},
+     "17:22",
+     {"behavior_dist_m must be <= 20, got 30"}},
+    {"DesiredSpeedNotPositive",
+     {{"    radius_m: 0.2", "    radius_m: 0.2\n    desired_speed_mps: -1"}},
+     "16:24",
+     {"desired_speed_mps must be > 0, got -1"}},
+    {"BehaviorOnceNotABoolean",
+     {{"    radius_m: 0.2", "    radius_m: 0.2\n    behavior_once: maybe"}},
+     "16:20",
+     {"unknown value of behavior_once 'maybe'", "(expected: false, true)"}},
+    {"UnknownRobotAs",
+     {{"    radius_m: 0.2", "    radius_m: 0.2\n    robot_as: ghost"}},
+     "16:15",
+     {"unknown robot_as 'ghost'", "(expected: agent, obstacle, ignored)"}},
     // obstacles
     {"BoxCornersSwapped",
      {{"[[-3.0, 2.9], [3.0, 3.0]]", "[[3.0, 2.9], [-3.0, 3.0]]"}},
@@ -497,7 +532,12 @@ TEST(ScenarioYaml, WritesEveryKeyInSchemaOrder) {
                         "obstacles", "sensors", "platform"}));
   EXPECT_EQ(keys(y["robot"]), (V{"start", "heading_deg", "algorithm", "safe_distance_m",
                                  "arm_mapping", "arm_hold_s", "base_hold_s"}));
-  EXPECT_EQ(keys(y["humans"][0]), (V{"start", "radius_m", "path"}));
+  EXPECT_EQ(keys(y["humans"][0]),
+            (V{"start", "radius_m", "path", "model", "desired_speed_mps", "robot_as", "behavior",
+               "behavior_dist_m", "behavior_duration_s", "behavior_once"}));
+  EXPECT_EQ(keys(y["humans"][1]["path"][0]), (V{"go"}));
+  EXPECT_EQ(y["humans"][1]["model"].Scalar(), "social-force");
+  EXPECT_EQ(y["humans"][1]["behavior_once"].Scalar(), "true");
   EXPECT_EQ(keys(y["humans"][0]["path"][0]), (V{"go", "speed_mps"}));
   EXPECT_EQ(keys(y["humans"][0]["path"][1]), (V{"wait_s"}));
   EXPECT_EQ(keys(y["obstacles"][0]), (V{"box"}));
@@ -521,6 +561,19 @@ void collect_keys(const YAML::Node& node, std::vector<std::string>* out) {
   } else if (node.IsSequence()) {
     for (const auto& item : node) collect_keys(item, out);
   }
+}
+
+TEST(ScenarioYaml, AnOrcaPersonWalksAtCrowdNavsSpeedUnlessTold) {
+  const Scenario s = parse_scenario_text(
+      edited(kFull, {{"    radius_m: 0.2", "    radius_m: 0.2\n    model: orca"}}), kSource);
+  EXPECT_EQ(s.humans[0].model, sim::HumanModelKind::kOrca);
+  EXPECT_EQ(s.humans[0].desired_speed_mps, 1.0);
+  const Scenario t = parse_scenario_text(
+      edited(kFull, {{"    radius_m: 0.2", "    radius_m: 0.2\n    model: social-force"}}),
+      kSource);
+  EXPECT_EQ(t.humans[0].desired_speed_mps, 1.2);
+  EXPECT_EQ(t.humans[0].robot_as, sim::RobotAs::kAgent);
+  EXPECT_EQ(t.humans[0].behavior, sim::Behavior::kRegular);
 }
 
 TEST(ScenarioYaml, DocsDescribeEveryKey) {

@@ -1,7 +1,7 @@
-// The referee: every built-in scenario under both algorithms, run natively and with the
-// firmware in the loop, must agree (issue 4): the same actuator events in the same order,
-// minimum clearance within 2 cm, mean reaction latency within 50 ms, equal contact counts.
-// The native timing model is calibrated on the firmware (docs/timing.md), so the test also
+// The referee: every built-in scenario (and one with a reactive person) under both algorithms, run
+// natively and with the firmware in the loop, must agree (issue 4): the same actuator events in the
+// same order, minimum clearance within 2 cm, mean reaction latency within 50 ms, equal contact
+// counts. The native timing model is calibrated on the firmware (docs/timing.md), so the test also
 // holds each event to one servo frame of its firmware time and the loop period to 0.1%.
 #include <algorithm>
 #include <cctype>
@@ -38,6 +38,9 @@ std::vector<Case> all_cases() {
     if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
   }
   std::sort(files.begin(), files.end());
+  // and one with a reactive person: a social-force walker that the robot answers
+  files.push_back(
+      (std::filesystem::path(HRIBENCH_SCENARIO_DIR) / "people/social-force-pass.yaml").string());
   std::vector<Case> cases;
   for (const auto& f : files) {
     for (uint8_t a = 0; a < controller::kNumAlgorithms; ++a) {

@@ -52,7 +52,7 @@ class Reader : public StrictReader {
   }
   void read(const Value& v, const Range& range, controller::ArmMapping& out) const;
   void read(const Value& v, const Range&, bool& out) const {
-    out = choose(v, kBoolNames, "true or false") == 1;
+    out = choose(v, kBoolNames, ("value of " + v.name).c_str()) == 1;
   }
   void read(const Value& v, const Range&, sim::HumanModelKind& out) const {
     out = static_cast<sim::HumanModelKind>(choose(v, kHumanModelNames, "model"));
