@@ -10,7 +10,7 @@
 namespace hribench::core {
 namespace {
 
-// n people walking back and forth across an 10 m x 6 m room, in lanes, half each way.
+// n people walking back and forth across a 10 m x 6 m room in lanes, neighbours opposite ways.
 Scenario crowd(int n, sim::HumanModelKind model) {
   Scenario s;
   s.name = "bench-people";
@@ -24,7 +24,7 @@ Scenario crowd(int n, sim::HumanModelKind model) {
     h.model = model;
     h.desired_speed_mps = model == sim::HumanModelKind::kOrca ? 1.0 : 1.2;
     sim::Leg there, back;
-    there.target = {-x, -y * 0.5};
+    there.target = {-x, y};
     back.target = {x, y};
     for (int k = 0; k < 4; ++k) {
       h.path.push_back(there);

@@ -97,8 +97,17 @@ void decide(const WorldModel& model, WorldState& s, double period_s) {
 }  // namespace
 
 double allowed_fraction_disc(const Vec2& p0, const Vec2& p1, double r, const Vec2& c, double rc) {
-  return first_crossing(p0, p1, r + rc - kContactDepth_m,
-                        [&c](const Vec2& p) { return (p - c).norm(); });
+  // in squares, without a root on the common path: |p0 + f d - c|^2 = limit^2
+  const double limit = r + rc - kContactDepth_m, limit_sq = limit * limit;
+  const Vec2 q0 = p0 - c, q1 = p1 - c;
+  const double end_sq = q1.squaredNorm();
+  if (end_sq >= limit_sq) return 1.0;
+  const double start_sq = q0.squaredNorm();
+  if (start_sq < limit_sq) return end_sq >= start_sq ? 1.0 : 0.0;  // already deeper
+  const Vec2 d = p1 - p0;
+  const double a = d.squaredNorm(), b = 2.0 * d.dot(q0), k = start_sq - limit_sq;
+  const double disc = std::max(0.0, b * b - 4.0 * a * k);
+  return std::clamp((-b - std::sqrt(disc)) / (2.0 * a), 0.0, 1.0);
 }
 
 double allowed_fraction_box(const Vec2& p0, const Vec2& p1, double r, const Box& box) {

@@ -61,8 +61,8 @@ TEST(PeopleRuns, AThreateningPersonCutsInFrontOfTheRobot) {
 }
 
 TEST(PeopleRuns, ReactiveWalkersPassWithoutContact) {
-  for (const char* name : {"people/social-force-pass.yaml", "people/orca-crossing.yaml",
-                           "people/crowd.yaml"}) {
+  for (const char* name :
+       {"people/social-force-pass.yaml", "people/orca-crossing.yaml", "people/crowd.yaml"}) {
     const RunOutput out = run_native(shipped(name), false);
     EXPECT_EQ(out.summary.contacts, 0) << name;
   }
@@ -80,7 +80,8 @@ TEST(PeopleRuns, TwoOrcaWalkersNeverTouchEachOther) {
 TEST(PeopleRuns, NoBodyPressesMoreThanOneCentimetreInAnyShippedScenario) {
   for (const fs::path& path : all_shipped()) {
     Scenario s = load_scenario_file(path.string());
-    for (auto algorithm : {controller::AlgorithmId::kArmFirst, controller::AlgorithmId::kBaseFirst}) {
+    for (auto algorithm :
+         {controller::AlgorithmId::kArmFirst, controller::AlgorithmId::kBaseFirst}) {
       s.robot.algorithm = algorithm;
       const RunOutput out = run_native(s, true);
       EXPECT_GT(out.summary.min_clearance_m, -0.01) << path;
