@@ -30,6 +30,7 @@ RunOutput hand_made_run() {
   r.summary.max_reaction_latency_s = 0.25;
   r.summary.intrusions = 3;
   r.summary.loops = 40;
+  r.summary.avg_speed_mps = {0.25, 1.5};
   return r;
 }
 
@@ -78,8 +79,25 @@ TEST(RunDir, SummaryKeysAreTheContractsInItsOrderThenTheExtras) {
                                              "missed_pings",
                                              "obstacle_contacts",
                                              "version"};
-  const std::vector<std::string> extras = {
-      "runner", "safe_distance_m", "intrusions", "time_unsafe_at_rest_s", "loops", "mean_loop_s"};
+  const std::vector<std::string> extras = {"runner",
+                                           "safe_distance_m",
+                                           "intrusions",
+                                           "time_unsafe_at_rest_s",
+                                           "loops",
+                                           "mean_loop_s",
+                                           "robot_on_person_contacts",
+                                           "person_on_robot_contacts",
+                                           "intimate_space_time_pct",
+                                           "personal_space_time_pct",
+                                           "social_space_time_pct",
+                                           "danger_frequency",
+                                           "min_time_to_collision_s",
+                                           "path_length_m",
+                                           "time_not_moving_s",
+                                           "avg_speed_mps",
+                                           "min_ssm_margin_m",
+                                           "ssm_violation_time_s",
+                                           "ssm_reaction_time_s"};
   std::vector<std::string> want = contract;
   want.insert(want.end(), extras.begin(), extras.end());
   EXPECT_EQ(keys_of(summary_json(hand_made_run())), want);
@@ -100,6 +118,9 @@ TEST(RunDir, SummaryHoldsTheRunsValues) {
   EXPECT_EQ(j["version"], kVersion);
   EXPECT_EQ(j["runner"], "native");
   EXPECT_EQ(j["safe_distance_m"], 0.5);
+  // one average speed per person, as an array
+  EXPECT_EQ(j["avg_speed_mps"].dump(), "[0.25,1.5]");
+  EXPECT_TRUE(j["min_time_to_collision_s"].is_null());
 }
 
 TEST(RunDir, EmptyOptionalsAreJsonNull) {

@@ -17,7 +17,7 @@ namespace {
 constexpr const char* kHeader1 =
     "t_s,robot_x_m,robot_y_m,robot_heading_rad,wheel1,wheel2,wheel3,servo1_deg,servo2_deg,"
     "arm_tip_x_m,arm_tip_y_m,arm_reacting,s1_m,s2_m,s3_m,s4_m,s5_m,s6_m,clearance_m,"
-    "arm_clearance_m,h1_x_m,h1_y_m\n";
+    "arm_clearance_m,h1_x_m,h1_y_m,ssm_margin_m\n";
 
 TraceRow example_row() {
   TraceRow r;
@@ -33,6 +33,7 @@ TraceRow example_row() {
   r.clearance_m = 0.3;
   r.arm_clearance_m = -0.01;
   r.people_m = {{1.0, 2.0}};
+  r.ssm_margin_m = -0.25;
   return r;
 }
 
@@ -42,12 +43,13 @@ TEST(Trace, OneRowPrintsEachValueAtItsPrecision) {
   EXPECT_EQ(trace_csv({example_row()}, 1),
             std::string(kHeader1) +
                 "1.23,0.1235,-0.5000,0.78540,0.00,1.00,-1.00,90.0,45.3,0.1000,0.2000,1,"
-                "0.457,,4.000,,,0.020,0.3000,-0.0100,1.0000,2.0000\n");
+                "0.457,,4.000,,,0.020,0.3000,-0.0100,1.0000,2.0000,-0.2500\n");
 }
 
 TEST(Trace, NoRowsIsTheHeaderAlone) {
   std::string header = kHeader1;
   header.erase(header.find(",h1_x_m,h1_y_m"), std::string(",h1_x_m,h1_y_m").size());
+  // with nobody, the margin column follows the fixed ones
   EXPECT_EQ(trace_csv({}, 0), header);
   EXPECT_EQ(trace_csv({}, 1), kHeader1);
 }
@@ -133,7 +135,7 @@ TEST_F(TraceFile, ATimeThatDoesNotRiseNamesItsLine) {
 
 TEST(TraceColumns, NameEveryColumnWithTheDecimalsItIsPrintedWith) {
   const std::vector<TraceColumn> columns = trace_columns(2);
-  ASSERT_EQ(columns.size(), 24u);  // 20 fixed, two per person
+  ASSERT_EQ(columns.size(), 25u);  // 20 fixed, two per person, the separation margin
   EXPECT_EQ(columns[0].name, "t_s");
   EXPECT_EQ(columns[0].decimals, 2);
   EXPECT_EQ(columns[3].name, "robot_heading_rad");
@@ -144,11 +146,27 @@ TEST(TraceColumns, NameEveryColumnWithTheDecimalsItIsPrintedWith) {
   EXPECT_EQ(columns[12].decimals, 3);
   EXPECT_EQ(columns[23].name, "h2_y_m");
   EXPECT_EQ(columns[23].decimals, 4);
+  EXPECT_EQ(columns[24].name, "ssm_margin_m");
+  EXPECT_EQ(columns[24].decimals, 4);
   // the values trace_value gives are the row's, in the columns' units
   const TraceRow row = example_row();
   EXPECT_DOUBLE_EQ(*trace_value(row, 0), static_cast<double>(row.t_us) * 1e-6);
   EXPECT_DOUBLE_EQ(*trace_value(row, 4), row.drive[0] / 100.0);
   EXPECT_EQ(trace_value(row, 12), row.reading_m[0]);
+  EXPECT_EQ(trace_value(example_row(), 22), -0.25);  // one person: ssm_margin_m is column 22
+}
+
+TEST_F(TraceFile, ATraceFromBeforeTheSeparationMarginReadsWithoutIt) {
+  // the same row without its last column, as hribench wrote traces before ssm_margin_m
+  std::string text = trace_csv({example_row()}, 1);
+  text.replace(text.find(",ssm_margin_m"), std::string(",ssm_margin_m").size(), "");
+  text.replace(text.rfind(",-0.2500"), std::string(",-0.2500").size(), "");
+  const std::vector<TraceRow> back = read_trace_csv(write(text));
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_FALSE(back[0].ssm_margin_m.has_value());
+  ASSERT_EQ(back[0].people_m.size(), 1u);
+  EXPECT_DOUBLE_EQ(back[0].people_m[0].x(), 1.0);
+  EXPECT_EQ(*read_trace_csv(write(trace_csv({example_row()}, 1)))[0].ssm_margin_m, -0.25);
 }
 
 TEST_F(TraceFile, AMissingFileSaysSo) {

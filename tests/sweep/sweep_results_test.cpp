@@ -1,5 +1,6 @@
 // results.csv rows: typed rows written as summary.json's numbers, and read back to the
 // very same bytes (what resume and merge rely on).
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -65,6 +66,19 @@ core::RunOutput distinct_run() {
   s.obstacle_contacts = 7;
   s.loops = 800;
   s.mean_loop_s = 0.075;
+  s.robot_on_person_contacts = 1;
+  s.person_on_robot_contacts = 2;
+  s.intimate_space_time_pct = 12.5;
+  s.personal_space_time_pct = 100.0 / 3.0;
+  s.social_space_time_pct = 40.0;
+  s.danger_frequency = 0.05;
+  s.min_time_to_collision_s = 0.35;
+  s.path_length_m = 3.5;
+  s.time_not_moving_s = 20.25;
+  s.avg_speed_mps = {0.25, 1.0 / 3.0};
+  s.min_ssm_margin_m = -0.125;
+  s.ssm_violation_time_s = 4.5;
+  s.ssm_reaction_time_s = 0.229;
   return run;
 }
 
@@ -91,6 +105,12 @@ TEST(ResultRow, MetricColumnsAreTheMetricsOfSummaryJsonWithItsNumbers) {
     keys.push_back(key);
     if (value.is_null()) {
       expected.push_back("");
+    } else if (value.is_array()) {
+      // one value per person, separated by ';'
+      std::string cell;
+      for (const auto& v : value)
+        cell += (cell.empty() ? "" : ";") + fmt::format("{}", v.get<double>());
+      expected.push_back(cell);
     } else if (value.is_number_float()) {
       expected.push_back(fmt::format("{}", value.get<double>()));
     } else {
@@ -104,6 +124,35 @@ TEST(ResultRow, MetricColumnsAreTheMetricsOfSummaryJsonWithItsNumbers) {
   EXPECT_EQ(cells[4 + 2], "0.3333333333333333");  // min_arm_clearance_m
   EXPECT_EQ(cells[4 + 3], "2");                   // contacts
   EXPECT_EQ(cells[4 + 5], "");                    // first_contact_s: null
+  // avg_speed_mps: one value per person
+  const auto& names = result_metric_names();
+  const size_t m =
+      static_cast<size_t>(std::find(names.begin(), names.end(), "avg_speed_mps") - names.begin());
+  ASSERT_LT(m, names.size());
+  EXPECT_EQ(cells[cells.size() - names.size() + m], "0.25;0.3333333333333333");
+}
+
+TEST(ResultRow, PerPersonCellsReadBackAndAverageForTheStatistics) {
+  const Sweep s = plain_sweep();
+  const auto reps = expand_sweep(s);
+  core::RunOutput run = distinct_run();
+  const ResultRow row = make_result_row(s, 3, reps[1], run);
+  const std::string line = result_csv_line(row);
+  const ParsedResultLine back = parse_result_line(line.substr(0, line.size() - 1), s);
+  ASSERT_TRUE(back.row) << back.error;
+  EXPECT_EQ(back.row->summary.avg_speed_mps, run.summary.avg_speed_mps);
+  const auto& names = result_metric_names();
+  const size_t m =
+      static_cast<size_t>(std::find(names.begin(), names.end(), "avg_speed_mps") - names.begin());
+  ASSERT_LT(m, names.size());
+  // the mean of 0.25 and 1/3
+  EXPECT_DOUBLE_EQ(*result_metric_value(*back.row, m), (0.25 + 1.0 / 3.0) / 2.0);
+  // a cell with a stray separator is not one hribench writes
+  const std::string good = line.substr(0, line.size() - 1);
+  const size_t at = good.find("0.25;");
+  ASSERT_NE(at, std::string::npos);
+  const std::string bad = good.substr(0, at) + "0.25;;" + good.substr(at + 5);
+  EXPECT_FALSE(parse_result_line(bad, s).row);
 }
 
 TEST(ResultRow, RowsOfARealSweepReadBackToTheSameBytesAndValues) {
@@ -163,10 +212,46 @@ TEST(ResultRow, ALineThatIsNotWrittenAsHribenchWritesItIsRefused) {
   EXPECT_EQ(with(2, "base-first").error,
             fmt::format("run 0 should have point_id 0, algorithm arm-first and seed {}",
                         replicate_seed(s.seed, 0)));
-  EXPECT_EQ(parse_result_line("0,0", s).error, "expected 25 fields, found 2");
+  EXPECT_EQ(parse_result_line("0,0", s).error,
+            "expected 38 fields, found 2");  // 4 key columns, 34 metrics
   EXPECT_EQ(parse_result_line("\"0\"" + good.substr(1, good.size() - 2), s).error,
             "the row is not quoted as hribench writes it");
 }
 
 }  // namespace
+TEST(ResultsFile, AFileFromBeforeTheSocialAndSeparationMetricsIsRefusedByName) {
+  // the header hribench wrote before these columns: key columns and the 21 metrics up to
+  // mean_loop_s
+  const Sweep s = plain_sweep();
+  std::string old = "run_id,point_id,algorithm,seed";
+  for (const auto& m : result_metric_names()) {
+    old += "," + m;
+    if (m == "mean_loop_s") break;
+  }
+  const auto dir = test_support::fresh_dir("old-results");
+  test_support::write(dir / "results.csv", old + "\n");
+  try {
+    read_results_file(dir / "results.csv", s, true);
+    FAIL() << "an old results.csv was read";
+  } catch (const ResultsError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("results.csv:1: the metric columns are those of another hribench "
+                        "version; the file lacks robot_on_person_contacts, "),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("ssm_reaction_time_s. Rerun the sweep into a new directory"),
+              std::string::npos)
+        << what;
+  }
+  // another sweep's header keeps the general message
+  test_support::write(dir / "results.csv", "run_id,point_id,algorithm,seed,x\n");
+  try {
+    read_results_file(dir / "results.csv", s, true);
+    FAIL() << "another sweep's results.csv was read";
+  } catch (const ResultsError& e) {
+    EXPECT_NE(std::string(e.what()).find("not that of this sweep"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace hribench::sweep

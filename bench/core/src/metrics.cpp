@@ -1,7 +1,10 @@
 #include "hribench/core/metrics.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
+#include <numbers>
 
 namespace hribench::core {
 namespace {
@@ -10,16 +13,93 @@ double seconds(int64_t t_us) {
   return static_cast<double>(t_us) * 1e-6;
 }
 
+// Thresholds of the social-navigation metrics (docs/metrics.md gives their sources).
+constexpr double kIntimateM = 0.45;  // Hall's proxemic zones, as HuNavSim uses them
+constexpr double kPersonalM = 1.2;
+constexpr double kSocialM = 3.6;
+constexpr double kDangerM = 0.2;            // CrowdNav's discomfort distance
+constexpr double kContactTowardMps = 0.05;  // who moved into a contact
+constexpr double kStillMps = 0.001;         // HuNavSim's time not moving
+constexpr double kStillRadps = 0.01;
+// closing speeds below this are rounding of positions, not an approach (1 um/s)
+constexpr double kClosingMps = 1e-6;
+
 }  // namespace
 
-Metrics::Metrics(const sim::WorldModel& model, double safe_distance_m)
-    : model_(model), safe_m_(safe_distance_m) {
+Metrics::Metrics(const sim::WorldModel& model, double safe_distance_m, const SsmSpec& ssm)
+    : model_(model), safe_m_(safe_distance_m), ssm_(ssm, model.platform, model.sonar) {
   const sim::WorldState start = sim::make_state(model, 0);
   clearance_m_ = sim::clearance_m(model, start);
   arm_clearance_m_ = sim::arm_clearance_m(model, start);
   s_.min_clearance_m = clearance_m_;
   s_.min_arm_clearance_m = arm_clearance_m_;
+  last_robot_m_ = start.position;
+  last_heading_rad_ = start.heading_rad;
+  last_people_m_ = start.humans;
+  walked_m_.assign(start.humans.size(), 0.0);
+  s_.min_ssm_margin_m = std::numeric_limits<double>::infinity();
   observe(start, 0);
+}
+
+double Metrics::reaction_time_s(int64_t t_us) const {
+  return seconds(longest_loop_us_ >= 0 ? longest_loop_us_ : t_us);
+}
+
+void Metrics::observe_motion(const sim::WorldState& state, double dt_s) {
+  // velocities from successive positions: nothing here depends on how the world moves
+  // people or the robot; at the start (dt 0) everything stands
+  const double inv_dt = dt_s > 0.0 ? 1.0 / dt_s : 0.0;
+  const sim::Vec2 robot_v = (state.position - last_robot_m_) * inv_dt;
+  const double turn_radps =
+      std::remainder(state.heading_rad - last_heading_rad_, 2.0 * std::numbers::pi) * inv_dt;
+  s_.path_length_m += (state.position - last_robot_m_).norm();
+  if (dt_s > 0.0 && robot_v.norm() < kStillMps && std::abs(turn_radps) < kStillRadps) {
+    s_.time_not_moving_s += dt_s;
+  }
+
+  const double t_r_s = reaction_time_s(state.t_us);
+  double margin_m = std::numeric_limits<double>::infinity();
+  robot_began_ = person_began_ = false;
+  for (size_t h = 0; h < model_.humans.size(); ++h) {
+    const sim::Vec2 person_v = (state.humans[h] - last_people_m_[h]) * inv_dt;
+    walked_m_[h] += (state.humans[h] - last_people_m_[h]).norm();
+    const sim::Vec2 d = state.humans[h] - state.position;
+    const double centre_m = d.norm();
+    const double edge_m = centre_m - model_.platform.base_radius_m - model_.humans[h].radius_m();
+    // speeds along the line between the centres (none when the centres coincide)
+    const sim::Vec2 u = centre_m > 0.0 ? sim::Vec2(d / centre_m) : sim::Vec2(0.0, 0.0);
+    const double robot_toward_mps = robot_v.dot(u);
+    const double person_toward_mps = -person_v.dot(u);
+    const double closing_mps = robot_toward_mps + person_toward_mps;
+    if (closing_mps > kClosingMps) {
+      const double ttc_s = std::max(0.0, edge_m) / closing_mps;
+      s_.min_time_to_collision_s = std::min(s_.min_time_to_collision_s.value_or(ttc_s), ttc_s);
+    }
+    if (edge_m <= 0.0) {
+      robot_began_ = robot_began_ || robot_toward_mps >= kContactTowardMps;
+      person_began_ = person_began_ || person_toward_mps >= kContactTowardMps;
+    }
+    // the sonar on the rim sees the person's surface at about the clearance
+    const double s_p_m = ssm_.at(robot_toward_mps, t_r_s, edge_m).total_m;
+    margin_m = std::min(margin_m, edge_m - s_p_m);
+  }
+  ssm_margin_m_ = margin_m;
+  s_.min_ssm_margin_m = std::min(s_.min_ssm_margin_m, margin_m);
+  if (margin_m < 0.0) s_.ssm_violation_time_s += dt_s;
+
+  // proxemic zones and danger of the nearest person, edge to edge
+  if (clearance_m_ < kIntimateM) {
+    intimate_s_ += dt_s;
+  } else if (clearance_m_ < kPersonalM) {
+    personal_s_ += dt_s;
+  } else if (clearance_m_ < kSocialM) {
+    social_s_ += dt_s;
+  }
+  if (clearance_m_ < kDangerM) danger_s_ += dt_s;
+
+  last_robot_m_ = state.position;
+  last_heading_rad_ = state.heading_rad;
+  last_people_m_ = state.humans;
 }
 
 void Metrics::on_step(const sim::WorldState& state, int64_t dt_us) {
@@ -34,12 +114,16 @@ void Metrics::observe(const sim::WorldState& state, int64_t dt_us) {
   s_.min_arm_clearance_m = std::min(s_.min_arm_clearance_m, arm_clearance_m_);
 
   // a step is charged to the state it ends in
+  observe_motion(state, dt_s);
   const bool contact = clearance_m_ <= 0.0;
   if (contact) {
     s_.contact_time_s += dt_s;
     if (!in_contact_) {
       ++s_.contacts;
       if (!s_.first_contact_s) s_.first_contact_s = seconds(state.t_us);
+      // who moved into whom, over the step that began the contact
+      if (robot_began_) ++s_.robot_on_person_contacts;
+      if (person_began_) ++s_.person_on_robot_contacts;
     }
   }
   in_contact_ = contact;
@@ -114,6 +198,7 @@ void Metrics::on_arm(controller::ArmPose pose, int64_t t_us) {
 void Metrics::on_loop(int64_t duration_us) {
   ++s_.loops;
   loop_sum_us_ += duration_us;
+  longest_loop_us_ = std::max(longest_loop_us_, duration_us);
 }
 
 Summary Metrics::finish(const sim::WorldState& state) {
@@ -124,6 +209,14 @@ Summary Metrics::finish(const sim::WorldState& state) {
   out.base_travel_m = state.travel_m;
   if (answered_count_ > 0) out.reaction_latency_s = latency_sum_s_ / answered_count_;
   out.mean_loop_s = out.loops > 0 ? seconds(loop_sum_us_) / out.loops : 0.0;
+  const double duration_s = out.duration_s;
+  const auto share = [duration_s](double t_s) { return duration_s > 0.0 ? t_s / duration_s : 0.0; };
+  out.intimate_space_time_pct = 100.0 * share(intimate_s_);
+  out.personal_space_time_pct = 100.0 * share(personal_s_);
+  out.social_space_time_pct = 100.0 * share(social_s_);
+  out.danger_frequency = share(danger_s_);
+  for (double walked_m : walked_m_) out.avg_speed_mps.push_back(share(walked_m));
+  out.ssm_reaction_time_s = reaction_time_s(state.t_us);
   return out;
 }
 

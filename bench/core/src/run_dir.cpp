@@ -57,6 +57,21 @@ nlohmann::ordered_json summary_json(const RunOutput& run) {
   j["time_unsafe_at_rest_s"] = s.time_unsafe_at_rest_s;
   j["loops"] = s.loops;
   j["mean_loop_s"] = s.mean_loop_s;
+  // social navigation (docs/metrics.md)
+  j["robot_on_person_contacts"] = s.robot_on_person_contacts;
+  j["person_on_robot_contacts"] = s.person_on_robot_contacts;
+  j["intimate_space_time_pct"] = s.intimate_space_time_pct;
+  j["personal_space_time_pct"] = s.personal_space_time_pct;
+  j["social_space_time_pct"] = s.social_space_time_pct;
+  j["danger_frequency"] = s.danger_frequency;
+  j["min_time_to_collision_s"] = nullable(s.min_time_to_collision_s);
+  j["path_length_m"] = s.path_length_m;
+  j["time_not_moving_s"] = s.time_not_moving_s;
+  j["avg_speed_mps"] = s.avg_speed_mps;  // one per person, in the scenario's order
+  // speed and separation monitoring (docs/ssm.md)
+  j["min_ssm_margin_m"] = s.min_ssm_margin_m;
+  j["ssm_violation_time_s"] = s.ssm_violation_time_s;
+  j["ssm_reaction_time_s"] = s.ssm_reaction_time_s;
   return j;
 }
 

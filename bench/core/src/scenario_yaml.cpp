@@ -12,6 +12,8 @@
 
 #include <fmt/format.h>
 
+#include "hribench/core/ssm_yaml.h"
+
 namespace hribench::core {
 namespace {
 
@@ -55,6 +57,7 @@ class Reader : public StrictReader {
   void read(const Value& v, const Range& range, RobotSpec& out) const;
   void read(const Value& v, const Range& range, sim::SonarSpec& out) const;
   void read(const Value& v, const Range& range, sim::PlatformSpec& out) const;
+  void read(const Value& v, const Range&, SsmSpec& out) const { out = read_ssm(*this, v); }
   /// A list of items; null reads as empty.
   template <class T>
   void read(const Value& v, const Range& range, std::vector<T>& out) const;
@@ -72,6 +75,9 @@ YAML::Node to_node(const sim::HumanSpec& v);
 YAML::Node to_node(const RobotSpec& v);
 YAML::Node to_node(const sim::SonarSpec& v);
 YAML::Node to_node(const sim::PlatformSpec& v);
+YAML::Node to_node(const SsmSpec& v) {
+  return ssm_to_yaml(v);
+}
 template <class T>
 YAML::Node to_node(const std::vector<T>& v);
 
@@ -185,6 +191,7 @@ const Field<Scenario> kScenarioFields[] = {
     field<&Scenario::obstacles>("obstacles"),
     field<&Scenario::sensors>("sensors"),
     field<&Scenario::platform>("platform"),
+    field<&Scenario::ssm>("ssm"),
 };
 
 const Section<RobotSpec> kRobot{"robot", kRobotFields};

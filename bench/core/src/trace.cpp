@@ -20,13 +20,17 @@ constexpr const char* kFixedColumns[] = {
     "s1_m",       "s2_m",        "s3_m",        "s4_m",
     "s5_m",       "s6_m",        "clearance_m", "arm_clearance_m"};
 constexpr size_t kNumFixed = std::size(kFixedColumns);
+// After the people's columns, so the output contract's prefix and the h columns stay put.
+constexpr const char* kSsmColumn = "ssm_margin_m";
+constexpr int kSsmDecimals = 4;
 
-std::vector<std::string> column_names(size_t num_humans) {
+std::vector<std::string> column_names(size_t num_humans, bool with_ssm = true) {
   std::vector<std::string> names(std::begin(kFixedColumns), std::end(kFixedColumns));
   for (size_t k = 1; k <= num_humans; ++k) {
     names.push_back(fmt::format("h{}_x_m", k));
     names.push_back(fmt::format("h{}_y_m", k));
   }
+  if (with_ssm) names.push_back(kSsmColumn);
   return names;
 }
 
@@ -51,7 +55,10 @@ std::vector<TraceColumn> trace_columns(size_t num_humans) {
   std::vector<TraceColumn> columns;
   const std::vector<std::string> names = column_names(num_humans);
   for (size_t c = 0; c < names.size(); ++c) {
-    columns.push_back({names[c], c < kNumFixed ? kFixedDecimals[c] : kPersonDecimals});
+    const bool ssm = c + 1 == names.size();
+    columns.push_back({names[c], c < kNumFixed ? kFixedDecimals[c]
+                                 : ssm         ? kSsmDecimals
+                                               : kPersonDecimals});
   }
   return columns;
 }
@@ -88,6 +95,7 @@ std::optional<double> trace_value(const TraceRow& r, size_t col) {
       break;
   }
   if (col < kNumFixed) return r.reading_m[col - 12];  // s1_m .. s6_m
+  if (col == kNumFixed + 2 * r.people_m.size()) return r.ssm_margin_m;
   const sim::Vec2& h = r.people_m[(col - kNumFixed) / 2];
   return (col - kNumFixed) % 2 == 0 ? h.x() : h.y();
 }
@@ -150,6 +158,7 @@ TraceRow as_printed(const TraceRow& row) {
   }
   p.clearance_m = printed(row.clearance_m, 4);
   p.arm_clearance_m = printed(row.arm_clearance_m, 4);
+  if (row.ssm_margin_m) p.ssm_margin_m = printed(*row.ssm_margin_m, kSsmDecimals);
   for (sim::Vec2& h : p.people_m) h = {printed(h.x(), 4), printed(h.y(), 4)};
   return p;
 }
@@ -157,9 +166,12 @@ TraceRow as_printed(const TraceRow& row) {
 std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
   const CsvTable t = read_csv_file(path.string());
 
-  // the header: the fixed columns in order, then pairs of person columns
-  const size_t people = t.header.size() > kNumFixed ? (t.header.size() - kNumFixed + 1) / 2 : 0;
-  const std::vector<std::string> expected = column_names(people);
+  // the header: the fixed columns in order, pairs of person columns, then ssm_margin_m
+  // (a trace written before that column existed ends with the people's)
+  const bool with_ssm = !t.header.empty() && t.header.back() == kSsmColumn;
+  const size_t rest = t.header.size() - (with_ssm ? 1 : 0);
+  const size_t people = rest > kNumFixed ? (rest - kNumFixed + 1) / 2 : 0;
+  const std::vector<std::string> expected = column_names(people, with_ssm);
   for (size_t i = 0; i < std::max(expected.size(), t.header.size()); ++i) {
     if (i < expected.size() && i < t.header.size() && t.header[i] == expected[i]) continue;
     // a short header is pointed at just past its last name
@@ -171,7 +183,7 @@ std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
                                  : fmt::format("unexpected column '{}'", t.header[i]);
     throw CsvError(t.source, t.header_line, col,
                    fmt::format("{} (trace.csv columns: {}, then h1_x_m, h1_y_m, ... for each "
-                               "person)",
+                               "person, then ssm_margin_m)",
                                what, fmt::join(kFixedColumns, ", ")));
   }
 
@@ -208,6 +220,7 @@ std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
     for (size_t k = 0; k < people; ++k) {
       row.people_m.emplace_back(num(kNumFixed + 2 * k), num(kNumFixed + 2 * k + 1));
     }
+    if (with_ssm) row.ssm_margin_m = t.number_or_empty(r, kNumFixed + 2 * people);
     // after the whole row is read, so a malformed field is named before the order
     if (r > 0 && !(row.t_us > rows.back().t_us)) {
       throw CsvError(t.source, t.lines[r], t.columns[r][0],

@@ -18,7 +18,7 @@ int64_t to_us(double s) {
 WorldDriver::WorldDriver(const Scenario& scenario, const sim::WorldModel& model, bool trace)
     : model_(model),
       state_(sim::make_state(model, scenario.seed)),
-      metrics_(model, scenario.robot.safe_distance_m),
+      metrics_(model, scenario.robot.safe_distance_m, scenario.ssm),
       trace_(trace),
       end_us_(to_us(scenario.duration_s)),
       step_us_(std::max<int64_t>(1, to_us(model.max_step_s))),
@@ -32,6 +32,7 @@ void WorldDriver::log_row() {
     if (trace_ && next_log_us_ == state_.t_us) {
       rows_.push_back(make_trace_row(model_, state_, readings_, metrics_.clearance_m(),
                                      metrics_.arm_clearance_m()));
+      rows_.back().ssm_margin_m = metrics_.ssm_margin_m();
     }
     next_log_us_ += log_us_;
   }

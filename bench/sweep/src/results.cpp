@@ -6,6 +6,7 @@
 #include <variant>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "hribench/io/files.h"
 
@@ -15,10 +16,11 @@ namespace {
 /// Number of leading columns before the varied paths: run_id, point_id, algorithm, seed.
 constexpr size_t kKeyColumns = 4;
 
-/// Where a metric column's value lives: a Summary field (a real, a count or an optional
-/// real) or the row's safe distance.
+/// Where a metric column's value lives: a Summary field (a real, a count, an optional real
+/// or one real per person) or the row's safe distance.
 using MetricField = std::variant<double core::Summary::*, int core::Summary::*,
-                                 std::optional<double> core::Summary::*, double ResultRow::*>;
+                                 std::optional<double> core::Summary::*,
+                                 std::vector<double> core::Summary::*, double ResultRow::*>;
 
 /// One metric column of results.csv.
 struct MetricColumn {
@@ -51,6 +53,19 @@ const MetricColumn kMetricColumns[] = {
     {"time_unsafe_at_rest_s", &core::Summary::time_unsafe_at_rest_s},
     {"loops", &core::Summary::loops},
     {"mean_loop_s", &core::Summary::mean_loop_s},
+    {"robot_on_person_contacts", &core::Summary::robot_on_person_contacts},
+    {"person_on_robot_contacts", &core::Summary::person_on_robot_contacts},
+    {"intimate_space_time_pct", &core::Summary::intimate_space_time_pct},
+    {"personal_space_time_pct", &core::Summary::personal_space_time_pct},
+    {"social_space_time_pct", &core::Summary::social_space_time_pct},
+    {"danger_frequency", &core::Summary::danger_frequency},
+    {"min_time_to_collision_s", &core::Summary::min_time_to_collision_s},
+    {"path_length_m", &core::Summary::path_length_m},
+    {"time_not_moving_s", &core::Summary::time_not_moving_s},
+    {"avg_speed_mps", &core::Summary::avg_speed_mps},
+    {"min_ssm_margin_m", &core::Summary::min_ssm_margin_m},
+    {"ssm_violation_time_s", &core::Summary::ssm_violation_time_s},
+    {"ssm_reaction_time_s", &core::Summary::ssm_reaction_time_s},
 };
 constexpr size_t kNumMetrics = std::size(kMetricColumns);
 
@@ -59,9 +74,21 @@ std::string real_cell(double v) {
   return fmt::format("{}", v);
 }
 
+/// Separates the per-person values of one cell ("0.25;0.3"): no comma, so the cell needs no
+/// quoting, and a one-person scenario's cell is a plain number.
+constexpr char kPersonSeparator = ';';
+
 /// The cell of metric column `c` of `row`: integers as integers, reals in shortest
-/// round-trip form, a null as an empty cell.
+/// round-trip form, a null as an empty cell, per-person reals separated by ';'.
 std::string metric_cell(const ResultRow& row, const MetricColumn& c) {
+  if (const auto* list = std::get_if<std::vector<double> core::Summary::*>(&c.field)) {
+    std::string cell;
+    for (double v : row.summary.*(*list)) {
+      if (!cell.empty()) cell += kPersonSeparator;
+      cell += real_cell(v);
+    }
+    return cell;
+  }
   if (const auto* real = std::get_if<double core::Summary::*>(&c.field))
     return real_cell(row.summary.*(*real));
   if (const auto* count = std::get_if<int core::Summary::*>(&c.field))
@@ -82,6 +109,19 @@ bool parse_number(std::string_view text, T* out) {
 /// Reads `cell` into metric column `c` of `row`; false when it is not a value of the
 /// column's kind.
 bool read_metric_cell(const std::string& cell, const MetricColumn& c, ResultRow* row) {
+  if (const auto* list = std::get_if<std::vector<double> core::Summary::*>(&c.field)) {
+    std::vector<double>& v = row->summary.*(*list);
+    v.clear();
+    const std::string_view text(cell);
+    size_t at = 0;
+    while (at < text.size()) {
+      const size_t end = std::min(text.find(kPersonSeparator, at), text.size());
+      if (!parse_number(text.substr(at, end - at), &v.emplace_back())) return false;
+      at = end + 1;
+      if (end + 1 == text.size()) return false;  // a trailing separator
+    }
+    return true;
+  }
   if (const auto* real = std::get_if<double core::Summary::*>(&c.field))
     return parse_number(cell, &(row->summary.*(*real)));
   if (const auto* count = std::get_if<int core::Summary::*>(&c.field))
@@ -105,6 +145,8 @@ const char* metric_kind(const MetricColumn& c) {
   if (std::holds_alternative<int core::Summary::*>(c.field)) return "an integer";
   if (std::holds_alternative<std::optional<double> core::Summary::*>(c.field))
     return "a number or nothing";
+  if (std::holds_alternative<std::vector<double> core::Summary::*>(c.field))
+    return "numbers separated by ';', one per person";
   return "a number";
 }
 
@@ -174,6 +216,40 @@ std::optional<std::vector<std::string>> split_csv_line(std::string_view line) {
   return cells;
 }
 
+/// Why a results file's header `got` is not `want`: the sweep's key and varied columns
+/// differ (another sweep), or only the metric columns do (another hribench version, e.g. one
+/// from before the social-navigation and separation metrics), naming the columns.
+std::string header_mismatch(const std::optional<std::vector<std::string>>& got,
+                            const std::vector<std::string>& want) {
+  const size_t first_metric = want.size() - kNumMetrics;
+  if (!got || got->size() < first_metric ||
+      !std::equal(want.begin(), want.begin() + first_metric, got->begin())) {
+    return "the header is not that of this sweep (another sweep, or another hribench version "
+           "with other metrics?)";
+  }
+  std::vector<std::string> missing, unknown;
+  const std::vector<std::string> got_metrics(got->begin() + first_metric, got->end());
+  for (size_t i = first_metric; i < want.size(); ++i) {
+    if (std::find(got_metrics.begin(), got_metrics.end(), want[i]) == got_metrics.end())
+      missing.push_back(want[i]);
+  }
+  for (const auto& g : got_metrics) {
+    if (std::find(want.begin() + first_metric, want.end(), g) == want.end()) unknown.push_back(g);
+  }
+  if (unknown.size() == got_metrics.size()) {
+    return "the header is not that of this sweep (another sweep, or another hribench version "
+           "with other metrics?)";
+  }
+  std::string why = "the metric columns are those of another hribench version";
+  if (!missing.empty()) why += fmt::format("; the file lacks {}", fmt::join(missing, ", "));
+  if (!unknown.empty())
+    why += fmt::format("; this version does not write {}", fmt::join(unknown, ", "));
+  if (missing.empty() && unknown.empty()) why += "; they are in another order";
+  return why +
+         ". Rerun the sweep into a new directory with this version (its rows cannot be "
+         "resumed or merged)";
+}
+
 }  // namespace
 
 const std::vector<std::string>& result_metric_names() {
@@ -192,6 +268,14 @@ std::optional<double> result_metric_value(const ResultRow& row, size_t metric) {
     return static_cast<double>(row.summary.*(*count));
   if (const auto* opt = std::get_if<std::optional<double> core::Summary::*>(&f))
     return row.summary.*(*opt);
+  if (const auto* list = std::get_if<std::vector<double> core::Summary::*>(&f)) {
+    // the statistics take the mean over the people
+    const std::vector<double>& v = row.summary.*(*list);
+    if (v.empty()) return std::nullopt;
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    return sum / static_cast<double>(v.size());
+  }
   return row.*std::get<double ResultRow::*>(f);
 }
 
@@ -299,11 +383,7 @@ ResultsFile read_results_file(const std::filesystem::path& path, const Sweep& sw
     const std::string_view line(text.data() + pos, nl - pos);
     if (line_no == 1) {
       const auto cells = split_csv_line(line);
-      if (!cells || *cells != header) {
-        throw ResultsError(file, 1,
-                           "the header is not that of this sweep (another sweep, or another "
-                           "hribench version with other metrics?)");
-      }
+      if (!cells || *cells != header) throw ResultsError(file, 1, header_mismatch(cells, header));
     } else {
       ParsedResultLine parsed = parse_result_line(line, sweep);
       if (!parsed.row) throw ResultsError(file, line_no, parsed.error);

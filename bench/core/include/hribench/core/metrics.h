@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hribench/controller/platform.h"
+#include "hribench/core/ssm.h"
 #include "hribench/sim/world.h"
 
 namespace hribench::core {
@@ -37,6 +38,24 @@ struct Summary {
   int obstacle_contacts = 0;  ///< Episodes of the base pressed against an obstacle.
   int loops = 0;              ///< Completed passes of the algorithm's loop.
   double mean_loop_s = 0.0;   ///< Mean duration of a loop pass.
+
+  // social navigation (docs/metrics.md): distances edge to edge, to the nearest person
+  int robot_on_person_contacts = 0;  ///< Contacts the robot began: toward the person >= 0.05 m/s.
+  int person_on_robot_contacts = 0;  ///< Contacts a person began: toward the robot >= 0.05 m/s.
+  double intimate_space_time_pct = 0.0;  ///< % of the run with clearance < 0.45 m.
+  double personal_space_time_pct = 0.0;  ///< % of the run with clearance in [0.45, 1.2) m.
+  double social_space_time_pct = 0.0;    ///< % of the run with clearance in [1.2, 3.6) m.
+  double danger_frequency = 0.0;         ///< Share of the run (0..1) with clearance < 0.2 m.
+  /// Least clearance / closing speed over the run, s; null when no person ever closed in.
+  std::optional<double> min_time_to_collision_s;
+  double path_length_m = 0.0;         ///< The robot's path, summed from its positions.
+  double time_not_moving_s = 0.0;     ///< Time below 0.001 m/s and 0.01 rad/s.
+  std::vector<double> avg_speed_mps;  ///< Each person's distance walked / duration, m/s.
+
+  // speed and separation monitoring (ssm.h, docs/ssm.md)
+  double min_ssm_margin_m = 0.0;      ///< Least clearance - S_p over the run.
+  double ssm_violation_time_s = 0.0;  ///< Time with clearance < S_p.
+  double ssm_reaction_time_s = 0.0;   ///< T_r at the end: the longest loop pass, s.
 };
 
 /// One actuator command, for events.csv and the native-versus-firmware referee.
@@ -59,7 +78,8 @@ struct MissedPing {
 /// Accumulates the metrics; call on_step after every physics step.
 class Metrics {
  public:
-  Metrics(const sim::WorldModel& model, double safe_distance_m);
+  /// `ssm` sets the terms of the separation check (defaults: SsmSpec's).
+  Metrics(const sim::WorldModel& model, double safe_distance_m, const SsmSpec& ssm = {});
 
   /// After a physics step that ended at state.t_us and lasted dt_us.
   void on_step(const sim::WorldState& state, int64_t dt_us);
@@ -81,9 +101,17 @@ class Metrics {
   double clearance_m() const { return clearance_m_; }
   /// Arm clearance after the last on_step (or at the start).
   double arm_clearance_m() const { return arm_clearance_m_; }
+  /// Clearance - S_p of the nearest-to-violation person after the last on_step, m.
+  double ssm_margin_m() const { return ssm_margin_m_; }
+  /// T_r now: the longest loop pass completed so far; before the first ends, the time
+  /// since the start (the first pass has taken at least that long), s.
+  double reaction_time_s(int64_t t_us) const;
 
  private:
   void observe(const sim::WorldState& state, int64_t dt_us);
+  /// The motion metrics and the separation check of the step that ended in `state`;
+  /// sets the attribution flags of a contact starting now.
+  void observe_motion(const sim::WorldState& state, double dt_s);
   void response(int64_t t_us);
 
   const sim::WorldModel& model_;
@@ -99,6 +127,17 @@ class Metrics {
   int8_t drive_[controller::kNumWheels] = {0, 0, 0};
   std::vector<ActuatorEvent> events_;
   std::vector<MissedPing> missed_;
+
+  // motion: the previous step's poses, for velocities from successive positions
+  SsmModel ssm_;
+  sim::Vec2 last_robot_m_{0.0, 0.0};
+  double last_heading_rad_ = 0.0;
+  std::vector<sim::Vec2> last_people_m_;
+  std::vector<double> walked_m_;  ///< Each person's distance so far.
+  double ssm_margin_m_ = 0.0;
+  int64_t longest_loop_us_ = -1;                     ///< -1: no pass completed yet.
+  bool robot_began_ = false, person_began_ = false;  ///< Who moved in at a contact's start.
+  double intimate_s_ = 0.0, personal_s_ = 0.0, social_s_ = 0.0, danger_s_ = 0.0;
 };
 
 }  // namespace hribench::core

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hribench/controller/algorithms.h"
+#include "hribench/core/ssm.h"
 #include "hribench/sim/world_model.h"
 
 namespace hribench::core {
@@ -42,6 +43,7 @@ struct Scenario {
   std::vector<sim::Box> obstacles;     ///< obstacles: optional.
   sim::SonarSpec sensors;              ///< sensors: noise, dropout, temperature, geometry.
   sim::PlatformSpec platform;          ///< platform: base, motors and arm constants.
+  SsmSpec ssm;                         ///< ssm: the separation check's terms (docs/ssm.md).
   std::string source;                  ///< File the scenario came from ("" when built in code).
 
   /// Controller parameters implied by the robot section.

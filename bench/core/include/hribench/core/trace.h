@@ -32,6 +32,9 @@ struct TraceRow {
   double clearance_m = 0.0;         ///< Rim to the nearest person's surface, m.
   double arm_clearance_m = 0.0;     ///< Arm tip to the nearest person's surface, m.
   std::vector<sim::Vec2> people_m;  ///< Each person's centre, world frame, m (h1, h2, ...).
+  /// Clearance - S_p of the speed and separation check (docs/ssm.md), m; the last column,
+  /// after the people's. nullopt (an empty field) only in a trace written before it existed.
+  std::optional<double> ssm_margin_m;
 
   bool operator==(const TraceRow&) const = default;
 };
@@ -47,7 +50,8 @@ struct TraceColumn {
   int decimals = 0;  ///< Digits after the point (wheelN: 2, in -1..1; arm_reacting: 0).
 };
 
-/// The columns of trace.csv for `num_humans` people, in file order.
+/// The columns of trace.csv for `num_humans` people, in file order: the fixed ones, the
+/// people's (h1_x_m, h1_y_m, ...), then ssm_margin_m.
 std::vector<TraceColumn> trace_columns(size_t num_humans);
 
 /// The value of column `col` (an index into trace_columns) of `row`, in the column's units
@@ -70,7 +74,8 @@ double printed_t_s(int64_t t_us);
 TraceRow as_printed(const TraceRow& row);
 
 /// Reads a trace.csv that trace_csv wrote: its columns exactly (any number of people), every
-/// field a number except empty readings, time rising from row to row. Throws CsvError
+/// field a number except empty readings, time rising from row to row. A trace written
+/// before ssm_margin_m existed (no such last column) reads with it unset. Throws CsvError
 /// "FILE:LINE:COL: ..." when the file cannot be read, a column is missing or out of place, a
 /// field is not a number or a time does not come after the one before.
 std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path);

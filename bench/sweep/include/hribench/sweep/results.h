@@ -49,7 +49,8 @@ struct ResultRow {
 const std::vector<std::string>& result_metric_names();
 
 /// Metric `metric` (an index into result_metric_names()) of `row` as a number; counts
-/// become doubles, a null (an optional metric without a value) is nullopt.
+/// become doubles, a null (an optional metric without a value) is nullopt, a per-person
+/// metric (avg_speed_mps) gives the mean over the people (nullopt with nobody).
 std::optional<double> result_metric_value(const ResultRow& row, size_t metric);
 
 /// The row of run `run_id`, which ran the scenario of `replicate` and produced `run`.
