@@ -151,7 +151,8 @@ TEST(ResultRow, PerPersonCellsReadBackAndAverageForTheStatistics) {
   const std::string good = line.substr(0, line.size() - 1);
   const size_t at = good.find("0.25;");
   ASSERT_NE(at, std::string::npos);
-  const std::string bad = good.substr(0, at) + "0.25;;" + good.substr(at + 5);
+  std::string bad = good.substr(0, at);
+  bad.append("0.25;;").append(good, at + 5);
   EXPECT_FALSE(parse_result_line(bad, s).row);
 }
 
@@ -225,7 +226,8 @@ TEST(ResultsFile, AFileFromBeforeTheSocialAndSeparationMetricsIsRefusedByName) {
   const Sweep s = plain_sweep();
   std::string old = "run_id,point_id,algorithm,seed";
   for (const auto& m : result_metric_names()) {
-    old += "," + m;
+    old += ',';
+    old += m;
     if (m == "mean_loop_s") break;
   }
   const auto dir = test_support::fresh_dir("old-results");
