@@ -181,8 +181,7 @@ class Harness {
     }
     // the module fires at the trigger's falling edge: the world decides the echo now
     catch_up();
-    ping_ = sim::ping(model_, world_.state(), k);
-    world_.metrics().on_ping(ping_, k, world_.now_us());
+    ping_ = world_.ping(k);  // the world, then the sonar faults in force
     ++stats_.pings;
     const uint64_t rise_cycles = sonar_.start_echo(k, model_.sonar.burst_s, ping_.echo_us);
     avr_cycle_timer_register(avr_.get(), rise_cycles, &Harness::on_echo_rise, this);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Dense>
+
 namespace hribench::sim {
 namespace {
 
@@ -31,6 +33,26 @@ Twist body_twist(const WheelSpeeds& wheels, double wheel_radius_m) {
   const auto& d = wheel_directions();
   const Eigen::Vector2d v = (2.0 / 3.0) * (d * wheels);
   return {v.x(), v.y(), wheels.sum() / (3.0 * wheel_radius_m)};
+}
+
+Twist constrained_twist(const WheelSpeeds& wheels, const std::array<bool, 3>& driven,
+                        double wheel_radius_m) {
+  const auto& d = wheel_directions();
+  // rows of the forward model in z = (vx, vy, R w): v_i = [d_ix, d_iy, 1] . z
+  Eigen::Matrix<double, 3, 3> a = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (!driven[i]) continue;
+    a.row(n) << d(0, i), d(1, i), 1.0;
+    v[n] = wheels[i];
+    ++n;
+  }
+  if (n == 0) return Twist::Zero();
+  // least-norm solution z = A^T (A A^T)^-1 v over the n driven rows
+  const Eigen::MatrixXd an = a.topRows(n);
+  const Eigen::VectorXd z = an.transpose() * (an * an.transpose()).inverse() * v.head(n);
+  return {z[0], z[1], z[2] / wheel_radius_m};
 }
 
 Twist paper_eq1_twist(const WheelSpeeds& wheels, double wheel_radius_m) {

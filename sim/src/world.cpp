@@ -49,7 +49,8 @@ Vec2 to_world(const WorldState& s, double heading_rad, const Vec2& v) {
     m.cos_heading = std::cos(heading_rad);
     m.sin_heading = std::sin(heading_rad);
   }
-  return {m.cos_heading * v.x() - m.sin_heading * v.y(), m.sin_heading * v.x() + m.cos_heading * v.y()};
+  return {m.cos_heading * v.x() - m.sin_heading * v.y(),
+          m.sin_heading * v.x() + m.cos_heading * v.y()};
 }
 
 }  // namespace
@@ -62,8 +63,32 @@ void step(const WorldModel& model, WorldState& s, int64_t dt_us) {
   const double full_mps = wheel_speed_for_top_speed(p.top_speed_mps);
   WheelSpeeds mean_mps = s.wheel_mps;
   for (int i = 0; i < controller::kNumWheels; ++i) {
-    const double target = full_mps * s.drive[i] / controller::kFullDrive;
+    double target = full_mps * s.drive[i] / controller::kFullDrive;
+    if (s.faults.any) {
+      target *= s.faults.drive_gain[i];
+      // a locked wheel stands; a free one is set from the base's motion below
+      if (s.faults.wheel[i] != ActuatorFaults::Wheel::kDriven) target = s.wheel_mps[i] = 0.0;
+    }
     if (s.wheel_mps[i] != target) mean_mps[i] = lag(s.wheel_mps[i], target, dt_s, p);
+  }
+  if (s.faults.any) {
+    // a locked wheel's rollers still let it slide sideways, so it only holds its own
+    // direction to zero speed (v_i = 0); a free wheel imposes nothing and turns with the
+    // base (docs/faults.md)
+    std::array<bool, controller::kNumWheels> driven{};
+    bool any_free = false;
+    for (int i = 0; i < controller::kNumWheels; ++i) {
+      driven[i] = s.faults.wheel[i] != ActuatorFaults::Wheel::kFree;
+      if (s.faults.wheel[i] == ActuatorFaults::Wheel::kLocked) mean_mps[i] = 0.0;
+      any_free = any_free || !driven[i];
+    }
+    if (any_free) {
+      const WheelSpeeds rolled =
+          wheel_speeds(constrained_twist(mean_mps, driven, p.wheel_radius_m), p.wheel_radius_m);
+      for (int i = 0; i < controller::kNumWheels; ++i) {
+        if (!driven[i]) mean_mps[i] = s.wheel_mps[i] = rolled[i];
+      }
+    }
   }
 
   // base pose: midpoint heading, so a turning base follows its arc to second order
@@ -84,8 +109,19 @@ void step(const WorldModel& model, WorldState& s, int64_t dt_us) {
 
   // servos
   const double servo_step_deg = p.servo_speed_dps * dt_s;
-  s.servo1_deg = slew(s.servo1_deg, s.servo1_cmd_deg, servo_step_deg);
-  s.servo2_deg = slew(s.servo2_deg, s.servo2_cmd_deg, servo_step_deg);
+  if (!s.faults.any) {
+    s.servo1_deg = slew(s.servo1_deg, s.servo1_cmd_deg, servo_step_deg);
+    s.servo2_deg = slew(s.servo2_deg, s.servo2_cmd_deg, servo_step_deg);
+  } else {
+    // a jammed servo holds its angle; a slow one slews at its own rate
+    double* at[2] = {&s.servo1_deg, &s.servo2_deg};
+    const double cmd[2] = {s.servo1_cmd_deg, s.servo2_cmd_deg};
+    for (int j = 0; j < 2; ++j) {
+      if (s.faults.servo_jammed[j]) continue;
+      const double dps = s.faults.servo_speed_dps[j];
+      *at[j] = slew(*at[j], cmd[j], dps > 0.0 ? dps * dt_s : servo_step_deg);
+    }
+  }
 
   // people
   s.t_us += dt_us;

@@ -13,8 +13,7 @@ uint32_t NativeBoard::ping_echo_us(uint8_t sensor) {
   // echo when the echo line falls, after the burst and the round trip
   const int64_t trigger_us = std::llround(world_.model().sonar.trigger_s * 1e6);
   advance(costs_.ping_setup_us + trigger_us);
-  const sim::Ping p = sim::ping(world_.model(), world_.state(), sensor);
-  world_.metrics().on_ping(p, sensor, world_.now_us());
+  const sim::Ping p = world_.ping(sensor);
   advance(p.duration_us - trigger_us);
   world_.set_reading(sensor, p.range_m);
   advance(p.range_m ? costs_.ping_finish_echo_us : costs_.ping_finish_us);

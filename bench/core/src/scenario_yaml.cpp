@@ -12,6 +12,8 @@
 
 #include <fmt/format.h>
 
+#include "hribench/core/faults_yaml.h"
+
 namespace hribench::core {
 namespace {
 
@@ -55,6 +57,9 @@ class Reader : public StrictReader {
   void read(const Value& v, const Range& range, RobotSpec& out) const;
   void read(const Value& v, const Range& range, sim::SonarSpec& out) const;
   void read(const Value& v, const Range& range, sim::PlatformSpec& out) const;
+  void read(const Value& v, const Range&, std::vector<FaultSpec>& out) const {
+    out = read_faults(*this, v);
+  }
   /// A list of items; null reads as empty.
   template <class T>
   void read(const Value& v, const Range& range, std::vector<T>& out) const;
@@ -72,6 +77,9 @@ YAML::Node to_node(const sim::HumanSpec& v);
 YAML::Node to_node(const RobotSpec& v);
 YAML::Node to_node(const sim::SonarSpec& v);
 YAML::Node to_node(const sim::PlatformSpec& v);
+YAML::Node to_node(const std::vector<FaultSpec>& v) {
+  return faults_to_yaml(v);
+}
 template <class T>
 YAML::Node to_node(const std::vector<T>& v);
 
@@ -185,6 +193,7 @@ const Field<Scenario> kScenarioFields[] = {
     field<&Scenario::obstacles>("obstacles"),
     field<&Scenario::sensors>("sensors"),
     field<&Scenario::platform>("platform"),
+    field<&Scenario::faults>("faults"),
 };
 
 const Section<RobotSpec> kRobot{"robot", kRobotFields};
@@ -420,6 +429,7 @@ void check_rules(const Reader& r, const YAML::Node& root, const Scenario& s) {
                        format_number(s.platform.footprint_radius_m),
                        format_number(s.platform.arm_length_m)));
   }
+  check_faults(r, locate(root, "faults"), s.faults, s.duration_s);
   // starts must be free of obstacles; people may overlap the robot (the run records contact)
   check_free(r, s, root, locate(root, "robot", {"start"}), "the robot", s.robot.start,
              s.platform.base_radius_m);
@@ -461,7 +471,9 @@ Scenario load_scenario_file(const std::string& path) {
 }
 
 YAML::Node scenario_to_yaml(const Scenario& scenario) {
-  return write_fields(kScenario, scenario);
+  YAML::Node node = write_fields(kScenario, scenario);
+  if (scenario.faults.empty()) node.remove("faults");  // a healthy robot's file is unchanged
+  return node;
 }
 
 std::string scenario_to_yaml_text(const Scenario& scenario) {

@@ -19,6 +19,7 @@ WorldDriver::WorldDriver(const Scenario& scenario, const sim::WorldModel& model,
     : model_(model),
       state_(sim::make_state(model, scenario.seed)),
       metrics_(model, scenario.robot.safe_distance_m),
+      faults_(scenario.faults),
       trace_(trace),
       end_us_(to_us(scenario.duration_s)),
       step_us_(std::max<int64_t>(1, to_us(model.max_step_s))),
@@ -32,6 +33,7 @@ void WorldDriver::log_row() {
     if (trace_ && next_log_us_ == state_.t_us) {
       rows_.push_back(make_trace_row(model_, state_, readings_, metrics_.clearance_m(),
                                      metrics_.arm_clearance_m()));
+      if (!faults_.empty()) rows_.back().faults = faults_.active_names(state_.t_us);
     }
     next_log_us_ += log_us_;
   }
@@ -43,10 +45,21 @@ void WorldDriver::advance_to(int64_t t_us) {
     const int64_t grid = (state_.t_us / step_us_ + 1) * step_us_;
     const int64_t next = std::min({t_us, grid, next_log_us_});
     const int64_t dt = next - state_.t_us;
+    if (!faults_.empty()) {
+      if (faults_.has_actuator_faults()) faults_.apply_actuators(state_);
+      faults_.on_step(state_.t_us, dt);
+    }
     sim::step(model_, state_, dt);
     metrics_.on_step(state_, dt);
     if (state_.t_us >= next_log_us_) log_row();
   }
+}
+
+sim::Ping WorldDriver::ping(int k) {
+  sim::Ping p = sim::ping(model_, state_, k);
+  faults_.on_ping(model_, state_, k, state_.t_us, p);
+  metrics_.on_ping(p, k, state_.t_us);
+  return p;
 }
 
 void WorldDriver::command_wheels(const int8_t drive[controller::kNumWheels]) {
@@ -74,6 +87,8 @@ RunOutput WorldDriver::finish(const Scenario& scenario) {
   out.num_humans = model_.humans.size();
   out.events = metrics_.events();
   out.missed_pings = metrics_.missed_pings();
+  out.faults = faults_.specs();
+  out.fault_active_s = faults_.active_s();
   return out;
 }
 

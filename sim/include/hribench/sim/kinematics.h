@@ -8,7 +8,10 @@
 #ifndef HRIBENCH_SIM_KINEMATICS_H_
 #define HRIBENCH_SIM_KINEMATICS_H_
 
+#include <array>
+
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include "hribench/controller/platform.h"
 
@@ -27,6 +30,13 @@ WheelSpeeds wheel_speeds(const Twist& twist, double wheel_radius_m);
 
 /// Body twist from wheel speeds (the consistent 2/3 inverse).
 Twist body_twist(const WheelSpeeds& wheels, double wheel_radius_m);
+
+/// Body twist when only the wheels with driven[i] set impose their speed and the others
+/// turn freely (a motor that is off): of all twists that give the driven wheels their
+/// speeds, the one of least norm in (vx, vy, R w), i.e. the base moves no more than the
+/// driven wheels make it. With all three driven it is body_twist; with none, zero.
+Twist constrained_twist(const WheelSpeeds& wheels, const std::array<bool, 3>& driven,
+                        double wheel_radius_m);
 
 /// The paper's eq. (1) as printed, with 1/3 on every row. Kept only to show, in a test,
 /// that it is not the inverse of the wheel model.

@@ -16,6 +16,21 @@
 
 namespace hribench::sim {
 
+/// Actuator faults in force, set by the bench's fault layer (bench/core faults.h) before a
+/// step; all healthy by default, and a healthy state takes the same arithmetic as before.
+struct ActuatorFaults {
+  /// How a wheel's motor acts: driven (healthy), free (motor off: the wheel turns with
+  /// the base) or locked (stalled: the wheel cannot turn along its drive direction).
+  enum class Wheel : uint8_t { kDriven, kFree, kLocked };
+  std::array<Wheel, controller::kNumWheels> wheel{};  ///< Per wheel, 0-based.
+  /// Commanded speed multiplier per wheel: a weak motor's factor, -1 when reversed.
+  std::array<double, controller::kNumWheels> drive_gain{1.0, 1.0, 1.0};
+  std::array<bool, 2> servo_jammed{};       ///< A jammed servo holds its angle.
+  std::array<double, 2> servo_speed_dps{};  ///< > 0: a slow servo's slew rate, deg/s.
+  /// Whether anything is faulted (the fast path of step skips the fault code otherwise).
+  bool any = false;
+};
+
 /// Everything that changes during a run. Made by make_state, advanced by step.
 struct WorldState {
   int64_t t_us = 0;                                           ///< Simulated time since start, us.
@@ -30,6 +45,7 @@ struct WorldState {
   bool blocked = false;            ///< The last step was stopped by an obstacle.
   double travel_m = 0.0;           ///< Path length of the robot so far.
   std::mt19937_64 rng;             ///< The run's one random stream (sensor noise, dropout).
+  ActuatorFaults faults;           ///< Motor and servo faults in force (none by default).
 
   /// Memo of trigonometry that only changes when the servos or the heading do (most
   /// steps): the arm tip in the robot frame and the heading's cosine and sine. Keyed by

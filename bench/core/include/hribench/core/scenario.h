@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hribench/controller/algorithms.h"
+#include "hribench/core/faults.h"
 #include "hribench/sim/world_model.h"
 
 namespace hribench::core {
@@ -42,6 +43,7 @@ struct Scenario {
   std::vector<sim::Box> obstacles;     ///< obstacles: optional.
   sim::SonarSpec sensors;              ///< sensors: noise, dropout, temperature, geometry.
   sim::PlatformSpec platform;          ///< platform: base, motors and arm constants.
+  std::vector<FaultSpec> faults;       ///< faults: hardware faults and their windows (none).
   std::string source;                  ///< File the scenario came from ("" when built in code).
 
   /// Controller parameters implied by the robot section.

@@ -32,6 +32,8 @@ struct TraceRow {
   double clearance_m = 0.0;         ///< Rim to the nearest person's surface, m.
   double arm_clearance_m = 0.0;     ///< Arm tip to the nearest person's surface, m.
   std::vector<sim::Vec2> people_m;  ///< Each person's centre, world frame, m (h1, h2, ...).
+  /// The faults in force, '+'-joined names ("sonar[1].off+motor[2].stall"); "" for none.
+  std::string faults;
 
   bool operator==(const TraceRow&) const = default;
 };

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hribench/core/faults.h"
 #include "hribench/core/metrics.h"
 #include "hribench/core/scenario.h"
 #include "hribench/core/trace.h"
@@ -28,6 +29,8 @@ struct RunOutput {
   size_t num_humans = 0;        ///< People in the scenario: trace.csv's h columns.
   std::vector<ActuatorEvent> events;
   std::vector<MissedPing> missed_pings;  ///< Pings that missed a person inside the safe distance.
+  std::vector<FaultSpec> faults;         ///< The scenario's faults, as given.
+  std::vector<double> fault_active_s;    ///< Each fault's time in force, s (faults' order).
   /// What ran the controller: "native" (the host build, run_native) or "fil" (the firmware
   /// ELF on simavr). summary.json carries it, so a result says how it was made.
   std::string runner = "native";
@@ -56,6 +59,13 @@ class WorldDriver {
   const sim::WorldModel& model() const { return model_; }
   sim::WorldState& state() { return state_; }
   Metrics& metrics() { return metrics_; }
+  /// The run's fault state (the scenario's faults; empty for a healthy robot).
+  FaultState& faults() { return faults_; }
+
+  /// Sensor k (0-based) pings now: the world is sensed (sim::ping), the sonar faults in
+  /// force decide what the module reports, and the metrics are told. Native and FIL runs
+  /// both ping through here.
+  sim::Ping ping(int k);
 
   /// Sets the latest reading of sensor k (nullopt: no echo), as logged in trace.csv.
   void set_reading(int k, std::optional<double> range_m) { readings_[k] = range_m; }
@@ -74,6 +84,7 @@ class WorldDriver {
   const sim::WorldModel& model_;
   sim::WorldState state_;
   Metrics metrics_;
+  FaultState faults_;
   bool trace_;
   std::vector<TraceRow> rows_;
   std::array<std::optional<double>, controller::kNumSensors> readings_{};
