@@ -79,7 +79,8 @@ TEST(RunDir, SummaryKeysAreTheContractsInItsOrderThenTheExtras) {
                                              "obstacle_contacts",
                                              "version"};
   const std::vector<std::string> extras = {
-      "runner", "safe_distance_m", "intrusions", "time_unsafe_at_rest_s", "loops", "mean_loop_s"};
+      "runner", "safe_distance_m", "intrusions", "time_unsafe_at_rest_s", "loops", "mean_loop_s",
+      "faults"};
   std::vector<std::string> want = contract;
   want.insert(want.end(), extras.begin(), extras.end());
   EXPECT_EQ(keys_of(summary_json(hand_made_run())), want);

@@ -17,7 +17,7 @@ namespace {
 constexpr const char* kHeader1 =
     "t_s,robot_x_m,robot_y_m,robot_heading_rad,wheel1,wheel2,wheel3,servo1_deg,servo2_deg,"
     "arm_tip_x_m,arm_tip_y_m,arm_reacting,s1_m,s2_m,s3_m,s4_m,s5_m,s6_m,clearance_m,"
-    "arm_clearance_m,h1_x_m,h1_y_m\n";
+    "arm_clearance_m,h1_x_m,h1_y_m,faults\n";
 
 TraceRow example_row() {
   TraceRow r;
@@ -42,7 +42,14 @@ TEST(Trace, OneRowPrintsEachValueAtItsPrecision) {
   EXPECT_EQ(trace_csv({example_row()}, 1),
             std::string(kHeader1) +
                 "1.23,0.1235,-0.5000,0.78540,0.00,1.00,-1.00,90.0,45.3,0.1000,0.2000,1,"
-                "0.457,,4.000,,,0.020,0.3000,-0.0100,1.0000,2.0000\n");
+                "0.457,,4.000,,,0.020,0.3000,-0.0100,1.0000,2.0000,\n");
+}
+
+TEST(Trace, TheLastColumnNamesTheFaultsInForce) {
+  TraceRow r = example_row();
+  r.faults = "sonar[1].off+motor[2].stall";
+  const std::string csv = trace_csv({r}, 1);
+  EXPECT_EQ(csv.substr(csv.rfind("2.0000,")), "2.0000,sonar[1].off+motor[2].stall\n");
 }
 
 TEST(Trace, NoRowsIsTheHeaderAlone) {
@@ -103,6 +110,24 @@ TEST_F(TraceFile, TheExampleRowReadsBack) {
   EXPECT_DOUBLE_EQ(*back[0].reading_m[0], 0.457);
   ASSERT_EQ(back[0].people_m.size(), 1u);
   EXPECT_DOUBLE_EQ(back[0].people_m[0].y(), 2.0);
+}
+
+TEST_F(TraceFile, TheFaultsColumnReadsBackAndATraceWithoutItStillReads) {
+  TraceRow r = example_row();
+  r.faults = "servo[1].jam";
+  const std::vector<TraceRow> back = read_trace_csv(write(trace_csv({r}, 1)));
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].faults, "servo[1].jam");
+  ASSERT_EQ(back[0].people_m.size(), 1u);
+  // a trace.csv written before the faults column existed
+  std::string old = trace_csv({example_row()}, 1);
+  old.erase(old.find(",faults"), std::string(",faults").size());
+  old.pop_back();  // the row's empty faults field and its newline
+  old.back() = '\n';
+  const std::vector<TraceRow> old_back = read_trace_csv(write(old));
+  ASSERT_EQ(old_back.size(), 1u);
+  EXPECT_EQ(old_back[0].faults, "");
+  EXPECT_DOUBLE_EQ(old_back[0].people_m[0].y(), 2.0);
 }
 
 TEST_F(TraceFile, AMissingColumnNamesItsPlaceInTheHeader) {

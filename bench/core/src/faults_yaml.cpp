@@ -158,13 +158,17 @@ bool parse_target(const std::string& text, FaultSpec& out) {
   return false;
 }
 
-std::string target_text(const FaultSpec& f) {
+}  // namespace
+
+std::string fault_target_text(const FaultSpec& f) {
   std::string name = fault_target_name(f.target);
   if (f.target == T::kSonar || f.target == T::kMotor || f.target == T::kServo) {
     name += f.index < 0 ? "[*]" : fmt::format("[{}]", f.index + 1);
   }
   return name;
 }
+
+namespace {
 
 FaultSpec read_fault(const StrictReader& r, const YamlValue& v) {
   const YAML::Node& node = v.node;
@@ -259,12 +263,19 @@ void check_faults(const StrictReader& reader, const YAML::Node& faults_node,
   }
 }
 
+std::vector<std::pair<std::string, double>> fault_parameters(const FaultSpec& f) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const Param& p : find_kind(f.target, f.type)->params) out.emplace_back(p.key, f.*p.member);
+  return out;
+}
+
 YAML::Node faults_to_yaml(const std::vector<FaultSpec>& faults) {
   YAML::Node list(YAML::NodeType::Sequence);
   for (const FaultSpec& f : faults) {
     YAML::Node n(YAML::NodeType::Map);
-    n["target"] = target_text(f);
+    n["target"] = fault_target_text(f);
     n["type"] = std::string(fault_type_name(f.type));
+    n.SetStyle(YAML::EmitterStyle::Flow);
     for (const Param& p : find_kind(f.target, f.type)->params) {
       const double v = f.*p.member;
       // an open window end is left out, as the file may leave it out

@@ -1,10 +1,12 @@
 #include "hribench/core/run_dir.h"
 #include "hribench/io/files.h"
 
+#include <cmath>
 #include <iterator>
 
 #include <fmt/format.h>
 
+#include "hribench/core/faults_yaml.h"
 #include "hribench/core/version.h"
 
 namespace hribench::core {
@@ -57,6 +59,22 @@ nlohmann::ordered_json summary_json(const RunOutput& run) {
   j["time_unsafe_at_rest_s"] = s.time_unsafe_at_rest_s;
   j["loops"] = s.loops;
   j["mean_loop_s"] = s.mean_loop_s;
+  // the faults as given (defaults filled in; an open window end is null) and each one's
+  // time in force
+  nlohmann::ordered_json faults = nlohmann::ordered_json::array();
+  for (size_t i = 0; i < run.faults.size(); ++i) {
+    const FaultSpec& f = run.faults[i];
+    nlohmann::ordered_json item;
+    item["target"] = fault_target_text(f);
+    item["type"] = fault_type_name(f.type);
+    for (const auto& [key, value] : fault_parameters(f)) {
+      item[key] =
+          std::isinf(value) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(value);
+    }
+    item["active_s"] = i < run.fault_active_s.size() ? run.fault_active_s[i] : 0.0;
+    faults.push_back(item);
+  }
+  j["faults"] = faults;
   return j;
 }
 

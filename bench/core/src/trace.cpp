@@ -117,7 +117,8 @@ std::string trace_csv(const std::vector<TraceRow>& rows, size_t num_humans) {
   for (const std::string& name : column_names(num_humans)) {
     text += (text.empty() ? "" : ",") + name;
   }
-  text += '\n';
+  // the one text column, last: the faults in force ("" for none)
+  text += ",faults\n";
   auto out = std::back_inserter(text);
   const std::vector<TraceColumn> columns = trace_columns(num_humans);
   for (const TraceRow& r : rows) {
@@ -128,6 +129,8 @@ std::string trace_csv(const std::vector<TraceRow>& rows, size_t num_humans) {
         fmt::format_to(out, "{:.{}f}", *v, columns[c].decimals);
       }
     }
+    text += ',';
+    text += r.faults;
     text += '\n';
   }
   return text;
@@ -157,9 +160,13 @@ TraceRow as_printed(const TraceRow& row) {
 std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
   const CsvTable t = read_csv_file(path.string());
 
-  // the header: the fixed columns in order, then pairs of person columns
-  const size_t people = t.header.size() > kNumFixed ? (t.header.size() - kNumFixed + 1) / 2 : 0;
-  const std::vector<std::string> expected = column_names(people);
+  // the header: the fixed columns in order, pairs of person columns, then faults (a trace
+  // written before faults existed has no faults column)
+  const bool has_faults = !t.header.empty() && t.header.back() == "faults";
+  const size_t numeric = t.header.size() - (has_faults ? 1 : 0);
+  const size_t people = numeric > kNumFixed ? (numeric - kNumFixed + 1) / 2 : 0;
+  std::vector<std::string> expected = column_names(people);
+  if (has_faults) expected.push_back("faults");
   for (size_t i = 0; i < std::max(expected.size(), t.header.size()); ++i) {
     if (i < expected.size() && i < t.header.size() && t.header[i] == expected[i]) continue;
     // a short header is pointed at just past its last name
@@ -171,7 +178,7 @@ std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
                                  : fmt::format("unexpected column '{}'", t.header[i]);
     throw CsvError(t.source, t.header_line, col,
                    fmt::format("{} (trace.csv columns: {}, then h1_x_m, h1_y_m, ... for each "
-                               "person)",
+                               "person, then faults)",
                                what, fmt::join(kFixedColumns, ", ")));
   }
 
@@ -208,6 +215,7 @@ std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
     for (size_t k = 0; k < people; ++k) {
       row.people_m.emplace_back(num(kNumFixed + 2 * k), num(kNumFixed + 2 * k + 1));
     }
+    if (has_faults) row.faults = t.rows[r][numeric];
     // after the whole row is read, so a malformed field is named before the order
     if (r > 0 && !(row.t_us > rows.back().t_us)) {
       throw CsvError(t.source, t.lines[r], t.columns[r][0],

@@ -5,6 +5,8 @@
 #ifndef HRIBENCH_CORE_FAULTS_YAML_H_
 #define HRIBENCH_CORE_FAULTS_YAML_H_
 
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -23,6 +25,13 @@ std::vector<FaultSpec> read_faults(const StrictReader& reader, const YamlValue& 
 /// `faults_node` is the `faults:` value the list was read from (for positions).
 void check_faults(const StrictReader& reader, const YAML::Node& faults_node,
                   const std::vector<FaultSpec>& faults, double duration_s);
+
+/// The target as the file writes it: "sonar[1]", "sonar[*]", "motor[2]", "mcu".
+std::string fault_target_text(const FaultSpec& fault);
+
+/// The keys and values a fault's type takes besides target and type, in table order
+/// (from_s, until_s or at_s first): what summary.json writes for it.
+std::vector<std::pair<std::string, double>> fault_parameters(const FaultSpec& fault);
 
 /// The list as YAML, each fault with the keys its type takes; read_faults gives it back.
 YAML::Node faults_to_yaml(const std::vector<FaultSpec>& faults);
