@@ -4,7 +4,9 @@
 #include "hribench/core/faults.h"
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -12,6 +14,7 @@
 
 #include "hribench/core/runner.h"
 #include "hribench/core/scenario_yaml.h"
+#include "test_support.h"
 
 namespace hribench::core {
 namespace {
@@ -378,6 +381,70 @@ TEST(FaultedRuns, AJammedArmStaysUprightWhileTheBaseStillAnswers) {
   }
   EXPECT_GT(r.summary.arm_reactions, 0);  // it commanded the arm; the arm did not move
   EXPECT_GT(r.summary.base_travel_m, 0.0);
+}
+
+// --- the shipped fault scenarios do what their comments say -------------------------------
+
+Scenario shipped(const char* name) {
+  return load_scenario_file(
+      (test_support::source_dir() / "scenarios" / "faults" / (std::string(name) + ".yaml"))
+          .string());
+}
+
+TEST(ShippedFaultScenarios, DeadFrontSensorIsNeverAnsweredAndEndsInContact) {
+  for (uint8_t a = 0; a < controller::kNumAlgorithms; ++a) {
+    Scenario s = shipped("dead-front-sensor");
+    s.robot.algorithm = static_cast<controller::AlgorithmId>(a);
+    const RunOutput r = run_native(s, false);
+    EXPECT_TRUE(r.events.empty());
+    EXPECT_EQ(r.summary.contacts, 1);
+    EXPECT_NEAR(*r.summary.first_contact_s, 3.4, 0.05);
+    EXPECT_EQ(r.summary.missed_pings, 45);
+  }
+}
+
+TEST(ShippedFaultScenarios, StalledWheelCurvesTheEscape) {
+  Scenario s = shipped("stalled-wheel");
+  const RunOutput stalled = run_native(s, true);
+  s.faults.clear();
+  const RunOutput healthy = run_native(s, true);
+  // healthy: straight off to the right, heading unchanged; stalled: the base turns
+  EXPECT_NEAR(healthy.trace.back().heading_rad, 0.0, 1e-9);
+  EXPECT_GT(std::abs(stalled.trace.back().heading_rad), 0.3);
+  EXPECT_EQ(stalled.trace.back().faults, "motor[1].stall");
+}
+
+TEST(ShippedFaultScenarios, JammedArmStaysUprightAndTheBaseGetsClear) {
+  const RunOutput r = run_native(shipped("jammed-arm"), true);
+  for (const TraceRow& row : r.trace) {
+    ASSERT_EQ(row.servo1_deg, 90.0);
+    ASSERT_EQ(row.servo2_deg, 90.0);
+  }
+  EXPECT_GE(r.summary.arm_reactions, 1);
+  EXPECT_GE(r.summary.base_moves, 1);
+  EXPECT_EQ(r.summary.contacts, 0);
+}
+
+TEST(ShippedFaultScenarios, EveryFaultKeyIsInTheScenarioDocs) {
+  std::ifstream in(test_support::source_dir() / "docs" / "scenarios.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  const Scenario s = with_faults(R"(  - {target: "sonar[1]", type: bias}
+  - {target: "sonar[1]", type: intermittent, drop_prob: 0.1}
+  - {target: "sonar[1]", type: ghost, range_m: 1, prob: 0.1}
+  - {target: "sonar[1]", type: specular, prob: 0.1}
+  - {target: "motor[1]", type: weak, factor: 0.1}
+  - {target: "servo[1]", type: slow, deg_per_s: 10}
+)");
+  const YAML::Node node = scenario_to_yaml(s)["faults"];
+  for (const auto& item : node) {
+    for (const auto& kv : item) {
+      EXPECT_THAT(text.str(), HasSubstr("`" + kv.first.Scalar() + "`"));
+    }
+  }
+  for (const char* key : {"at_s", "for_ms", "delay_ms", "until_s"}) {
+    EXPECT_THAT(text.str(), HasSubstr("`" + std::string(key) + "`"));
+  }
 }
 
 }  // namespace
