@@ -85,8 +85,9 @@ TEST(ResultRow, MetricColumnsAreTheMetricsOfSummaryJsonWithItsNumbers) {
   std::vector<std::string> keys, expected;
   const nlohmann::ordered_json summary = core::summary_json(run);
   for (const auto& [key, value] : summary.items()) {
+    // the run's identity and its faults list (the scenario's, not a measurement)
     if (key == "scenario" || key == "algorithm" || key == "seed" || key == "version" ||
-        key == "runner")
+        key == "runner" || key == "faults")
       continue;
     keys.push_back(key);
     if (value.is_null()) {
