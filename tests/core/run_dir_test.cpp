@@ -97,7 +97,8 @@ TEST(RunDir, SummaryKeysAreTheContractsInItsOrderThenTheExtras) {
                                            "avg_speed_mps",
                                            "min_ssm_margin_m",
                                            "ssm_violation_time_s",
-                                           "ssm_reaction_time_s"};
+                                           "ssm_reaction_time_s",
+"faults"};
   std::vector<std::string> want = contract;
   want.insert(want.end(), extras.begin(), extras.end());
   EXPECT_EQ(keys_of(summary_json(hand_made_run())), want);

@@ -125,7 +125,8 @@ std::string trace_csv(const std::vector<TraceRow>& rows, size_t num_humans) {
   for (const std::string& name : column_names(num_humans)) {
     text += (text.empty() ? "" : ",") + name;
   }
-  text += '\n';
+  // the one text column, last: the faults in force ("" for none)
+  text += ",faults\n";
   auto out = std::back_inserter(text);
   const std::vector<TraceColumn> columns = trace_columns(num_humans);
   for (const TraceRow& r : rows) {
@@ -137,6 +138,8 @@ std::string trace_csv(const std::vector<TraceRow>& rows, size_t num_humans) {
         fmt::format_to(out, "{:.{}f}", *v, columns[c].decimals);
       }
     }
+    text += ',';
+    text += r.faults;
     text += '\n';
   }
   return text;
@@ -167,12 +170,15 @@ TraceRow as_printed(const TraceRow& row) {
 std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
   const CsvTable t = read_csv_file(path.string());
 
-  // the header: the fixed columns in order, pairs of person columns, then ssm_margin_m
-  // (a trace written before that column existed ends with the people's)
-  const bool with_ssm = !t.header.empty() && t.header.back() == kSsmColumn;
-  const size_t rest = t.header.size() - (with_ssm ? 1 : 0);
+  // the header: the fixed columns in order, pairs of person columns, ssm_margin_m, then the
+  // text column faults (a trace written before either existed lacks it)
+  const bool has_faults = !t.header.empty() && t.header.back() == "faults";
+  const size_t numeric = t.header.size() - (has_faults ? 1 : 0);
+  const bool with_ssm = numeric > 0 && t.header[numeric - 1] == kSsmColumn;
+  const size_t rest = numeric - (with_ssm ? 1 : 0);
   const size_t people = rest > kNumFixed ? (rest - kNumFixed + 1) / 2 : 0;
-  const std::vector<std::string> expected = column_names(people, with_ssm);
+  std::vector<std::string> expected = column_names(people, with_ssm);
+  if (has_faults) expected.push_back("faults");
   for (size_t i = 0; i < std::max(expected.size(), t.header.size()); ++i) {
     if (i < expected.size() && i < t.header.size() && t.header[i] == expected[i]) continue;
     // a short header is pointed at just past its last name
@@ -184,7 +190,7 @@ std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
                                  : fmt::format("unexpected column '{}'", t.header[i]);
     throw CsvError(t.source, t.header_line, col,
                    fmt::format("{} (trace.csv columns: {}, then h1_x_m, h1_y_m, ... for each "
-                               "person, then ssm_margin_m)",
+                               "person, then ssm_margin_m, then faults)",
                                what, fmt::join(kFixedColumns, ", ")));
   }
 
@@ -224,6 +230,7 @@ std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
       row.people_m.emplace_back(known(kNumFixed + 2 * k), known(kNumFixed + 2 * k + 1));
     }
     if (with_ssm) row.ssm_margin_m = t.number_or_empty(r, kNumFixed + 2 * people);
+    if (has_faults) row.faults = t.rows[r][numeric];
     // after the whole row is read, so a malformed field is named before the order
     if (r > 0 && !(row.t_us > rows.back().t_us)) {
       throw CsvError(t.source, t.lines[r], t.columns[r][0],

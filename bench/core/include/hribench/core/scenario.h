@@ -9,6 +9,7 @@
 
 #include "hribench/controller/algorithms.h"
 #include "hribench/core/ssm.h"
+#include "hribench/core/faults.h"
 #include "hribench/sim/world_model.h"
 
 namespace hribench::core {
@@ -44,6 +45,7 @@ struct Scenario {
   sim::SonarSpec sensors;              ///< sensors: noise, dropout, temperature, geometry.
   sim::PlatformSpec platform;          ///< platform: base, motors and arm constants.
   SsmSpec ssm;                         ///< ssm: the separation check's terms (docs/ssm.md).
+  std::vector<FaultSpec> faults;       ///< faults: hardware faults and their windows (none).
   std::string source;                  ///< File the scenario came from ("" when built in code).
 
   /// Controller parameters implied by the robot section.

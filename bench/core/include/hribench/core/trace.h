@@ -38,6 +38,8 @@ struct TraceRow {
   /// Clearance - S_p of the speed and separation check (docs/ssm.md), m; the last column,
   /// after the people's. nullopt (an empty field) only in a trace written before it existed.
   std::optional<double> ssm_margin_m;
+  /// The faults in force, '+'-joined names ("sonar[1].off+motor[2].stall"); "" for none.
+  std::string faults;
 
   bool operator==(const TraceRow&) const = default;
 };
