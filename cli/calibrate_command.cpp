@@ -25,11 +25,9 @@ void calibrate(const CalibrateArgs& args) {
   // read and fit before anything is written
   const std::vector<repro::SpeedSample> samples = repro::read_speed_table(args.file);
   const repro::SpeedFit fit = repro::fit_speed(samples);
-  if (!(fit.speed_cm_per_ms > 0.0)) {
-    throw CommandError(kBadInput,
-                       fmt::format("{}: the fitted speed is {:.5f} cm/ms: distance must grow "
-                                   "with drive time",
-                                   args.file, fit.speed_cm_per_ms));
+  // a fit run would refuse is refused here, before anything is written
+  if (const std::string why = repro::implausible_fit(fit); !why.empty()) {
+    throw CommandError(kBadInput, fmt::format("{}: {}", args.file, why));
   }
   const std::filesystem::path dir = args.out.empty() ? "out/calibrate" : args.out;
   std::filesystem::create_directories(dir);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "test_support.h"
@@ -56,11 +57,35 @@ TEST_F(InputErrorsCli, ACsvErrorNamesFileLineColumn) {
                    "bad.csv:3:6: column 'dd_cm': '5o.5' is not a number");
 }
 
+TEST_F(InputErrorsCli, CalibrateRefusesAFitThatRunWouldRefuse) {
+  // 5000 cm/ms is 50,000 m/s: run's top_speed_mps stops at 10 m/s, so calibrate does too
+  test_support::write(dir_ / "fast.csv", "dt_ms,dd_cm\n1,5000\n2,10000\n");
+  expect_bad_input("calibrate fast.csv --out x",
+                   "fast.csv: the fit is no robot's: top_speed_mps must be <= 10, got 50000 "
+                   "(valid: [0.001, 10] m/s: from a 1 mm/s crawl to 10 m/s, faster than any base "
+                   "that shares space with people (the paper's is 0.2 m/s)); check the units "
+                   "(dt_ms in milliseconds, dd_cm in centimetres)");
+  // 0.2 m/s after a 100 s lag: no motor lags a minute
+  test_support::write(dir_ / "late.csv", "dt_ms,dd_cm\n200000,2000\n300000,4000\n");
+  const test_support::CommandResult late = run("calibrate late.csv --out x");
+  EXPECT_EQ(late.status, 2);
+  EXPECT_THAT(late.err, ::testing::HasSubstr("spin_up_tau_s (the fitted lag |t0|) must be <= 60, got 100 (valid: [0, 60] s"));
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
+  // ratios that overflow to infinity would be nulls in calibration.json
+  test_support::write(dir_ / "inf.csv", "dt_ms,dd_cm\n1e-300,1e300\n2e-300,1e300\n");
+  const test_support::CommandResult inf = run("calibrate inf.csv --out x");
+  EXPECT_EQ(inf.status, 2);
+  EXPECT_THAT(inf.err, ::testing::HasSubstr("is inf: the table's numbers are too large"));
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
+}
+
 TEST_F(InputErrorsCli, AScenarioErrorNamesFileLineColumn) {
   test_support::write(dir_ / "bad.yaml",
                       "name: s\nduration_s: 5\nrobot: {start: [0, 0], algorithm: arm-first}\n"
                       "humans: [{start: [1, 0], radius_m: -1}]\n");
-  expect_bad_input("run bad.yaml --out x", "bad.yaml:4:36: radius_m must be > 0, got -1");
+  expect_bad_input("run bad.yaml --out x",
+                   "bad.yaml:4:36: radius_m must be >= 0.05, got -1 (valid: [0.05, 2] m: from a "
+                   "child's leg (5 cm) to a person with a trolley (2 m))");
 }
 
 TEST_F(InputErrorsCli, ASweepErrorNamesFileLineColumn) {

@@ -2,6 +2,7 @@
 // rule (file, line:column and a helpful word in the message) and the YAML round trip.
 #include "hribench/core/scenario_yaml.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -289,16 +290,19 @@ const ErrorCase kErrorCases[] = {
     {"NegativeSpeed",
      {{"speed_mps: 0.5", "speed_mps: -0.5"}},
      "18:20",
-     {"speed_mps must be > 0, got -0.5"}},
-    {"ZeroRadius", {{"radius_m: 0.2", "radius_m: 0"}}, "15:15", {"radius_m must be > 0, got 0"}},
+     {"speed_mps must be >= 0.01, got -0.5 (valid: [0.01, 10] m/s"}},
+    {"ZeroRadius",
+     {{"radius_m: 0.2", "radius_m: 0"}},
+     "15:15",
+     {"radius_m must be >= 0.05, got 0"}},
     {"NegativeRadius",
      {{"radius_m: 0.2", "radius_m: -0.1"}},
      "15:15",
-     {"radius_m must be > 0, got -0.1"}},
+     {"radius_m must be >= 0.05, got -0.1"}},
     {"ZeroBaseRadius",
      {{"  top_speed_mps: 0.2045", "  base_radius_m: 0"}},
      "26:18",
-     {"base_radius_m must be > 0"}},
+     {"base_radius_m must be >= 0.05"}},
     {"ProbabilityAboveOne",
      {{"dropout_prob: 0.0", "dropout_prob: 1.5"}},
      "24:17",
@@ -311,7 +315,10 @@ const ErrorCase kErrorCases[] = {
      {{"noise_sd_m: 0.0", "noise_sd_m: -1"}},
      "23:15",
      {"noise_sd_m must be >= 0"}},
-    {"ZeroDuration", {{"duration_s: 20", "duration_s: 0"}}, "2:13", {"duration_s must be > 0"}},
+    {"ZeroDuration",
+     {{"duration_s: 20", "duration_s: 0"}},
+     "2:13",
+     {"duration_s must be >= 0.001, got 0"}},
     {"DurationOverAnHour",
      {{"duration_s: 20", "duration_s: 3601"}},
      "2:13",
@@ -328,7 +335,50 @@ const ErrorCase kErrorCases[] = {
     {"BelowAbsoluteZero",
      {{"noise_sd_m: 0.0", "temperature_c: -300"}},
      "23:18",
-     {"temperature_c must be > -273.15"}},
+     {"temperature_c must be >= -40, got -300 (valid: [-40, 85] degC"}},
+    // the plausible ranges: in-range values that once broke the model, and huge coordinates
+    {"TinyResolution",
+     {{"noise_sd_m: 0.0", "resolution_m: 1e-320"}},
+     "23:17",
+     {"resolution_m must be >= 0.0001, got 1e-320 (valid: [0.0001, 1] m: readings are rounded"}},
+    {"NearAbsoluteZero",
+     {{"noise_sd_m: 0.0", "temperature_c: -273"}},
+     "23:18",
+     {"temperature_c must be >= -40, got -273"}},
+    {"TinyWheel",
+     {{"  top_speed_mps: 0.2045", "  wheel_radius_m: 1e-320"}},
+     "26:19",
+     {"wheel_radius_m must be >= 0.01, got 1e-320"}},
+    {"RunOfNoMicrosecond",
+     {{"duration_s: 20", "duration_s: 1e-7"}},
+     "2:13",
+     {"duration_s must be >= 0.001, got 1e-7 (valid: [0.001, 3600] s: at least one 1 ms"}},
+    {"HugeRobotStart",
+     {{"start: [0.0, 0.0]", "start: [1e160, 0.0]"}},
+     "6:11",
+     {"start[0] must be <= 1000, got 1e160 (valid: [-1000, 1000] m: the bench is"}},
+    {"HugePersonStart",
+     {{"start: [2.0, 0.0]", "start: [2.0, -1e160]"}},
+     "14:18",
+     {"start[1] must be >= -1000, got -1e160"}},
+    {"HugeGoal", {{"go: [0.6, 0.0]", "go: [1001, 0.0]"}}, "17:14", {"go[0] must be <= 1000"}},
+    {"HugeObstacle",
+     {{"[[-3.0, 2.9], [3.0, 3.0]]", "[[-3.0, 2.9], [3.0, 1e160]]"}},
+     "21:30",
+     {"box[1][1] must be <= 1000, got 1e160"}},
+    {"WaitBeyondAnyRun", {{"wait_s: 2", "wait_s: 1e308"}}, "19:17", {"wait_s must be <= 3600"}},
+    {"CrawlingWalker",
+     {{"speed_mps: 0.5", "speed_mps: 1e-300"}},
+     "18:20",
+     {"speed_mps must be >= 0.01"}},
+    {"SlowestBase",
+     {{"  top_speed_mps: 0.2045", "  top_speed_mps: 1e-9"}},
+     "26:18",
+     {"top_speed_mps must be >= 0.001"}},
+    {"TraceRowsFinerThanASimulationStep",
+     {{"log_period_s: 0.01", "log_period_s: 1e-6"}},
+     "4:15",
+     {"log_period_s must be >= 0.001"}},
     {"MinRangeNotBelowMaxRange",
      {{"noise_sd_m: 0.0", "min_range_m: 2\n  max_range_m: 1"}},
      "24:16",
@@ -444,7 +494,7 @@ TEST(ScenarioYaml, ErrorsInAFileNameThePath) {
     load_scenario_file(path);
     FAIL() << "no error for a negative speed";
   } catch (const ScenarioError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(path + ":18:20: speed_mps must be > 0"));
+    EXPECT_THAT(e.what(), HasSubstr(path + ":18:20: speed_mps must be >= 0.01"));
   }
   std::filesystem::remove(path);
 }
@@ -460,7 +510,7 @@ TEST(ScenarioYaml, ErrorWithoutAPositionLeavesItOut) {
     parse_scenario(built, "built-in");
     FAIL() << "no error for a negative duration";
   } catch (const ScenarioError& e) {
-    EXPECT_STREQ(e.what(), "built-in: duration_s must be > 0, got -1");
+    EXPECT_THAT(e.what(), HasSubstr("built-in: duration_s must be >= 0.001, got -1"));
   }
 }
 
@@ -534,6 +584,41 @@ TEST(ScenarioYaml, DocsDescribeEveryKey) {
   for (const auto& key : all) {
     EXPECT_THAT(text.str(), HasSubstr("`" + key + "`")) << "docs/scenarios.md lacks " << key;
   }
+}
+
+TEST(ScenarioYaml, DocsGiveTheRangeOfEveryNumberKey) {
+  // each number key's table row (| `key` | ... |) shows the range of plausible_ranges.h
+  const auto docs = std::filesystem::path(__FILE__).parent_path() / "../../docs/scenarios.md";
+  std::ifstream in(docs);
+  ASSERT_TRUE(in) << "cannot open " << docs;
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  const std::vector<KeyRange> ranges = scenario_key_ranges();
+  EXPECT_GE(ranges.size(), 30u);
+  for (const KeyRange& k : ranges) {
+    const std::string row = "| `" + k.key + "` |";
+    const std::string range = range_text(k.range);
+    bool found = false;
+    for (const auto& line : lines) {
+      found = found || (line.rfind(row, 0) == 0 && line.find("| " + range) != std::string::npos);
+    }
+    EXPECT_TRUE(found) << "docs/scenarios.md: no row " << row << " with the range " << range;
+  }
+}
+
+TEST(ScenarioYaml, EveryNumberKeyHasBothEndsAndAReason) {
+  for (const KeyRange& k : scenario_key_ranges()) {
+    EXPECT_TRUE(std::isfinite(k.range.lo) && std::isfinite(k.range.hi)) << k.key;
+    EXPECT_LT(k.range.lo, k.range.hi) << k.key;
+    ASSERT_NE(k.range.why, nullptr) << k.key;
+    EXPECT_GT(std::string(k.range.why).size(), 5u) << k.key;
+  }
+}
+
+TEST(ScenarioYaml, TheShippedDefaultsAreInTheirRanges) {
+  // a scenario of nothing but defaults writes back and loads again: every default in range
+  const Scenario s = parse_scenario_text(kMinimal, kSource);
+  EXPECT_NO_THROW(parse_scenario_text(scenario_to_yaml_text(s), kSource));
 }
 
 }  // namespace

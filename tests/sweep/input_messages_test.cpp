@@ -64,7 +64,8 @@ TEST(InputMessages, AQuotedNumber) {
 TEST(InputMessages, AValueOutOfRange) {
   EXPECT_EQ(scenario_error("name: s\nduration_s: 5\nrobot: {start: [0, 0], algorithm: arm-first}\n"
                            "humans: [{start: [1, 0], radius_m: 0}]\n"),
-            "s.yaml:4:36: radius_m must be > 0, got 0");
+            "s.yaml:4:36: radius_m must be >= 0.05, got 0 (valid: [0.05, 2] m: from a child's "
+            "leg (5 cm) to a person with a trolley (2 m))");
   EXPECT_EQ(sweep_error(std::string(kSweep) +
                         "vary:\n  humans[0].start: {around: [1, 0], radius_m: 0}\n"),
             "t.yaml:4:47: radius_m must be > 0, got 0");

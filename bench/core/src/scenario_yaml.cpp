@@ -12,6 +12,8 @@
 
 #include <fmt/format.h>
 
+#include "hribench/core/plausible_ranges.h"
+
 namespace hribench::core {
 namespace {
 
@@ -95,6 +97,7 @@ class Field {
       : key_(key), range_(range), required_(required), read_(read), write_(write) {}
 
   std::string_view key() const { return key_; }
+  const Range& range() const { return range_; }
   bool required() const { return required_; }
   void read(const Reader& r, const Value& v, S& out) const { read_(r, v, range_, out); }
   YAML::Node write(const S& s) const { return write_(s); }
@@ -121,65 +124,66 @@ constexpr Field<typename MemberOf<decltype(M)>::Class> field(const char* key,
       [](const S& s) { return to_node(s.*M); });
 }
 
-// The schema. Ranges reject what is physically impossible (and a few values no run could
-// use, e.g. a run longer than an hour); docs/scenarios.md lists the same ranges.
+// The schema. Every number has its plausible range (core/plausible_ranges.h: what is
+// physically impossible or outside the model, with the reason); docs/scenarios.md lists
+// the same ranges.
 
 const Field<RobotSpec> kRobotFields[] = {
-    field<&RobotSpec::start>("start", kAnyFinite, kRequired),
-    field<&RobotSpec::heading_deg>("heading_deg", closed(-360.0, 360.0)),
+    field<&RobotSpec::start>("start", plausible::kCoordinateM, kRequired),
+    field<&RobotSpec::heading_deg>("heading_deg", plausible::kHeadingDeg),
     field<&RobotSpec::algorithm>("algorithm", kAnyFinite, kRequired),
-    field<&RobotSpec::safe_distance_m>("safe_distance_m", positive_up_to(4.0)),
+    field<&RobotSpec::safe_distance_m>("safe_distance_m", plausible::kSafeDistanceM),
     field<&RobotSpec::arm_mapping>("arm_mapping"),
-    field<&RobotSpec::arm_hold_s>("arm_hold_s", closed(0.0, 60.0)),
-    field<&RobotSpec::base_hold_s>("base_hold_s", closed(0.0, 60.0)),
+    field<&RobotSpec::arm_hold_s>("arm_hold_s", plausible::kHoldS),
+    field<&RobotSpec::base_hold_s>("base_hold_s", plausible::kHoldS),
 };
 
 const Field<sim::Leg> kGoLegFields[] = {
-    field<&sim::Leg::target>("go", kAnyFinite, kRequired),
-    field<&sim::Leg::speed_mps>("speed_mps", positive_up_to(10.0), kRequired),
+    field<&sim::Leg::target>("go", plausible::kCoordinateM, kRequired),
+    field<&sim::Leg::speed_mps>("speed_mps", plausible::kWalkSpeedMps, kRequired),
 };
 const Field<sim::Leg> kWaitLegFields[] = {
-    field<&sim::Leg::wait_s>("wait_s", closed(0.0, kInf), kRequired),
+    field<&sim::Leg::wait_s>("wait_s", plausible::kWaitS, kRequired),
 };
 constexpr std::string_view kLegKeys[] = {"go", "speed_mps", "wait_s"};
 constexpr const char* kLegWhat = "a path leg";
 
 const Field<sim::HumanSpec> kHumanFields[] = {
-    field<&sim::HumanSpec::start>("start", kAnyFinite, kRequired),
-    field<&sim::HumanSpec::radius_m>("radius_m", positive_up_to(2.0)),
+    field<&sim::HumanSpec::start>("start", plausible::kCoordinateM, kRequired),
+    field<&sim::HumanSpec::radius_m>("radius_m", plausible::kBodyRadiusM),
     field<&sim::HumanSpec::path>("path"),
 };
 
 const Field<sim::SonarSpec> kSonarFields[] = {
-    field<&sim::SonarSpec::ring_radius_m>("ring_radius_m", positive_up_to(5.0)),
-    field<&sim::SonarSpec::cone_deg>("cone_deg", open(0.0, 180.0)),
-    field<&sim::SonarSpec::min_range_m>("min_range_m", closed(0.0, 100.0)),
-    field<&sim::SonarSpec::max_range_m>("max_range_m", positive_up_to(100.0)),
-    field<&sim::SonarSpec::resolution_m>("resolution_m", positive_up_to(1.0)),
-    field<&sim::SonarSpec::temperature_c>("temperature_c", {-273.15, 1000.0, true, false}),
-    field<&sim::SonarSpec::noise_sd_m>("noise_sd_m", closed(0.0, 10.0)),
-    field<&sim::SonarSpec::dropout_prob>("dropout_prob", closed(0.0, 1.0)),
-    field<&sim::SonarSpec::no_echo_s>("no_echo_s", positive_up_to(1.0)),
-    field<&sim::SonarSpec::trigger_s>("trigger_s", positive_up_to(0.1)),
-    field<&sim::SonarSpec::burst_s>("burst_s", closed(0.0, 0.1)),
+    field<&sim::SonarSpec::ring_radius_m>("ring_radius_m", plausible::kRingRadiusM),
+    field<&sim::SonarSpec::cone_deg>("cone_deg", plausible::kConeDeg),
+    field<&sim::SonarSpec::min_range_m>("min_range_m", plausible::kMinRangeM),
+    field<&sim::SonarSpec::max_range_m>("max_range_m", plausible::kMaxRangeM),
+    field<&sim::SonarSpec::resolution_m>("resolution_m", plausible::kResolutionM),
+    field<&sim::SonarSpec::temperature_c>("temperature_c", plausible::kTemperatureC),
+    field<&sim::SonarSpec::noise_sd_m>("noise_sd_m", plausible::kNoiseSdM),
+    field<&sim::SonarSpec::dropout_prob>("dropout_prob", plausible::kProbability),
+    field<&sim::SonarSpec::no_echo_s>("no_echo_s", plausible::kNoEchoS),
+    field<&sim::SonarSpec::trigger_s>("trigger_s", plausible::kTriggerS),
+    field<&sim::SonarSpec::burst_s>("burst_s", plausible::kBurstS),
 };
 
 const Field<sim::PlatformSpec> kPlatformFields[] = {
-    field<&sim::PlatformSpec::base_radius_m>("base_radius_m", positive_up_to(5.0)),
-    field<&sim::PlatformSpec::wheel_radius_m>("wheel_radius_m", positive_up_to(5.0)),
-    field<&sim::PlatformSpec::top_speed_mps>("top_speed_mps", positive_up_to(10.0)),
-    field<&sim::PlatformSpec::spin_up_tau_s>("spin_up_tau_s", closed(0.0, 60.0)),
-    field<&sim::PlatformSpec::spin_down_tau_s>("spin_down_tau_s", closed(0.0, 60.0)),
-    field<&sim::PlatformSpec::arm_length_m>("arm_length_m", positive_up_to(5.0)),
-    field<&sim::PlatformSpec::footprint_radius_m>("footprint_radius_m", positive_up_to(5.0)),
-    field<&sim::PlatformSpec::servo_speed_dps>("servo_speed_dps", positive_up_to(100000.0)),
+    field<&sim::PlatformSpec::base_radius_m>("base_radius_m", plausible::kBaseRadiusM),
+    field<&sim::PlatformSpec::wheel_radius_m>("wheel_radius_m", plausible::kWheelRadiusM),
+    field<&sim::PlatformSpec::top_speed_mps>("top_speed_mps", plausible::kTopSpeedMps),
+    field<&sim::PlatformSpec::spin_up_tau_s>("spin_up_tau_s", plausible::kMotorTauS),
+    field<&sim::PlatformSpec::spin_down_tau_s>("spin_down_tau_s", plausible::kMotorTauS),
+    field<&sim::PlatformSpec::arm_length_m>("arm_length_m", plausible::kArmLengthM),
+    field<&sim::PlatformSpec::footprint_radius_m>("footprint_radius_m", plausible::kArmLengthM),
+    field<&sim::PlatformSpec::servo_speed_dps>("servo_speed_dps", plausible::kServoSpeedDps),
 };
 
 const Field<Scenario> kScenarioFields[] = {
     field<&Scenario::name>("name", kAnyFinite, kRequired),
-    field<&Scenario::duration_s>("duration_s", positive_up_to(3600.0), kRequired),
+    field<&Scenario::duration_s>("duration_s", plausible::kDurationS, kRequired),
     field<&Scenario::seed>("seed"),
-    field<&Scenario::log_period_s>("log_period_s", positive_up_to(3600.0)),
+    field<&Scenario::log_period_s>("log_period_s", plausible::kLogPeriodS),
     field<&Scenario::robot>("robot", kAnyFinite, kRequired),
     field<&Scenario::humans>("humans", kAnyFinite, kRequired),
     field<&Scenario::obstacles>("obstacles"),
@@ -203,6 +207,14 @@ std::vector<std::string_view> keys_of(const Section<S>& section) {
   std::vector<std::string_view> keys;
   for (const auto& f : section.fields) keys.push_back(f.key());
   return keys;
+}
+
+/// The keys of `section` that have a plausible range, under the name `name`.
+template <class S>
+void add_key_ranges(const char* name, const Section<S>& section, std::vector<KeyRange>* out) {
+  for (const auto& f : section.fields) {
+    if (f.range().why != nullptr) out->push_back({name, std::string(f.key()), f.range()});
+  }
 }
 
 template <class S>
@@ -267,8 +279,8 @@ void Reader::read(const Value& v, const Range&, sim::Box& out) const {
                                 describe(b.node)));
   }
   const YAML::Node lo = b.node[0], hi = b.node[1];
-  read({lo, lo, "box[0]"}, kAnyFinite, out.min);
-  read({hi, hi, "box[1]"}, kAnyFinite, out.max);
+  read({lo, lo, "box[0]"}, plausible::kCoordinateM, out.min);
+  read({hi, hi, "box[1]"}, plausible::kCoordinateM, out.max);
   for (int i = 0; i < 2; ++i) {
     if (!(out.min[i] < out.max[i])) {
       const char* axis = i == 0 ? "x" : "y";
@@ -458,6 +470,19 @@ Scenario parse_scenario_text(const std::string& text, const std::string& source)
 
 Scenario load_scenario_file(const std::string& path) {
   return parse_scenario_text(read_yaml_file(path, "scenario"), path);
+}
+
+std::vector<KeyRange> scenario_key_ranges() {
+  std::vector<KeyRange> out;
+  add_key_ranges("", kScenario, &out);
+  add_key_ranges("robot", kRobot, &out);
+  add_key_ranges("humans", kHuman, &out);
+  add_key_ranges("path", kGoLeg, &out);
+  add_key_ranges("path", kWaitLeg, &out);
+  out.push_back({"obstacles", "box", plausible::kCoordinateM});
+  add_key_ranges("sensors", kSonar, &out);
+  add_key_ranges("platform", kPlatform, &out);
+  return out;
 }
 
 YAML::Node scenario_to_yaml(const Scenario& scenario) {

@@ -189,13 +189,8 @@ double StrictReader::number(const YamlValue& v, const Range& range) const {
     fail(v.node, fmt::format("{} must be a finite number, got {}", v.name, echo(text)));
   }
   // report the violated end of the range
-  if (x < range.lo || (range.lo_open && x == range.lo)) {
-    fail(v.node, fmt::format("{} must be {} {}, got {}", v.name,
-                             range.lo_open ? ">" : ">=", format_number(range.lo), echo(text)));
-  }
-  if (x > range.hi || (range.hi_open && x == range.hi)) {
-    fail(v.node, fmt::format("{} must be {} {}, got {}", v.name,
-                             range.hi_open ? "<" : "<=", format_number(range.hi), echo(text)));
+  if (const std::string why = out_of_range(v.name, x, echo(text), range); !why.empty()) {
+    fail(v.node, why);
   }
   return x;
 }

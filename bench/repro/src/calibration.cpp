@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "hribench/core/csv.h"
+#include "hribench/core/plausible_ranges.h"
 #include "hribench/io/files.h"
 #include "hribench/plot/style.h"
 
@@ -72,6 +73,44 @@ SpeedFit fit_speed(const std::vector<SpeedSample>& samples) {
   const double ss_tot = (b.array() - b.mean()).square().sum();
   f.r_squared = ss_tot > 0.0 ? 1.0 - r.squaredNorm() / ss_tot : 1.0;
   return f;
+}
+
+std::string implausible_fit(const SpeedFit& fit) {
+  const std::pair<const char*, double> numbers[] = {
+      {"speed", fit.speed_cm_per_ms},
+      {"intercept", fit.intercept_cm},
+      {"lag", fit.lag_ms},
+      {"mean ratio", fit.mean_ratio_cm_per_ms},
+      {"rms residual", fit.rms_residual_cm},
+      {"largest residual", fit.max_abs_residual_cm},
+      {"R^2", fit.r_squared},
+  };
+  for (const auto& [name, v] : numbers) {
+    if (!std::isfinite(v)) {
+      return fmt::format(
+          "the fitted {} is {}: the table's numbers are too large or too close "
+          "together to fit a line",
+          name, v);
+    }
+  }
+  if (!(fit.speed_cm_per_ms > 0.0)) {
+    return fmt::format("the fitted speed is {:.5f} cm/ms: distance must grow with drive time",
+                       fit.speed_cm_per_ms);
+  }
+  // the scenario keys the fit becomes, against the ranges run checks them with
+  const std::string units = "; check the units (dt_ms in milliseconds, dd_cm in centimetres)";
+  // fitted numbers to 6 digits: 50000, not 50000.00000000004
+  const std::string top =
+      core::out_of_range("top_speed_mps", fit.top_speed_mps(),
+                         fmt::format("{:.6g}", fit.top_speed_mps()), core::plausible::kTopSpeedMps);
+  if (!top.empty()) return fmt::format("the fit is no robot's: {}{}", top, units);
+  // a negative lag clamps to 0 in the platform, but a large one is as implausible
+  const double lag_s = std::abs(fit.lag_ms) / 1000.0;
+  const std::string lag =
+      core::out_of_range("spin_up_tau_s (the fitted lag |t0|)", lag_s, fmt::format("{:.6g}", lag_s),
+                         core::plausible::kMotorTauS);
+  if (!lag.empty()) return fmt::format("the fit is no robot's: {}{}", lag, units);
+  return {};
 }
 
 nlohmann::ordered_json speed_fit_json(const SpeedFit& fit) {

@@ -7,6 +7,7 @@
 #define HRIBENCH_CORE_SCENARIO_YAML_H_
 
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -32,6 +33,17 @@ Scenario parse_scenario_text(const std::string& text, const std::string& source)
 /// Every key of the scenario, defaults included, in the schema's order; parse_scenario of
 /// the result gives back an equal scenario.
 YAML::Node scenario_to_yaml(const Scenario& scenario);
+
+/// A number key of the schema and its plausible range (core/plausible_ranges.h).
+struct KeyRange {
+  std::string section;  ///< "robot", "sensors", "path", ...; "" for the top level.
+  std::string key;      ///< "start", "resolution_m", ...
+  Range range;          ///< Its range; a point's range holds for each coordinate.
+};
+
+/// Every number key of the scenario and its range, in schema order (docs/scenarios.md
+/// lists the same; a test holds the two equal).
+std::vector<KeyRange> scenario_key_ranges();
 
 /// scenario_to_yaml() as YAML text (block style, numbers in shortest round-trip form).
 std::string scenario_to_yaml_text(const Scenario& scenario);

@@ -41,6 +41,14 @@ struct Range {
   double hi = kInf;   ///< Upper end.
   bool lo_open = false;
   bool hi_open = false;
+  /// Unit ("m", "" for none) and reason of a plausible range (core/plausible_ranges.h),
+  /// said in messages; nullptr for a bare range.
+  const char* unit = nullptr;
+  const char* why = nullptr;
+  /// Whether x lies in the range (NaN never does).
+  constexpr bool contains(double x) const {
+    return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+  }
 };
 /// Any finite number.
 inline constexpr Range kAnyFinite{};
@@ -56,6 +64,15 @@ constexpr Range closed(double lo, double hi) {
 constexpr Range open(double lo, double hi) {
   return {lo, hi, true, true};
 }
+
+/// The range as an interval: "[0.001, 3600]", "(0, 180)", "(-inf, 5]".
+std::string range_text(const Range& range);
+
+/// Why `x` (written `got` in the file) is outside `range`, naming the violated end and,
+/// for a plausible range, the whole range and its reason: "speed_mps must be > 0, got -1"
+/// or "duration_s must be >= 0.001, got 1e-07 (valid: [0.001, 3600] s: at least ...)".
+/// Empty when x lies in the range.
+std::string out_of_range(std::string_view name, double x, std::string_view got, const Range& range);
 
 /// Shortest text that reads back as the same double.
 std::string format_number(double v);

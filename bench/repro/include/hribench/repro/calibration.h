@@ -49,6 +49,13 @@ struct SpeedFit {
 /// samples with at least two distinct dt_ms (read_speed_table checks this).
 SpeedFit fit_speed(const std::vector<SpeedSample>& samples);
 
+/// Why `fit` cannot be a robot a scenario describes, or "" when it can: a number of the fit
+/// that is not finite, a speed that is not positive ("distance must grow with drive
+/// time"), or a top_speed_mps or spin-up lag outside the plausible range that `run` checks
+/// the scenario's keys against (core/plausible_ranges.h), so a fit calibrate accepts is a
+/// platform `run` accepts.
+std::string implausible_fit(const SpeedFit& fit);
+
 /// The fit as JSON: speed_cm_per_ms, intercept_cm, lag_ms, mean_ratio_cm_per_ms,
 /// rms_residual_cm, then n, max_abs_residual_cm, r_squared, residuals_cm and the
 /// `platform` keys that apply it.
