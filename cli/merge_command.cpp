@@ -1,12 +1,15 @@
 // hribench merge DIR1 DIR2 ... --out DIR [--replays]
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "hribench/core/input_error.h"
+#include "hribench/io/dir_lock.h"
 #include "hribench/sweep/expansion.h"
 #include "hribench/sweep/merge.h"
 #include "hribench/sweep/spec.h"
@@ -23,7 +26,20 @@ struct MergeArgs {
 
 void run(const MergeArgs& args) {
   std::vector<std::filesystem::path> dirs(args.inputs.begin(), args.inputs.end());
-  const sweep::MergeOutcome outcome = sweep::merge_sweep_dirs(dirs, args.out);
+  // no sweep or other merge may write DIR meanwhile; a DIR the lock made goes again when
+  // the inputs turn out bad (nothing is written then)
+  std::error_code ec;
+  const bool existed = std::filesystem::exists(args.out, ec);
+  std::optional<io::DirLock> lock;
+  lock.emplace(args.out, "hribench merge");
+  sweep::MergeOutcome outcome;
+  try {
+    outcome = sweep::merge_sweep_dirs(dirs, args.out);
+  } catch (const core::InputError&) {
+    lock.reset();
+    if (!existed) std::filesystem::remove(args.out, ec);  // only when empty
+    throw;
+  }
   fmt::print("{}: merged {} runs from {} shard(s); see {}/report.md\n", args.out, outcome.runs,
              outcome.inputs, args.out);
   if (!args.replays) return;

@@ -10,6 +10,7 @@
 
 #include "command_support.h"
 #include "commands.h"
+#include "hribench/io/dir_lock.h"
 #include "hribench/sweep/expansion.h"
 #include "hribench/sweep/runner.h"
 #include "worst_replays.h"
@@ -61,6 +62,8 @@ void run(const SweepArgs& args) {
   options.report = !args.no_report;
   options.stop = &g_stop;
 
+  // one process per DIR: two would interleave their rows of results.csv
+  const io::DirLock lock(options.out_dir, "hribench sweep " + args.sweep);
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   const sweep::SweepOutcome outcome = sweep::run_sweep(sweep, replicates, options);
