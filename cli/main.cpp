@@ -1,5 +1,7 @@
 // hribench: a test bench for safe human-robot interaction on a low-cost mobile robot.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 
 #include <fmt/format.h>
@@ -8,8 +10,26 @@
 #include "commands.h"
 #include "hribench/core/input_error.h"
 #include "hribench/core/version.h"
+#include "hribench/io/files.h"
+
+namespace {
+
+/// Flushes stdout; false, with a message, when what the command printed did not all get
+/// out (a full disk, a closed pipe, /dev/full): a command must not exit 0 then.
+bool flush_stdout() {
+  errno = 0;
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout)) return true;
+  const int err = errno;
+  fmt::print(stderr, "hribench: error: cannot write to standard output: {}\n",
+             err != 0 ? std::strerror(err) : "write error");
+  return false;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  // a write beyond `ulimit -f` then fails with EFBIG and is reported, not a silent kill
+  hribench::io::ignore_file_size_signal();
   CLI::App app{
       "hribench: simulate the paper's omnidirectional robot with its arm and six HC-SR04\n"
       "sensors, run safety algorithms against people walking at it, and score the runs."};
@@ -44,5 +64,5 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "hribench: error: {}\n", e.what());
     return 1;
   }
-  return 0;
+  return flush_stdout() ? 0 : 1;
 }

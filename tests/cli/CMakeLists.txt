@@ -55,3 +55,10 @@ add_dependencies(input_errors_cli_test hribench)
 hribench_test(sweep_replays_cli_test sweep_replays_cli_test.cpp)
 target_compile_definitions(sweep_replays_cli_test PRIVATE HRIBENCH_BINARY="$<TARGET_FILE:hribench>")
 add_dependencies(sweep_replays_cli_test hribench)
+
+# a hostile environment: runs killed at random instants, folders that cannot be written
+# (a file in the way, ulimit -f, a full tmpfs when root may mount one), stdout on
+# /dev/full, two sweeps on one --out
+hribench_test(hostile_env_cli_test hostile_env_cli_test.cpp)
+target_compile_definitions(hostile_env_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>")
+add_dependencies(hostile_env_cli_test hribench)

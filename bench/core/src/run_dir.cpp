@@ -2,6 +2,8 @@
 #include "hribench/io/files.h"
 
 #include <iterator>
+#include <stdexcept>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -91,14 +93,27 @@ std::string missed_pings_csv(const RunOutput& run) {
 }
 
 void write_run_dir(const std::filesystem::path& dir, const RunOutput& run) {
-  std::filesystem::create_directories(dir);
-  if (!run.trace.empty()) {
-    io::write_file_atomic(dir / "trace.csv", trace_csv(run.trace, run.num_humans));
+  // DIR is replaced whole: refuse a folder that holds something other than a run
+  std::error_code ec;
+  if (std::filesystem::is_directory(dir, ec) && !std::filesystem::is_empty(dir, ec) &&
+      !std::filesystem::exists(dir / "events.csv", ec)) {
+    throw std::runtime_error(
+        fmt::format("cannot write the run to {}: the folder holds files but no run (no "
+                    "events.csv), and writing a run replaces the whole folder; choose another "
+                    "--out",
+                    dir.string()));
   }
-  io::write_file_atomic(dir / "events.csv", events_csv(run));
-  io::write_file_atomic(dir / "missed_pings.csv", missed_pings_csv(run));
-  // summary.json last: a directory that has it has every other file of the run
-  io::write_file_atomic(dir / "summary.json", summary_json(run).dump(2) + "\n");
+  // every file into a staging folder, then the folder into place in one step: a reader
+  // (or a killed process) sees the old run or the new one, never files of both
+  io::StagedDir staged(dir);
+  const std::filesystem::path& out = staged.path();
+  if (!run.trace.empty()) {
+    io::write_file_atomic(out / "trace.csv", trace_csv(run.trace, run.num_humans));
+  }
+  io::write_file_atomic(out / "events.csv", events_csv(run));
+  io::write_file_atomic(out / "missed_pings.csv", missed_pings_csv(run));
+  io::write_file_atomic(out / "summary.json", summary_json(run).dump(2) + "\n");
+  staged.commit();
 }
 
 }  // namespace hribench::core

@@ -1,7 +1,11 @@
 #include "hribench/plot/gnuplot.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -13,6 +17,36 @@ namespace {
 // Runs a shell command quietly; true on exit status 0.
 bool run_quiet(const std::string& command) {
   return std::system((command + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+/// Runs a shell command, its stdout discarded; its exit status and the last line of its
+/// stderr (gnuplot's complaint, for a message).
+std::pair<int, std::string> run_capturing_stderr(const std::string& command) {
+  FILE* p = ::popen((command + " 2>&1 >/dev/null").c_str(), "r");
+  if (p == nullptr) return {-1, "cannot start a shell"};
+  std::string text;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) text += buf;
+  const int status = ::pclose(p);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  const size_t nl = text.rfind('\n');
+  return {status, nl == std::string::npos ? text : text.substr(nl + 1)};
+}
+
+/// Whether `path` holds a whole image: a PNG from its signature to its IEND chunk, an SVG
+/// up to its closing tag. A full disk leaves them cut short, with gnuplot none the wiser.
+bool is_complete_image(const std::filesystem::path& path, bool png) {
+  const std::optional<std::string> bytes = io::read_file(path);
+  if (!bytes) return false;
+  const std::string& b = *bytes;
+  if (png) {
+    static const std::string kSignature = "\x89PNG\r\n\x1a\n";
+    static const std::string kIend("\0\0\0\0IEND\xae\x42\x60\x82", 12);
+    return b.size() >= kSignature.size() + kIend.size() && b.compare(0, 8, kSignature) == 0 &&
+           b.compare(b.size() - kIend.size(), kIend.size(), kIend) == 0;
+  }
+  const size_t end = b.find_last_not_of(" \t\r\n");
+  return end != std::string::npos && end >= 5 && b.compare(end - 5, 6, "</svg>") == 0;
 }
 
 std::string quoted(const std::string& s) {
@@ -60,11 +94,26 @@ FigureFiles draw_figure(const std::filesystem::path& stem, const std::string& bo
     return out;
   }
   const std::string cd = "cd " + quoted(dir.string()) + " && ";
-  const bool png = run_quiet(cd + "gnuplot " + quoted(name + ".gp"));
-  const bool svg = run_quiet(cd + "gnuplot -e \"fmt='svg'\" " + quoted(name + ".gp"));
-  out.drawn = png && svg && std::filesystem::exists(out.png) && std::filesystem::exists(out.svg) &&
-              std::filesystem::file_size(out.png) > 0;
-  if (!out.drawn) out.problem = "gnuplot failed on " + out.script.string();
+  const auto [png_status, png_err] = run_capturing_stderr(cd + "gnuplot " + quoted(name + ".gp"));
+  const auto [svg_status, svg_err] =
+      run_capturing_stderr(cd + "gnuplot -e \"fmt='svg'\" " + quoted(name + ".gp"));
+  const bool png = png_status == 0 && is_complete_image(out.png, true);
+  const bool svg = svg_status == 0 && is_complete_image(out.svg, false);
+  if (!png || !svg) {
+    // never leave an image that looks drawn but is not
+    std::error_code ignored;
+    std::filesystem::remove(out.png, ignored);
+    std::filesystem::remove(out.svg, ignored);
+    const std::filesystem::path& bad = png ? out.svg : out.png;
+    const int status = png ? svg_status : png_status;
+    const std::string& err = png ? svg_err : png_err;
+    throw std::runtime_error(
+        fmt::format("cannot draw {}: {}{}; kept {}", bad.string(),
+                    status == 0 ? "gnuplot wrote an incomplete image (is the disk full?)"
+                                : fmt::format("gnuplot failed (status {})", status),
+                    err.empty() ? "" : fmt::format(": {}", err), out.script.string()));
+  }
+  out.drawn = true;
   return out;
 }
 

@@ -23,8 +23,13 @@ std::string events_csv(const RunOutput& run);
 /// in the cone; reported_m, what the module reported, empty for no echo).
 std::string missed_pings_csv(const RunOutput& run);
 
-/// Writes DIR/trace.csv (when traced), DIR/events.csv, DIR/missed_pings.csv and, last,
-/// DIR/summary.json, creating DIR.
+/// Writes DIR/trace.csv (when traced), DIR/events.csv, DIR/missed_pings.csv and
+/// DIR/summary.json, creating DIR's parents. The files are written into a staging folder
+/// beside DIR that then replaces DIR whole (io::StagedDir), so DIR never holds files of two
+/// runs, not even after a SIGKILL; any other file an earlier run left in DIR (figures, a
+/// replay page) goes with it. Throws std::runtime_error naming the file and the OS error
+/// when a write fails (nothing of the new run is left then), or when DIR is a file, or a
+/// folder that holds files but no run (no events.csv), which it will not replace.
 void write_run_dir(const std::filesystem::path& dir, const RunOutput& run);
 
 }  // namespace hribench::core

@@ -32,6 +32,40 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
 /// throws std::runtime_error naming `path` and the OS error on failure.
 void write_all(int fd, const std::string& text, const std::filesystem::path& path);
 
+/// A folder written whole or not at all. Its files are written into a temporary sibling,
+/// DIR.tmpPID, and commit() puts that in the place of DIR in one step: an atomic exchange
+/// (renameat2 RENAME_EXCHANGE) when DIR exists, a rename when it does not. A process killed
+/// at any instant therefore leaves DIR holding either all of the old files or all of the
+/// new ones, never a mix; what it leaves besides is a DIR.tmpPID folder, which the next
+/// StagedDir of the same DIR removes when process PID is gone. On a file system without
+/// the exchange, DIR is renamed aside (DIR.oldPID) first, so a kill between the two renames
+/// leaves no DIR at all rather than a mixed one.
+class StagedDir {
+ public:
+  /// Creates DIR's parents and the empty staging folder; throws std::runtime_error naming
+  /// the folder and the OS error.
+  explicit StagedDir(const std::filesystem::path& dir);
+  StagedDir(const StagedDir&) = delete;
+  StagedDir& operator=(const StagedDir&) = delete;
+  /// Removes the staging folder unless committed.
+  ~StagedDir();
+
+  /// The folder to write the files into.
+  const std::filesystem::path& path() const { return staged_; }
+  /// Puts the staged folder in the place of DIR, whose old contents are then removed.
+  /// Throws std::runtime_error naming DIR and the OS error (the staging folder is removed).
+  void commit();
+
+ private:
+  std::filesystem::path dir_;
+  std::filesystem::path staged_;
+  bool committed_ = false;
+};
+
+/// Tells SIGXFSZ to be ignored, so that a write beyond the file size limit (ulimit -f)
+/// fails with EFBIG, which the writers here report, instead of killing the process.
+void ignore_file_size_signal();
+
 /// fsync of a folder, so a rename or a new file in it survives a power cut. Best effort:
 /// a folder that cannot be opened is left alone.
 void sync_dir(const std::filesystem::path& dir);

@@ -31,7 +31,11 @@ bool gnuplot_available();
 /// Writes STEM.gp: a preamble that picks the terminal (PNG, or SVG with `-e "fmt='svg'"`)
 /// and output file, then `body`, which should only style and plot (data paths relative
 /// to the script's folder). Runs gnuplot twice in that folder, for STEM.png and STEM.svg.
-/// Never throws for a missing or failing gnuplot: the script is kept and `problem` says why.
+/// A missing gnuplot is no error: the script is kept and `problem` says why. A gnuplot that
+/// fails or leaves an image incomplete (checked: a PNG up to its IEND chunk, an SVG up to
+/// `</svg>`; a full disk cuts them short while gnuplot exits 0) throws std::runtime_error
+/// with gnuplot's message, after removing both images, so no command reports a figure it
+/// did not draw. Writing the script throws as io::write_file_atomic does.
 FigureFiles draw_figure(const std::filesystem::path& stem, const std::string& body,
                         const FigureSize& size = {});
 
