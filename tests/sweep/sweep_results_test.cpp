@@ -1,5 +1,8 @@
 // results.csv rows: typed rows written as summary.json's numbers, and read back to the
 // very same bytes (what resume and merge rely on).
+#include <algorithm>
+#include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -15,6 +18,8 @@
 
 namespace hribench::sweep {
 namespace {
+
+namespace fs = std::filesystem;
 
 /// A sweep without varied paths, so a row's cells hold no commas.
 Sweep plain_sweep() {
@@ -72,7 +77,7 @@ TEST(ResultRow, MetricColumnsAreTheMetricsOfSummaryJsonWithItsNumbers) {
   const Sweep s = plain_sweep();
   const auto reps = expand_sweep(s);
   const core::RunOutput run = distinct_run();
-  const std::string line = result_csv_line(make_result_row(s, 3, reps[1], run));
+  const std::string line = result_csv_line(s, make_result_row(s, 3, reps[1], run));
   ASSERT_EQ(line.back(), '\n');
   const std::vector<std::string> cells = split_commas(line.substr(0, line.size() - 1));
   // run 3 is replicate 1 under base-first
@@ -116,11 +121,11 @@ TEST(ResultRow, RowsOfARealSweepReadBackToTheSameBytesAndValues) {
   ASSERT_EQ(rows.size(), ids.size());
   bool saw_null = false, saw_quote = false;
   for (const ResultRow& row : rows) {
-    const std::string line = result_csv_line(row);
+    const std::string line = result_csv_line(s, row);
     saw_quote = saw_quote || line.find('"') != std::string::npos;
     const ParsedResultLine back = parse_result_line(line.substr(0, line.size() - 1), s);
     ASSERT_TRUE(back.row) << back.error << "\n" << line;
-    EXPECT_EQ(result_csv_line(*back.row), line);
+    EXPECT_EQ(result_csv_line(s, *back.row), line);
     EXPECT_EQ(back.row->run_id, row.run_id);
     EXPECT_EQ(back.row->point_id, row.point_id);
     EXPECT_EQ(back.row->algorithm, row.algorithm);
@@ -137,10 +142,40 @@ TEST(ResultRow, RowsOfARealSweepReadBackToTheSameBytesAndValues) {
   EXPECT_TRUE(saw_null);
 }
 
+TEST(ResultRow, AVariedPathThatIsAlsoAMetricIsOneColumn) {
+  // walker-speed varies duration_s, also a metric: one duration_s column, the varied one
+  const Sweep s =
+      load_sweep_file((test_support::source_dir() / "sweeps/walker-speed.yaml").string());
+  const auto reps = expand_sweep(s);
+  const std::string text = results_csv_text(s, {});
+  const std::vector<std::string> header = split_commas(text.substr(0, text.size() - 1));
+  EXPECT_EQ(std::set<std::string>(header.begin(), header.end()).size(), header.size()) << text;
+  EXPECT_EQ(std::count(header.begin(), header.end(), "duration_s"), 1) << text;
+  EXPECT_EQ(header[4], "duration_s");  // the first varied path, after the four key columns
+  EXPECT_EQ(header.size(), 4 + s.vary.size() + result_metric_names().size() - 1);
+
+  // a row holds the varied value once, reads back to its bytes, and keeps it as the metric
+  const std::vector<ResultRow> rows = run_sweep_rows(s, reps, {0, 7}, 1);
+  for (const ResultRow& row : rows) {
+    const std::string line = result_csv_line(s, row);
+    EXPECT_EQ(split_commas(line.substr(0, line.size() - 1)).size(), header.size()) << line;
+    EXPECT_EQ(row.summary.duration_s, 30.0);
+    const ParsedResultLine back = parse_result_line(line.substr(0, line.size() - 1), s);
+    ASSERT_TRUE(back.row) << back.error << "\n" << line;
+    EXPECT_EQ(result_csv_line(s, *back.row), line);
+    EXPECT_EQ(back.row->summary.duration_s, 30.0);
+  }
+  // and a file of them reads back whole
+  const fs::path dir = test_support::fresh_dir("varied-metric");
+  test_support::write(dir / "results.csv", results_csv_text(s, rows));
+  EXPECT_EQ(read_results_file(dir / "results.csv", s, false).rows.size(), 2u);
+  fs::remove_all(dir);
+}
+
 TEST(ResultRow, ALineThatIsNotWrittenAsHribenchWritesItIsRefused) {
   const Sweep s = plain_sweep();
   const auto reps = expand_sweep(s);
-  const std::string good = result_csv_line(make_result_row(s, 0, reps[0], distinct_run()));
+  const std::string good = result_csv_line(s, make_result_row(s, 0, reps[0], distinct_run()));
   std::vector<std::string> cells = split_commas(good.substr(0, good.size() - 1));
   const auto with = [&](size_t column, const std::string& text) {
     std::vector<std::string> c = cells;

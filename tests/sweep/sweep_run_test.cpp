@@ -83,8 +83,8 @@ TEST_F(SweepRun, RowsMatchSingleRunsOfTheSameScenario) {
   // run 13 is replicate 6 (point 1) under base-first; rerun it alone
   const core::RunOutput alone = run_one(sweep_, replicates_, 13);
   EXPECT_EQ(alone.algorithm, "base-first");
-  EXPECT_EQ(result_csv_line(f.rows[13]),
-            result_csv_line(make_result_row(sweep_, 13, replicates_[6], alone)));
+  EXPECT_EQ(result_csv_line(sweep_, f.rows[13]),
+            result_csv_line(sweep_, make_result_row(sweep_, 13, replicates_[6], alone)));
   EXPECT_EQ(f.rows[13].point_id, 1u);
   EXPECT_EQ(f.rows[13].summary.pings, alone.summary.pings);
 }

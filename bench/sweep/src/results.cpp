@@ -108,10 +108,28 @@ const char* metric_kind(const MetricColumn& c) {
   return "a number";
 }
 
+constexpr size_t kNotVaried = static_cast<size_t>(-1);
+
+/// For each metric, the vary entry whose path is the metric's name (varying duration_s
+/// makes duration_s both), else kNotVaried. Such a metric has no column of its own: its
+/// value is the varied one, so that every column name is unique.
+std::vector<size_t> varied_metrics(const Sweep& sweep) {
+  std::vector<size_t> out(kNumMetrics, kNotVaried);
+  for (size_t m = 0; m < kNumMetrics; ++m) {
+    for (size_t v = 0; v < sweep.vary.size(); ++v) {
+      if (sweep.vary[v].path == kMetricColumns[m].name) out[m] = v;
+    }
+  }
+  return out;
+}
+
 std::vector<std::string> results_header(const Sweep& sweep) {
   std::vector<std::string> h = {"run_id", "point_id", "algorithm", "seed"};
   for (const auto& v : sweep.vary) h.push_back(v.path);
-  for (const auto& m : result_metric_names()) h.push_back(m);
+  const std::vector<size_t> varied = varied_metrics(sweep);
+  for (size_t m = 0; m < kNumMetrics; ++m) {
+    if (varied[m] == kNotVaried) h.push_back(kMetricColumns[m].name);
+  }
   return h;
 }
 
@@ -205,10 +223,17 @@ ResultRow make_result_row(const Sweep& sweep, size_t run_id, const Replicate& re
   row.varied = replicate.values;
   row.summary = run.summary;
   row.safe_distance_m = run.safe_distance_m;
+  // a metric that is also varied holds the varied value (the run's duration_s is that
+  // value rounded to the simulation's microsecond), as the row read back from the file will
+  const std::vector<size_t> varied = varied_metrics(sweep);
+  for (size_t m = 0; m < kNumMetrics; ++m) {
+    if (varied[m] != kNotVaried) read_metric_cell(row.varied[varied[m]], kMetricColumns[m], &row);
+  }
   return row;
 }
 
-std::string result_csv_line(const ResultRow& row) {
+std::string result_csv_line(const Sweep& sweep, const ResultRow& row) {
+  const std::vector<size_t> varied = varied_metrics(sweep);
   std::vector<std::string> cells;
   cells.reserve(kKeyColumns + row.varied.size() + kNumMetrics);
   cells.push_back(fmt::format("{}", row.run_id));
@@ -216,13 +241,19 @@ std::string result_csv_line(const ResultRow& row) {
   cells.push_back(controller::algorithm_name(row.algorithm));
   cells.push_back(fmt::format("{}", row.seed));
   for (const auto& v : row.varied) cells.push_back(v);
-  for (const MetricColumn& c : kMetricColumns) cells.push_back(metric_cell(row, c));
+  for (size_t m = 0; m < kNumMetrics; ++m) {
+    if (varied[m] == kNotVaried) cells.push_back(metric_cell(row, kMetricColumns[m]));
+  }
   return csv_line(cells);
 }
 
 ParsedResultLine parse_result_line(std::string_view line, const Sweep& sweep) {
   ParsedResultLine out;
-  const size_t columns = kKeyColumns + sweep.vary.size() + kNumMetrics;
+  const std::vector<size_t> varied = varied_metrics(sweep);
+  const size_t columns = kKeyColumns + sweep.vary.size() + kNumMetrics -
+                         static_cast<size_t>(std::count_if(varied.begin(), varied.end(), [](size_t v) {
+                           return v != kNotVaried;
+                         }));
   const auto cells = split_csv_line(line);
   if (!cells || cells->size() != columns) {
     out.error = fmt::format("expected {} fields, found {}", columns, cells ? cells->size() : 0);
@@ -249,17 +280,28 @@ ParsedResultLine parse_result_line(std::string_view line, const Sweep& sweep) {
   }
   const size_t first_metric = kKeyColumns + sweep.vary.size();
   row.varied.assign(cells->begin() + kKeyColumns, cells->begin() + first_metric);
-  // the metrics: each must read back to the very cell, or a resumed file would change
+  // the metrics: each must read back to the very cell, or a resumed file would change; a
+  // varied one is in its varied column
+  size_t next = first_metric;
   for (size_t m = 0; m < kNumMetrics; ++m) {
     const MetricColumn& c = kMetricColumns[m];
-    const std::string& cell = (*cells)[first_metric + m];
+    if (varied[m] != kNotVaried) {
+      const std::string& cell = row.varied[varied[m]];
+      if (!read_metric_cell(cell, c, &row)) {
+        out.error = fmt::format("column {} (varied, and a metric) holds '{}', not {}", c.name,
+                                cell, metric_kind(c));
+        return out;
+      }
+      continue;
+    }
+    const std::string& cell = (*cells)[next++];
     if (!read_metric_cell(cell, c, &row) || metric_cell(row, c) != cell) {
       out.error = fmt::format("column {} holds '{}', not {} as hribench writes it", c.name, cell,
                               metric_kind(c));
       return out;
     }
   }
-  if (result_csv_line(row) != std::string(line) + '\n') {
+  if (result_csv_line(sweep, row) != std::string(line) + '\n') {
     out.error = "the row is not quoted as hribench writes it";
     return out;
   }
@@ -271,7 +313,7 @@ std::string results_csv_text(const Sweep& sweep, std::vector<ResultRow> rows) {
   std::sort(rows.begin(), rows.end(),
             [](const ResultRow& a, const ResultRow& b) { return a.run_id < b.run_id; });
   std::string text = csv_line(results_header(sweep));
-  for (const auto& r : rows) text += result_csv_line(r);
+  for (const auto& r : rows) text += result_csv_line(sweep, r);
   return text;
 }
 

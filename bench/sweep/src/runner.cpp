@@ -210,7 +210,7 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::vector<Replicate>& replica
           outcome.jobs,
           [&](ResultRow row) {
             // one write(2) per complete row: a killed process never leaves half of one
-            io::write_all(fd, result_csv_line(row), results);
+            io::write_all(fd, result_csv_line(sweep, row), results);
             rows.push_back(std::move(row));
           },
           [&](size_t n) {

@@ -1,5 +1,6 @@
 // results.csv of a sweep: one row per run, `run_id, point_id, algorithm, seed`, one column
-// per varied path, then every metric of summary.json. A row is typed (the run's Summary)
+// per varied path, then every metric of summary.json that is not also a varied path (a
+// varied duration_s is one column, holding the varied value: column names are unique). A row is typed (the run's Summary)
 // and becomes text only when written; a row read back (resume, merge) must format to the
 // very bytes it was read from, so a merged or resumed file is byte-for-byte the file an
 // uninterrupted sweep writes.
@@ -52,13 +53,17 @@ const std::vector<std::string>& result_metric_names();
 /// become doubles, a null (an optional metric without a value) is nullopt.
 std::optional<double> result_metric_value(const ResultRow& row, size_t metric);
 
-/// The row of run `run_id`, which ran the scenario of `replicate` and produced `run`.
+/// The row of run `run_id`, which ran the scenario of `replicate` and produced `run`. A
+/// metric that is also a varied path takes the varied value (duration_s: the run's, before
+/// its rounding to the microsecond), as the row read back from results.csv does.
 ResultRow make_result_row(const Sweep& sweep, size_t run_id, const Replicate& replicate,
                           const core::RunOutput& run);
 
 /// The results.csv line of `row` (with its newline). Counts are integers, reals are in
 /// shortest round-trip form (the numbers of summary.json), a null is an empty cell.
-std::string result_csv_line(const ResultRow& row);
+/// A metric that is also a varied path of `sweep` (varying duration_s) is written once, in
+/// its varied column: every column name of results.csv is unique.
+std::string result_csv_line(const Sweep& sweep, const ResultRow& row);
 
 /// A results.csv line read back: the row, or why the line is not one of the sweep.
 struct ParsedResultLine {
