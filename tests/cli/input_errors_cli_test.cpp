@@ -69,7 +69,9 @@ TEST_F(InputErrorsCli, CalibrateRefusesAFitThatRunWouldRefuse) {
   test_support::write(dir_ / "late.csv", "dt_ms,dd_cm\n200000,2000\n300000,4000\n");
   const test_support::CommandResult late = run("calibrate late.csv --out x");
   EXPECT_EQ(late.status, 2);
-  EXPECT_THAT(late.err, ::testing::HasSubstr("spin_up_tau_s (the fitted lag |t0|) must be <= 60, got 100 (valid: [0, 60] s"));
+  EXPECT_THAT(late.err,
+              ::testing::HasSubstr(
+                  "spin_up_tau_s (the fitted lag |t0|) must be <= 60, got 100 (valid: [0, 60] s"));
   EXPECT_FALSE(fs::exists(dir_ / "x"));
   // ratios that overflow to infinity would be nulls in calibration.json
   test_support::write(dir_ / "inf.csv", "dt_ms,dd_cm\n1e-300,1e300\n2e-300,1e300\n");

@@ -250,10 +250,10 @@ std::string result_csv_line(const Sweep& sweep, const ResultRow& row) {
 ParsedResultLine parse_result_line(std::string_view line, const Sweep& sweep) {
   ParsedResultLine out;
   const std::vector<size_t> varied = varied_metrics(sweep);
-  const size_t columns = kKeyColumns + sweep.vary.size() + kNumMetrics -
-                         static_cast<size_t>(std::count_if(varied.begin(), varied.end(), [](size_t v) {
-                           return v != kNotVaried;
-                         }));
+  const size_t columns =
+      kKeyColumns + sweep.vary.size() + kNumMetrics -
+      static_cast<size_t>(
+          std::count_if(varied.begin(), varied.end(), [](size_t v) { return v != kNotVaried; }));
   const auto cells = split_csv_line(line);
   if (!cells || cells->size() != columns) {
     out.error = fmt::format("expected {} fields, found {}", columns, cells ? cells->size() : 0);
@@ -288,8 +288,8 @@ ParsedResultLine parse_result_line(std::string_view line, const Sweep& sweep) {
     if (varied[m] != kNotVaried) {
       const std::string& cell = row.varied[varied[m]];
       if (!read_metric_cell(cell, c, &row)) {
-        out.error = fmt::format("column {} (varied, and a metric) holds '{}', not {}", c.name,
-                                cell, metric_kind(c));
+        out.error = fmt::format("column {} (varied, and a metric) holds '{}', not {}", c.name, cell,
+                                metric_kind(c));
         return out;
       }
       continue;

@@ -1,9 +1,9 @@
 // results.csv of a sweep: one row per run, `run_id, point_id, algorithm, seed`, one column
 // per varied path, then every metric of summary.json that is not also a varied path (a
-// varied duration_s is one column, holding the varied value: column names are unique). A row is typed (the run's Summary)
-// and becomes text only when written; a row read back (resume, merge) must format to the
-// very bytes it was read from, so a merged or resumed file is byte-for-byte the file an
-// uninterrupted sweep writes.
+// varied duration_s is one column, holding the varied value: column names are unique). A
+// row is typed (the run's Summary) and becomes text only when written; a row read back (resume,
+// merge) must format to the very bytes it was read from, so a merged or resumed file is
+// byte-for-byte the file an uninterrupted sweep writes.
 #ifndef HRIBENCH_SWEEP_RESULTS_H_
 #define HRIBENCH_SWEEP_RESULTS_H_
 
