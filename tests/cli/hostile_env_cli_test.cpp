@@ -246,6 +246,25 @@ TEST_F(HostileEnvCli, AFullDiskFailsLoudlyAndLeavesNoTornFiles) {
   }
 }
 
+TEST_F(HostileEnvCli, AReadOnlyFolderNamesTheErrorAndLeavesNothing) {
+  // root ignores chmod, so a read-only tmpfs stands for a read-only folder
+  fs::create_directories(dir_ / "ro");
+  if (::geteuid() != 0 ||
+      ::mount("tmpfs", (dir_ / "ro").c_str(), "tmpfs", MS_RDONLY, "size=64k") != 0) {
+    GTEST_SKIP() << "cannot mount a tmpfs (needs root)";
+  }
+  const auto r = run("run " + scenario_ + " --out ro/run");
+  const auto c =
+      run("calibrate " + (test_support::source_dir() / "data" / "paper-table3.csv").string() +
+          " --out ro/cal");
+  ::umount2((dir_ / "ro").c_str(), MNT_DETACH);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, HasSubstr("Read-only file system"));
+  EXPECT_EQ(c.status, 1);
+  EXPECT_THAT(c.err, HasSubstr("Read-only file system"));
+  EXPECT_THAT(tree(dir_ / "ro"), ::testing::IsEmpty());
+}
+
 TEST_F(HostileEnvCli, TwoSweepsOnOneOutTheSecondRefusesNamingTheFirst) {
   const std::string sweep = (test_support::source_dir() / "tests/sweep/data/resume.yaml").string();
   const pid_t first = spawn(dir_, {"sweep", sweep, "--out", "sw", "--no-report"}, dir_ / "a.txt");

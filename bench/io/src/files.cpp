@@ -99,7 +99,8 @@ pid_t staging_pid(const std::string& entry, const std::string& name) {
 void remove_stale_staging(const std::filesystem::path& dir) {
   std::error_code ec;
   const std::string name = dir.filename().string();
-  for (const auto& e : std::filesystem::directory_iterator(dir.parent_path(), ec)) {
+  const std::filesystem::path parent = dir.parent_path().empty() ? "." : dir.parent_path();
+  for (const auto& e : std::filesystem::directory_iterator(parent, ec)) {
     const pid_t pid = staging_pid(e.path().filename().string(), name);
     // kill(pid, 0) fails with ESRCH when no process has that PID
     if (pid > 0 && pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) {
@@ -133,7 +134,7 @@ StagedDir::StagedDir(const std::filesystem::path& dir) : dir_(dir) {
     fail_dir(dir_, "it exists and is not a folder", ENOTDIR);
   }
   remove_stale_staging(dir_);
-  staged_ = parent / fmt::format("{}.tmp{}", name, ::getpid());
+  staged_ = dir_.parent_path() / fmt::format("{}.tmp{}", name, ::getpid());
   std::filesystem::remove_all(staged_, ec);
   if (::mkdir(staged_.c_str(), 0755) != 0) fail_dir(staged_, "cannot create it", errno);
 }
