@@ -73,11 +73,12 @@ TEST_F(InputErrorsCli, CalibrateRefusesAFitThatRunWouldRefuse) {
               ::testing::HasSubstr(
                   "spin_up_tau_s (the fitted lag |t0|) must be <= 60, got 100 (valid: [0, 60] s"));
   EXPECT_FALSE(fs::exists(dir_ / "x"));
-  // ratios that overflow to infinity would be nulls in calibration.json
+  // numbers whose ratios would overflow to infinity (nulls in calibration.json) are refused
+  // by the CSV reader already, at their cell
   test_support::write(dir_ / "inf.csv", "dt_ms,dd_cm\n1e-300,1e300\n2e-300,1e300\n");
   const test_support::CommandResult inf = run("calibrate inf.csv --out x");
   EXPECT_EQ(inf.status, 2);
-  EXPECT_THAT(inf.err, ::testing::HasSubstr("is inf: the table's numbers are too large"));
+  EXPECT_THAT(inf.err, ::testing::HasSubstr("inf.csv:2:8: column 'dd_cm': 1e300 is out of range"));
   EXPECT_FALSE(fs::exists(dir_ / "x"));
 }
 

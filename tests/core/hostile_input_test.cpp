@@ -94,11 +94,14 @@ TEST(HostileInput, NanInfinityAndHugeNumbersAnywhereInAScenarioAreErrorsAtTheirP
   }
 }
 
-TEST(HostileInput, NumbersLargerThan1e9AreRefusedWhateverTheirRange) {
+TEST(HostileInput, A1e308CoordinateIsRefusedAtItsPosition) {
+  // every key now has a plausible range (docs/scenarios.md), which refuses it first; the
+  // reader's own 1e9 bound stays behind it for any number read without one
   EXPECT_EQ(scenario_error("name: x\nduration_s: 2\nrobot: {start: [1e308, 0], algorithm: "
                            "arm-first}\nhumans: []\n"),
-            "s.yaml:3:17: start[0] must be between -1000000000 and 1000000000 (no quantity the "
-            "bench reads is larger), got 1e308");
+            "s.yaml:3:17: start[0] must be <= 1000, got 1e308 (valid: [-1000, 1000] m: the bench "
+            "is at most a 2 km square around the origin, where the geometry keeps "
+            "sub-micrometre precision)");
 }
 
 TEST(HostileInput, AnEmptyFileSaysSo) {
@@ -137,7 +140,8 @@ TEST(HostileInput, ByteOrderMarkCrlfAndCrOnlyLineEndsRead) {
   }
   // and errors in such files name the line an editor shows
   EXPECT_EQ(scenario_error("name: x\rduration_s: -1\r"),
-            "s.yaml:2:13: duration_s must be > 0, got -1");
+            "s.yaml:2:13: duration_s must be >= 0.001, got -1 (valid: [0.001, 3600] s: at least "
+            "one 1 ms simulation step (a shorter run holds no control loop), at most an hour)");
   for (const std::string& t :
        {std::string("\xEF\xBB\xBF"
                     "dt_ms,dd_cm\n1,2\n"),

@@ -68,7 +68,7 @@ TEST_F(RunDirReader, EventsGiveEveryRowAndRefuseAnUnknownActuator) {
 TEST_F(RunDirReader, EmptyClearanceAndPersonCellsReadAsNaN) {
   std::string text;
   for (const TraceColumn& c : trace_columns(1)) text += (text.empty() ? "" : ",") + c.name;
-  text += "\n0.00,0,0,0,0,0,0,90,90,0,0,0,,,,,,,,,,\n";
+  text += "\n0.00,0,0,0,0,0,0,90,90,0,0,0,,,,,,,,,,,\n";
   test_support::write(dir_ / "trace.csv", text);
   const std::vector<TraceRow> rows = read_trace_csv(dir_ / "trace.csv");
   ASSERT_EQ(rows.size(), 1u);
@@ -77,7 +77,7 @@ TEST_F(RunDirReader, EmptyClearanceAndPersonCellsReadAsNaN) {
   EXPECT_TRUE(std::isnan(rows[0].people_m[0].x()));
   // the robot's own columns stay required
   test_support::write(dir_ / "t2.csv", text.substr(0, text.find('\n') + 1) +
-                                           "0.00,,0,0,0,0,0,90,90,0,0,0,,,,,,,,,,\n");
+                                           "0.00,,0,0,0,0,0,90,90,0,0,0,,,,,,,,,,,\n");
   EXPECT_THROW(read_trace_csv(dir_ / "t2.csv"), CsvError);
 }
 

@@ -70,7 +70,7 @@ TEST(Trace, UnknownValuesAreEmptyFields) {
   r.people_m = {{std::nan(""), std::nan("")}};
   EXPECT_EQ(trace_csv({r}, 1), std::string(kHeader1) +
                                    "1.23,0.1235,-0.5000,0.78540,0.00,1.00,-1.00,90.0,45.3,0.1000,"
-                                   "0.2000,1,0.457,,4.000,,,0.020,,,,\n");
+                                   "0.2000,1,0.457,,4.000,,,0.020,,,,,-0.2500,\n");
 }
 
 class TraceFile : public ::testing::Test {

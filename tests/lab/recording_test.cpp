@@ -108,7 +108,7 @@ TEST(DecodeRecording, WithoutATrackClearancesAndPeopleAreUnknown) {
   const std::string text = test_support::read(dir / "trace.csv");
   EXPECT_NE(
       text.find(
-          "\n0.10,0.0000,0.0000,0.00000,0.00,0.00,0.00,90.0,90.0,0.0000,0.0000,0,,,,,,,,,,\n"),
+          "\n0.10,0.0000,0.0000,0.00000,0.00,0.00,0.00,90.0,90.0,0.0000,0.0000,0,,,,,,,,,,,,\n"),
       std::string::npos)
       << text.substr(0, 400);
   const std::vector<core::TraceRow> back = core::read_trace_csv(dir / "trace.csv");

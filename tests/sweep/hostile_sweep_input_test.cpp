@@ -18,6 +18,7 @@ namespace hribench::sweep {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
 using ::testing::StartsWith;
 
 /// A sweep with a grid and a drawn value; NUMBER is put in its place by each case.
@@ -88,9 +89,9 @@ TEST(HostileSweepInput, AResultsFileNoSweepWroteIsRefusedNamingTheLine) {
   crlf.insert(crlf.size() - 1, "\r");
   EXPECT_THAT(results_error(crlf), StartsWith("results.csv:1: the line ends in CRLF"));
   EXPECT_THAT(results_error(header + std::string(1000, '\x01') + "\n"),
-              StartsWith("results.csv:2: expected 27 fields, found 1"));
+              MatchesRegex("results\\.csv:2: expected [0-9]+ fields, found 1.*"));
   EXPECT_THAT(results_error(header + "999999999999999999999999,0,arm-first,1\n"),
-              StartsWith("results.csv:2: expected 27 fields"));
+              MatchesRegex("results\\.csv:2: expected [0-9]+ fields.*"));
   // a torn last row is only dropped when resuming
   EXPECT_EQ(results_error(header + "0,0,arm"), "results.csv:2: the last row is incomplete");
   const ResultsFile torn =

@@ -142,7 +142,7 @@ TEST(ResultRow, PerPersonCellsReadBackAndAverageForTheStatistics) {
   const auto reps = expand_sweep(s);
   core::RunOutput run = distinct_run();
   const ResultRow row = make_result_row(s, 3, reps[1], run);
-  const std::string line = result_csv_line(row);
+  const std::string line = result_csv_line(s, row);
   const ParsedResultLine back = parse_result_line(line.substr(0, line.size() - 1), s);
   ASSERT_TRUE(back.row) << back.error;
   EXPECT_EQ(back.row->summary.avg_speed_mps, run.summary.avg_speed_mps);

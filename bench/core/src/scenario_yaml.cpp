@@ -107,6 +107,7 @@ YAML::Node to_node(const sim::SonarSpec& v);
 YAML::Node to_node(const sim::PlatformSpec& v);
 YAML::Node to_node(const SsmSpec& v) {
   return ssm_to_yaml(v);
+}
 YAML::Node to_node(const std::vector<FaultSpec>& v) {
   return faults_to_yaml(v);
 }

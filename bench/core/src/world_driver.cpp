@@ -33,7 +33,11 @@ void WorldDriver::log_row() {
     if (trace_ && next_log_us_ == state_.t_us) {
       rows_.push_back(make_trace_row(model_, state_, readings_, metrics_.clearance_m(),
                                      metrics_.arm_clearance_m()));
-      rows_.back().ssm_margin_m = metrics_.ssm_margin_m();
+      // with nobody in the world (or a recorded run without a track) the margin is
+      // unbounded: an empty field, not "inf", which no reader takes as a number
+      if (const double m = metrics_.ssm_margin_m(); std::isfinite(m)) {
+        rows_.back().ssm_margin_m = m;
+      }
       if (!faults_.empty()) rows_.back().faults = faults_.active_names(state_.t_us);
     }
     next_log_us_ += log_us_;
