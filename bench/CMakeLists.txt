@@ -1,4 +1,4 @@
-# The bench: seven libraries with one-way dependencies (docs/architecture.md).
+# The bench: eight libraries with one-way dependencies (docs/architecture.md).
 #   io     whole-file reads and atomic writes                      (leaf)
 #   plot   gnuplot runner and the common look of every figure     -> io
 #   core   scenarios, strict YAML, the native board and world driver, metrics, traces,
@@ -6,6 +6,8 @@
 #   repro  the paper's reproduction: demo, Fig. 7/8, Table III, calibration, coverage,
 #          theory                                                  -> core, plot
 #   sweep  sweep files, expansion, runner, results, statistics, report, merge -> core, plot
+#   search the worst case a person can make within bounds: the cross-entropy method,
+#          a random search beside it, resume, report      -> core, sweep, plot
 #   view   run directories as one self-contained HTML replay, and as MCAP  -> core, io
 #   lab    the real robot: serial port, frame stream, recordings and tracks -> core, io,
 #          controller
@@ -23,5 +25,6 @@ add_subdirectory(plot)
 add_subdirectory(core)
 add_subdirectory(repro)
 add_subdirectory(sweep)
+add_subdirectory(search)
 add_subdirectory(view)
 add_subdirectory(lab)

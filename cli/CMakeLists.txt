@@ -9,7 +9,7 @@ add_executable(hribench
   lab_support.cpp
   worst_replays.cpp
   ${HRIBENCH_COMMAND_SOURCES})
-target_link_libraries(hribench PRIVATE hribench_core hribench_repro hribench_sweep hribench_plot
+target_link_libraries(hribench PRIVATE hribench_core hribench_repro hribench_sweep hribench_search hribench_plot
                                        hribench_view hribench_lab
                                        CLI11::CLI11 fmt::fmt)
 target_compile_options(hribench PRIVATE ${HRIBENCH_WARNINGS})

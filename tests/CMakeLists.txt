@@ -28,7 +28,7 @@ set(HRIBENCH_CHECK_OUTPUTS "${PROJECT_SOURCE_DIR}/../shared/tools/check-outputs"
     "The output-contract checker (shared/tools/check-outputs)")
 
 # in the sources' order, from the controller up to the command
-foreach(folder controller sim core repro sweep fil lab cli view fuzz)
+foreach(folder controller sim core repro sweep search fil lab cli view fuzz)
   add_subdirectory(${folder})
   # every test of the folder, discovered GoogleTest cases included, carries its name
   set_property(DIRECTORY ${folder} PROPERTY LABELS ${folder})

@@ -11,8 +11,8 @@
 
 #include "hribench/core/scenario_yaml.h"
 #include "hribench/core/version.h"
+#include "hribench/sweep/scenario_path.h"
 #include "hribench/sweep/stats.h"
-#include "scenario_path.h"
 
 namespace hribench::sweep {
 namespace {

@@ -1,4 +1,4 @@
-#include "scenario_path.h"
+#include "hribench/sweep/scenario_path.h"
 
 #include <cctype>
 #include <charconv>

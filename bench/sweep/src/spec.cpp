@@ -9,7 +9,7 @@
 
 #include "hribench/core/scenario_yaml.h"
 #include "hribench/core/strict_yaml.h"
-#include "scenario_path.h"
+#include "hribench/sweep/scenario_path.h"
 
 namespace hribench::sweep {
 namespace {

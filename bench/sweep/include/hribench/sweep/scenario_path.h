@@ -1,6 +1,6 @@
 // Paths into a scenario document, as a sweep's `vary:` keys write them:
-// "humans[0].path[1].speed_mps". Private to the sweep library (spec.cpp checks them,
-// expansion.cpp applies them).
+// "humans[0].path[1].speed_mps". spec.cpp checks them, expansion.cpp applies them; the
+// search library (bench/search) varies the same paths.
 #ifndef HRIBENCH_SWEEP_SCENARIO_PATH_H_
 #define HRIBENCH_SWEEP_SCENARIO_PATH_H_
 
