@@ -80,3 +80,10 @@ add_dependencies(sweep_replays_cli_test hribench)
 hribench_test(hostile_env_cli_test hostile_env_cli_test.cpp)
 target_compile_definitions(hostile_env_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>")
 add_dependencies(hostile_env_cli_test hribench)
+
+# search: bad input, worst.yaml runs as is, the output checker on its run directories, and
+# kill -9 then resume to the same files
+add_test(NAME search_cli_end_to_end
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_cli_test.sh $<TARGET_FILE:hribench>
+          ${PROJECT_SOURCE_DIR} ${HRIBENCH_CHECK_OUTPUTS} ${CMAKE_CURRENT_BINARY_DIR}/search_cli)
+set_tests_properties(search_cli_end_to_end PROPERTIES SKIP_RETURN_CODE 77)

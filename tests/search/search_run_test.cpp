@@ -2,9 +2,13 @@
 // stopped part way and resumed leaves the very files of one run through.
 #include "hribench/search/runner.h"
 
+#include <cmath>
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include "hribench/search/report.h"
+#include "hribench/sweep/results.h"
 #include "test_support.h"
 
 namespace hribench::search {
@@ -81,8 +85,7 @@ TEST(SearchRun, StoppedAndResumedGivesTheSameFiles) {
 
   SearchOptions part = whole;
   part.out_dir = root / "part";
-  part.stop_after_runs = 13;  // inside the CEM's first iteration of 8, after the random 24? no:
-                              // the random search runs first, so this stops within it
+  part.stop_after_runs = 13;  // the random search's 24 runs come first: this stops inside it
   const SearchOutcome p1 = run_search(s, part);
   EXPECT_FALSE(p1.complete);
   EXPECT_GE(p1.ran, 13u);
@@ -116,6 +119,39 @@ TEST(SearchRun, StoppedAndResumedGivesTheSameFiles) {
   SearchOptions again = whole;
   EXPECT_THROW(run_search(other, again), sweep::ResultsError);
   fs::remove_all(root);
+}
+
+/// Degrees from `bearing_deg` to the nearest gap centre between two cones (0, 60, ... 300).
+double off_gap_centre_deg(double bearing_deg) {
+  const double r = std::fmod(std::fmod(bearing_deg, 60.0) + 60.0, 60.0);
+  return std::min(r, 60.0 - r);
+}
+
+// The known answer: coverage reports six 13.6 deg gaps at the 0.5 m safe distance for a
+// body of radius 0.2 m, centred between the cones; a person slower than the robot gets
+// close only along one. The ten-seed comparison at the shipped budget is
+// scripts/search-vs-random (docs/search.md); this is a smaller version of it.
+TEST(SearchRun, FindsTheBlindGapBetweenConesAndBeatsRandomSearch) {
+  Search s = load_search_file((source_dir() / "searches/blind-spot-gap.yaml").string());
+  s.algorithms = {controller::AlgorithmId::kArmFirst};
+  double cem_sum = 0.0, random_sum = 0.0;
+  int cem_better = 0;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    s.seed = seed;
+    const SearchOutcome out = run_search_in_memory(s, 2);
+    const AlgorithmSearch& as = out.algorithms[0];
+    const Case& worst = as.cem[as.worst_cem];
+    const sim::Vec2 start = worst.scenario.humans[0].start;
+    const double bearing = std::atan2(start.y(), start.x()) * 180.0 / M_PI;
+    EXPECT_LE(off_gap_centre_deg(bearing), 6.81) << "seed " << seed << ": bearing " << bearing;
+    cem_sum += *worst.objective;
+    random_sum += *as.random[as.worst_random].objective;
+    cem_better += *worst.objective < *as.random[as.worst_random].objective ? 1 : 0;
+  }
+  EXPECT_LT(cem_sum, random_sum);
+  EXPECT_GE(cem_better, 2);
+  std::printf("mean worst min_clearance_m over 3 seeds: CEM %.4f, random %.4f\n", cem_sum / 3,
+              random_sum / 3);
 }
 
 }  // namespace

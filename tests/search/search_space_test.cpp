@@ -42,8 +42,9 @@ TEST(SearchSpace, SegmentBoxDistanceByHand) {
   EXPECT_DOUBLE_EQ(segment_box_distance({0.0, 1.5}, {3.0, 1.5}, box), 0.0);
   // passing 0.5 m below it, parallel to its lower side
   EXPECT_DOUBLE_EQ(segment_box_distance({0.0, 0.5}, {3.0, 0.5}, box), 0.5);
-  // a diagonal that misses the corner (1, 2): the line x - y = -2 is sqrt(2)/2 from it
-  EXPECT_NEAR(segment_box_distance({-2.0, 0.0}, {0.0, 2.0}, box), std::sqrt(2.0), 1e-12);
+  // a diagonal past the corner (1, 1): the line x + y = 1.5 is 0.5 / sqrt(2) from it, and
+  // both ends are 1 m from the box
+  EXPECT_NEAR(segment_box_distance({0.0, 1.5}, {1.5, 0.0}, box), 0.5 / std::sqrt(2.0), 1e-12);
   // ends short of the box: the nearer end, 0.25 m from its left side
   EXPECT_DOUBLE_EQ(segment_box_distance({0.0, 1.5}, {0.75, 1.5}, box), 0.25);
 }

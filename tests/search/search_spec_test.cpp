@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hribench/core/scenario_yaml.h"
 #include "hribench/core/strict_yaml.h"
 #include "test_support.h"
 
@@ -62,24 +63,24 @@ TEST(SearchSpec, MaximizeAnyNumericMetric) {
 
 TEST(SearchSpec, BadInputIsAnErrorAtItsLineAndColumn) {
   const std::string h(kHead);
-  EXPECT_EQ(error_of(h + "budgt: 3\nvary: {humans[0].radius_m: {range: [0.1, 0.2]}}\n"),
+  EXPECT_EQ(error_of(h + "budgt: 3\nvary:\n  humans[0].radius_m: {range: [0.1, 0.2]}\n"),
             "3:1: unknown key 'budgt' in the search (expected: name, base, scenario, algorithms, "
             "seed, budget, population, elite_fraction, smoothing, min_sd, random_baseline, "
             "objective, room, max_person_speed_mps, vary, expanded); did you mean 'budget'?");
   EXPECT_EQ(error_of(h + "objective: {minimize: min_clearence_m}\n"
-                         "vary: {humans[0].radius_m: {range: [0.1, 0.2]}}\n")
+                         "vary:\n  humans[0].radius_m: {range: [0.1, 0.2]}\n")
                 .substr(0, 70),
-            "3:23: 'min_clearence_m' is not a numeric metric of summary.json (expecte");
+            "3:23: 'min_clearence_m' is not a numeric metric of summary.json (expec");
   // a person faster than 2.5 m/s is never proposed
   EXPECT_EQ(
       error_of(h + "vary:\n  humans[0].path[0].speed_mps: {range: [0.5, 3.0]}\n").substr(0, 100),
-      "4:33: vary 'humans[0].path[0].speed_mps': a person faster than max_person_speed_mps "
-      "= 2.5 m/s is n");
+      "4:40: vary 'humans[0].path[0].speed_mps': a person faster than max_person_speed_mps "
+      "= 2.5 m/s is nev");
   EXPECT_EQ(error_of(h + "vary:\n  humans[0].start: {polar: {center: [0, 0], distance_m: [1, "
                          "2]}}\n"),
-            "4:21: missing required key 'bearing_deg' in a polar bound");
+            "4:28: missing required key 'bearing_deg' in a polar bound");
   EXPECT_EQ(error_of(h + "vary:\n  humans[0].radius_m: {range: [0.2, 0.1]}\n"),
-            "4:32: range needs lo <= hi, got [0.2, 0.1]");
+            "4:31: range needs lo <= hi, got [0.2, 0.1]");
   // a value the scenario refuses, at the bound's end
   EXPECT_EQ(error_of(h + "vary:\n  humans[0].radius_m: {range: [0.01, 0.2]}\n").substr(0, 48),
             "4:23: vary 'humans[0].radius_m': radius_m must b");
@@ -90,7 +91,7 @@ TEST(SearchSpec, BadInputIsAnErrorAtItsLineAndColumn) {
             "4:3: vary 'seed': cannot be varied:");
   EXPECT_EQ(error_of(h + "vary: {}\n"),
             "3:7: vary must be a non-empty map of scenario paths, got a map");
-  EXPECT_EQ(error_of(h + "population: 500\nvary: {humans[0].radius_m: {range: [0.1, 0.2]}}\n"),
+  EXPECT_EQ(error_of(h + "population: 500\nvary:\n  humans[0].radius_m: {range: [0.1, 0.2]}\n"),
             "3:13: population (500) must be at most the budget (200)");
 }
 
@@ -110,7 +111,7 @@ TEST(SearchSpec, ExpandedTextReadsBackAsTheSameSearch) {
   const std::string text = search_expanded_yaml(s);
   const Search again = parse_search(YAML::Load(text), "x.yaml", source_dir());
   EXPECT_EQ(search_expanded_yaml(again), text);
-  EXPECT_EQ(again.scenario, s.scenario);
+  EXPECT_EQ(core::scenario_to_yaml_text(again.scenario), core::scenario_to_yaml_text(s.scenario));
 }
 
 }  // namespace
