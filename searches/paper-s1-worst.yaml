@@ -4,8 +4,8 @@
 # point 0.5 to 1.2 m from the robot's start, at 0.1 to 0.8 m/s). The objective is the
 # failure of steps 15-16 of the paper: time a person spends inside the safe distance while
 # the robot stands at rest, not answering them (time_unsafe_at_rest_s, maximised).
-# Run: hribench search searches/paper-s1-worst.yaml --out out/search-paper-s1-worst
-name: paper-s1-worst
+# Run: hribench search searches/paper-s1-worst.yaml --out out/search-paper-s1
+name: paper-s1                           # the worst cases are paper-s1-worst-ALGORITHM
 base: ../scenarios/paper-s1.yaml         # relative to this file
 algorithms: [arm-first, base-first]
 seed: 1

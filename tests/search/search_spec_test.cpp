@@ -52,6 +52,16 @@ TEST(SearchSpec, TheIssuesExampleReadsAsWritten) {
   EXPECT_EQ(s.scenario.name, "fast-walker");
 }
 
+TEST(SearchSpec, EveryShippedSearchReads) {
+  int n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(source_dir() / "searches")) {
+    if (f.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(load_search_file(f.path().string())) << f.path();
+    ++n;
+  }
+  EXPECT_GE(n, 3);
+}
+
 TEST(SearchSpec, MaximizeAnyNumericMetric) {
   const Search s = parse_text(std::string(kHead) +
                               "objective: {maximize: contact_time_s}\n"
