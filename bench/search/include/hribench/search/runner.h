@@ -79,8 +79,8 @@ double score(const Search& search, const std::optional<double>& objective);
 /// sweep::ResultsError before anything is written.
 SearchOutcome run_search(const Search& search, const SearchOptions& options);
 
-/// The search without a directory, on `jobs` threads: for the tests and the comparison
-/// script's library twin. The result equals run_search's.
+/// The search without a directory, on `jobs` threads (0: the core count), for the tests.
+/// Its cases and objectives are run_search's.
 SearchOutcome run_search_in_memory(const Search& search, int jobs);
 
 }  // namespace hribench::search
