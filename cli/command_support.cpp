@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "hribench/controller/algorithms.h"
+#include "hribench/core/robot_params.h"
 #include "hribench/core/scenario_yaml.h"
 
 namespace hribench::cli {
@@ -54,6 +55,13 @@ void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides) {
          "--seed", [&overrides](const std::string& text) { overrides.seed = parse_seed(text); },
          "Seed of the run's random stream, a decimal integer (default: the scenario's)")
       ->check(kSeed);
+  cmd.add_option("--param", overrides.params,
+                 "Set a parameter of the algorithm, NAME=VALUE in the unit its name ends with "
+                 "(e.g. safe_distance_mm=600), or a choice's name; repeatable; replaces "
+                 "robot.params.NAME of the scenario. `hribench algorithms` lists them")
+      ->check(kNonEmpty)
+      ->allow_extra_args(false)  // one NAME=VALUE per --param: a scenario after it stays one
+      ->type_name("NAME=VALUE");
 }
 
 core::Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides) {
@@ -74,6 +82,9 @@ void apply_overrides(core::Scenario& scenario, const ScenarioOverrides& override
     scenario.robot.algorithm = id;
   }
   if (overrides.seed) scenario.seed = *overrides.seed;
+  for (const std::string& p : overrides.params) core::apply_param_override(scenario.robot, p);
+  // the file's parameters must fit the algorithm now chosen: say so before any run
+  (void)scenario.params();
 }
 
 std::filesystem::path default_run_dir(const core::Scenario& scenario) {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -17,10 +18,11 @@
 
 namespace hribench::cli {
 
-/// --algorithm and --seed, which replace the scenario's own choice.
+/// --algorithm, --seed and --param, which replace the scenario's own choice.
 struct ScenarioOverrides {
-  std::string algorithm;         ///< Empty: the scenario's.
-  std::optional<uint64_t> seed;  ///< Unset: the scenario's.
+  std::string algorithm;            ///< Empty: the scenario's.
+  std::optional<uint64_t> seed;     ///< Unset: the scenario's.
+  std::vector<std::string> params;  ///< --param NAME=VALUE, in order; applied after --algorithm.
 };
 
 /// A seed given on the command line: a decimal integer in [0, 2^64 - 1], digits only (no
@@ -30,8 +32,9 @@ std::optional<uint64_t> parse_seed(std::string_view text);
 /// Refuses an empty value ("--out ''"), which would otherwise read as "not given".
 extern const CLI::Validator kNonEmpty;
 
-/// Adds --algorithm NAME and --seed N to a subcommand. --seed is read by parse_seed; a
-/// malformed seed or an empty --algorithm is a command-line error (exit status 2).
+/// Adds --algorithm NAME, --seed N and --param NAME=VALUE (repeatable) to a subcommand.
+/// --seed is read by parse_seed; a malformed seed or an empty --algorithm is a command-line
+/// error (exit status 2); a bad --param is a core::InputError (status 2) when applied.
 void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides);
 
 /// Loads and validates a scenario and applies the overrides. A bad file throws
@@ -39,7 +42,9 @@ void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides);
 /// written.
 core::Scenario load_scenario(const std::string& path, const ScenarioOverrides& overrides);
 
-/// Applies the overrides to a scenario; an unknown algorithm throws CommandError(kBadInput).
+/// Applies the overrides to a scenario; an unknown algorithm throws CommandError(kBadInput),
+/// a bad --param core::InputError, and a parameter of the file that the --algorithm chosen
+/// does not declare core::InputError naming the file.
 void apply_overrides(core::Scenario& scenario, const ScenarioOverrides& overrides);
 
 /// out/<scenario-name>-<algorithm>.

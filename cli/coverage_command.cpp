@@ -32,7 +32,10 @@ void coverage(const CoverageArgs& args) {
   }
   core::Scenario scenario;  // the built-in robot unless a scenario is given
   if (!args.scenario.empty()) scenario = load_scenario(args.scenario, {});
-  const double d_m = args.clearance_m.value_or(scenario.robot.safe_distance_m);
+  // default: the distance the algorithm reacts at, else the scenario's scoring distance
+  const std::optional<int32_t> threshold_mm = scenario.param("safe_distance_mm");
+  const double d_m = args.clearance_m.value_or(threshold_mm ? *threshold_mm / 1000.0
+                                                            : scenario.metrics.safe_distance_m);
   if (!(d_m >= 0.0 && d_m <= scenario.sensors.max_range_m)) {
     throw CommandError(kBadInput, fmt::format("--clearance-m: must be in [0, {}] m, got {}",
                                               scenario.sensors.max_range_m, d_m));

@@ -1,5 +1,5 @@
-// hribench record PORT [SCENARIO.yaml] [--algorithm NAME] [--seed N] [--duration S]
-//                 [--out DIR] [--track FILE] [--track-offset-s S]
+// hribench record PORT [SCENARIO.yaml] [--algorithm NAME] [--param NAME=VALUE]... [--seed N]
+//                 [--duration S] [--out DIR] [--track FILE] [--track-offset-s S]
 //
 // Records a run of the real robot over its serial port (docs/lab.md): waits for the
 // firmware's Hello after the reset that opening the port causes, sends the scenario's
@@ -94,6 +94,7 @@ void record(const RecordArgs& args) {
   info.port = args.port;
   info.algorithm = args.overrides.algorithm;
   info.seed = args.overrides.seed;
+  info.params = args.overrides.params;
   info.scenario = !args.scenario.empty();
   info.duration_s = duration_s;
   info.stop = rec.stop;

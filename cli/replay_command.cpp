@@ -40,6 +40,7 @@ void replay(const ReplayArgs& args) {
   ScenarioOverrides overrides;
   overrides.algorithm = info.algorithm;
   overrides.seed = info.seed;
+  overrides.params = info.params;
   std::optional<std::string> scenario_text;
   std::string scenario_path;
   if (info.scenario) {

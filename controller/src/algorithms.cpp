@@ -43,6 +43,32 @@ bool find_algorithm(const char* name, AlgorithmId* id) {
   return false;
 }
 
+ParamTable algorithm_params(AlgorithmId id) {
+  switch (id) {
+#define HRIBENCH_ALGORITHM_PARAMS(cls, name, doc) \
+  case AlgorithmId::k##cls:                       \
+    return cls::param_table();
+    HRIBENCH_ALGORITHMS(HRIBENCH_ALGORITHM_PARAMS)
+#undef HRIBENCH_ALGORITHM_PARAMS
+    default:
+      break;
+  }
+  return ParamTable{nullptr, 0};  // unreachable for a valid id
+}
+
+const ParamText* algorithm_param_text(AlgorithmId id) {
+  switch (id) {
+#define HRIBENCH_ALGORITHM_TEXT(cls, name, doc) \
+  case AlgorithmId::k##cls:                     \
+    return cls::param_text();
+    HRIBENCH_ALGORITHMS(HRIBENCH_ALGORITHM_TEXT)
+#undef HRIBENCH_ALGORITHM_TEXT
+    default:
+      break;
+  }
+  return nullptr;
+}
+
 Algorithm& AlgorithmSet::get(AlgorithmId id) {
   switch (id) {
 #define HRIBENCH_ALGORITHM_CASE(cls, name, doc) \

@@ -3,8 +3,8 @@
 namespace hribench {
 namespace controller {
 
-void PaperReactive::begin(Board& board, const Params& params) {
-  params_ = params;
+void PaperReactive::begin(Board& board, const ParamValues& params) {
+  params_ = PaperParams::from(params);
   arm_ = kArmUpright;
   for (uint8_t i = 0; i < kNumWheels; ++i) drive_[i] = 0;
   board.set_wheels(drive_);

@@ -35,13 +35,12 @@ struct Reader {
   }
 };
 
-// payload length of each type; 0xFF for an unknown type
+// payload length of each fixed-length type; 0xFF for an unknown type, 0 for the Config
+// frames, whose length follows from their pair count (config_length)
 uint8_t payload_length(Type type) {
   switch (type) {
     case Type::kHello:
       return 4;
-    case Type::kConfigAck:
-      return 9;
     case Type::kStart:
       return 4;
     case Type::kPing:
@@ -57,27 +56,52 @@ uint8_t payload_length(Type type) {
     case Type::kLoop:
       return 4;
     case Type::kConfig:
-      return 8;
+    case Type::kConfigAck:
+      return 0;
   }
   return 0xFF;
 }
 
-void write_config(Writer& w, const Config& c) {
-  w.u8(static_cast<uint8_t>(c.algorithm));
-  w.u16(c.params.safe_distance_mm);
-  w.u16(c.params.arm_hold_ms);
-  w.u16(c.params.base_hold_ms);
-  w.u8(static_cast<uint8_t>(c.params.arm_mapping));
+// Config: algorithm u8, pair count u8, pairs; ConfigAck adds from_host u8
+uint8_t config_length(Type type, uint8_t pairs) {
+  return static_cast<uint8_t>(2 + kParamPairBytes * pairs + (type == Type::kConfigAck ? 1 : 0));
 }
 
-Config read_config(Reader& r) {
+bool is_config(Type type) {
+  return type == Type::kConfig || type == Type::kConfigAck;
+}
+
+// every parameter, as pairs with ids 0..count-1
+void write_config(Writer& w, const Config& c) {
+  w.u8(static_cast<uint8_t>(c.algorithm));
+  w.u8(c.params.count);
+  for (uint8_t i = 0; i < c.params.count; ++i) {
+    w.u8(i);
+    w.u32(static_cast<uint32_t>(c.params.value[i]));
+  }
+}
+
+// the pairs applied over the algorithm's defaults; false for an unknown algorithm, an
+// unknown or repeated id, or a value out of its range
+bool read_config(Reader& r, Config* out) {
+  const uint8_t algorithm = r.u8();
+  const uint8_t pairs = r.u8();
+  if (algorithm >= kNumAlgorithms) return false;
   Config c;
-  c.algorithm = static_cast<AlgorithmId>(r.u8());
-  c.params.safe_distance_mm = r.u16();
-  c.params.arm_hold_ms = r.u16();
-  c.params.base_hold_ms = r.u16();
-  c.params.arm_mapping = static_cast<ArmMapping>(r.u8());
-  return c;
+  c.algorithm = static_cast<AlgorithmId>(algorithm);
+  const ParamTable table = algorithm_params(c.algorithm);
+  c.params = default_values(table);
+  uint8_t seen = 0;  // bit i: id i was given (kMaxParams <= 8)
+  for (uint8_t k = 0; k < pairs; ++k) {
+    const uint8_t id = r.u8();
+    const int32_t value = static_cast<int32_t>(r.u32());
+    if (id >= table.count || (seen & (1u << id)) != 0) return false;
+    if (!param_in_range(table, id, value)) return false;
+    seen = static_cast<uint8_t>(seen | (1u << id));
+    c.params.value[id] = value;
+  }
+  *out = c;
+  return true;
 }
 
 bool valid_drive(int8_t d) {
@@ -107,13 +131,13 @@ uint8_t crc8(const uint8_t* data, uint8_t n, uint8_t crc) {
 
 bool valid_config(const Config& c) {
   return static_cast<uint8_t>(c.algorithm) < kNumAlgorithms &&
-         (c.params.arm_mapping == ArmMapping::kGeometric ||
-          c.params.arm_mapping == ArmMapping::kPaper) &&
-         c.params.safe_distance_mm >= 1 && c.params.safe_distance_mm <= 4000;
+         valid_values(algorithm_params(c.algorithm), c.params);
 }
 
 uint8_t encode(const Frame& f, uint8_t* out) {
-  const uint8_t len = payload_length(f.type);
+  if (is_config(f.type) && f.config.params.count > kMaxParams) return 0;
+  const uint8_t len =
+      is_config(f.type) ? config_length(f.type, f.config.params.count) : payload_length(f.type);
   if (len > kMaxPayload) return 0;
   Writer w{out, 0};
   w.u8(kSync);
@@ -165,7 +189,11 @@ uint8_t encode(const Frame& f, uint8_t* out) {
 }
 
 bool parse_payload(Type type, const uint8_t* payload, uint8_t len, Frame* out) {
-  if (len != payload_length(type)) return false;
+  if (is_config(type)) {
+    if (len < 2 || payload[1] > kMaxParams || len != config_length(type, payload[1])) return false;
+  } else if (len != payload_length(type)) {
+    return false;
+  }
   Frame f;
   f.type = type;
   Reader r{payload, 0};
@@ -176,15 +204,14 @@ bool parse_payload(Type type, const uint8_t* payload, uint8_t len, Frame* out) {
       f.config_timeout_ms = r.u16();
       break;
     case Type::kConfigAck: {
-      f.config = read_config(r);
+      if (!read_config(r, &f.config)) return false;
       const uint8_t from_host = r.u8();
-      if (!valid_config(f.config) || from_host > 1) return false;
+      if (from_host > 1) return false;
       f.config_from_host = from_host == 1;
       break;
     }
     case Type::kConfig:
-      f.config = read_config(r);
-      if (!valid_config(f.config)) return false;
+      if (!read_config(r, &f.config)) return false;
       break;
     case Type::kStart:
     case Type::kLoop:

@@ -324,7 +324,8 @@ class Harness {
       case tm::Type::kHello:
         if (f.protocol_version != tm::kProtocolVersion) {
           fail("firmware speaks telemetry protocol " + std::to_string(f.protocol_version) +
-               ", the host " + std::to_string(tm::kProtocolVersion));
+               ", the host " + std::to_string(tm::kProtocolVersion) +
+               ": use the firmware ELF built with this hribench (build/firmware/mega2560/)");
         } else if (uart_.sends_config()) {
           send_config();
         }

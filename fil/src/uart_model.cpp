@@ -15,7 +15,7 @@ std::vector<uint8_t> UartModel::config_frame(const tm::Config& config) {
 }
 
 bool UartModel::acknowledges(const tm::Frame& ack) const {
-  const tm::Config want = send_config_ ? sent_ : tm::Config();
+  const tm::Config want = send_config_ ? sent_ : tm::default_config();
   return ack.config_from_host == send_config_ && ack.config == want;
 }
 

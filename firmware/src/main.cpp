@@ -1,11 +1,12 @@
 // The robot's firmware: start-up handshake, then the chosen algorithm forever.
 //
 // At reset the firmware sends a Hello frame and waits up to kConfigTimeoutMs for a Config
-// frame on UART0 (docs/fil.md, "Telemetry"). A valid one picks the algorithm and its parameters;
-// otherwise the defaults of controller::telemetry::Config apply (arm-first, 50 cm, arm hold
-// 200 ms, base hold 500 ms, geometric mapping). It then acknowledges the configuration,
-// lights the run LED, reports Start and runs the algorithm. Opening the serial port resets
-// an Arduino, so a host that wants another configuration reopens the port.
+// frame on UART0 (docs/fil.md, "Telemetry"). A valid one picks the algorithm and sets its
+// declared parameters by id (the ones it leaves out keep their defaults); otherwise
+// controller::telemetry::default_config() applies (arm-first, every parameter at its default). It
+// then acknowledges the configuration, lights the run LED, reports Start and runs the algorithm.
+// Opening the serial port resets an Arduino, so a host that wants another configuration reopens the
+// port.
 #include <Arduino.h>
 
 #include "hribench/controller/algorithms.h"
@@ -53,7 +54,7 @@ void start() {
 
   tm::Config config;
   const bool from_host = receive_config(&config) && tm::valid_config(config);
-  if (!from_host) config = tm::Config();
+  if (!from_host) config = tm::default_config();
 
   tm::Frame ack;
   ack.type = tm::Type::kConfigAck;

@@ -80,3 +80,10 @@ add_dependencies(sweep_replays_cli_test hribench)
 hribench_test(hostile_env_cli_test hostile_env_cli_test.cpp)
 target_compile_definitions(hostile_env_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>")
 add_dependencies(hostile_env_cli_test hribench)
+
+# declared parameters as a user meets them: `algorithms` (text and --json), --param on run
+# (output contract checked), and bad parameters in a file or on the command line
+hribench_test(params_cli_test params_cli_test.cpp)
+target_compile_definitions(params_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>"
+                                                   HRIBENCH_CHECKER="${HRIBENCH_CHECK_OUTPUTS}")
+add_dependencies(params_cli_test hribench)

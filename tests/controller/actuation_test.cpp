@@ -69,28 +69,25 @@ TEST(Comparisons, ArmPoseParamsAndConfigCompareEveryField) {
   EXPECT_TRUE((ArmPose{91, 45}) != (ArmPose{90, 45}));
   EXPECT_FALSE(kArmUpright != kArmUpright);
 
-  const Params base;
-  EXPECT_TRUE(base == Params{});
-  Params p = base;
-  p.safe_distance_mm = 499;
-  EXPECT_TRUE(p != base);
-  p = base;
-  p.arm_hold_ms = 201;
-  EXPECT_TRUE(p != base);
-  p = base;
-  p.base_hold_ms = 499;
-  EXPECT_TRUE(p != base);
-  p = base;
-  p.arm_mapping = ArmMapping::kPaper;
-  EXPECT_TRUE(p != base);
+  const ParamValues base = default_values(kPaperParams);
+  EXPECT_TRUE(base == default_values(kPaperParams));
+  for (uint8_t i = 0; i < base.count; ++i) {
+    ParamValues p = base;
+    p.value[i] += 1;
+    EXPECT_TRUE(p != base) << "parameter " << int(i);
+  }
+  ParamValues shorter = base;
+  shorter.count = 3;
+  EXPECT_TRUE(shorter != base);
 
-  telemetry::Config c;
-  EXPECT_TRUE(c == telemetry::Config{});
+  const telemetry::Config d = telemetry::default_config();
+  telemetry::Config c = d;
+  EXPECT_TRUE(c == d);
   c.algorithm = AlgorithmId::kBaseFirst;
-  EXPECT_TRUE(c != telemetry::Config{});
-  c = telemetry::Config{};
-  c.params.arm_hold_ms = 1;
-  EXPECT_FALSE(c == telemetry::Config{});
+  EXPECT_TRUE(c != d);
+  c = d;
+  c.params.value[static_cast<uint8_t>(PaperParam::kArmHoldMs)] = 1;
+  EXPECT_FALSE(c == d);
 }
 
 }  // namespace

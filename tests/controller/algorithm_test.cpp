@@ -71,7 +71,7 @@ std::vector<std::string> one_pass(AlgorithmId id, int k, int count) {
   AlgorithmSet set;
   Algorithm& algorithm = set.get(id);
   ScriptedBoard board;
-  algorithm.begin(board, Params{});
+  algorithm.begin(board, default_values(kPaperParams));
   board.log.clear();
   board.near(static_cast<uint8_t>(k), count);
   algorithm.loop(board);
@@ -132,7 +132,7 @@ TEST(PaperAlgorithms, ArmStaysBentAndBaseKeepsMovingUntilAClearSweepThenBothRese
   AlgorithmSet set;
   Algorithm& algorithm = set.get(AlgorithmId::kArmFirst);
   ScriptedBoard board;
-  algorithm.begin(board, Params{});
+  algorithm.begin(board, default_values(kPaperParams));
   board.near(2, 4);  // sensor 3 near for two passes
   algorithm.loop(board);
   board.log.clear();
@@ -155,8 +155,9 @@ TEST(PaperAlgorithms, PaperMappingUsesTableTwo) {
   AlgorithmSet set;
   Algorithm& algorithm = set.get(AlgorithmId::kArmFirst);
   ScriptedBoard board;
-  Params params;
-  params.arm_mapping = ArmMapping::kPaper;
+  ParamValues params = default_values(kPaperParams);
+  params.value[static_cast<uint8_t>(PaperParam::kArmMapping)] =
+      static_cast<int32_t>(ArmMapping::kPaper);
   algorithm.begin(board, params);
   board.log.clear();
   board.near(3, 1);

@@ -21,6 +21,11 @@ uint8_t reference_crc8(const std::vector<uint8_t>& bytes) {
   return crc;
 }
 
+// the id of a paper parameter
+uint8_t id(PaperParam p) {
+  return static_cast<uint8_t>(p);
+}
+
 std::vector<uint8_t> encoded(const Frame& f) {
   uint8_t buf[kMaxFrame];
   const uint8_t n = encode(f, buf);
@@ -78,10 +83,11 @@ TEST(Telemetry, EveryFrameTypeSurvivesARoundTrip) {
   Frame config;
   config.type = Type::kConfig;
   config.config.algorithm = AlgorithmId::kBaseFirst;
-  config.config.params.safe_distance_mm = 1234;
-  config.config.params.arm_hold_ms = 321;
-  config.config.params.base_hold_ms = 65000;
-  config.config.params.arm_mapping = ArmMapping::kPaper;
+  config.config.params = default_values(kPaperParams);
+  config.config.params.value[id(PaperParam::kSafeDistanceMm)] = 1234;
+  config.config.params.value[id(PaperParam::kArmHoldMs)] = 321;
+  config.config.params.value[id(PaperParam::kBaseHoldMs)] = 60000;
+  config.config.params.value[id(PaperParam::kArmMapping)] = 1;
   frames.push_back(config);
   Frame ack = config;
   ack.type = Type::kConfigAck;
@@ -131,10 +137,13 @@ TEST(Telemetry, EveryFrameTypeSurvivesARoundTrip) {
   for (size_t i = 0; i < frames.size(); ++i) EXPECT_EQ(got[i].type, frames[i].type) << i;
   EXPECT_EQ(got[0].config_timeout_ms, kConfigTimeoutMs);
   EXPECT_EQ(got[1].config.algorithm, AlgorithmId::kBaseFirst);
-  EXPECT_EQ(got[1].config.params.safe_distance_mm, 1234);
-  EXPECT_EQ(got[1].config.params.arm_hold_ms, 321);
-  EXPECT_EQ(got[1].config.params.base_hold_ms, 65000);
-  EXPECT_EQ(got[1].config.params.arm_mapping, ArmMapping::kPaper);
+  EXPECT_EQ(got[1].config.params.count, 4);
+  EXPECT_EQ(got[1].config.params.value[id(PaperParam::kSafeDistanceMm)], 1234);
+  EXPECT_EQ(got[1].config.params.value[id(PaperParam::kArmHoldMs)], 321);
+  EXPECT_EQ(got[1].config.params.value[id(PaperParam::kBaseHoldMs)], 60000);
+  EXPECT_EQ(got[1].config.params.value[id(PaperParam::kArmMapping)], 1);
+  EXPECT_TRUE(got[1].config == config.config);
+  EXPECT_TRUE(got[2].config == config.config);
   EXPECT_TRUE(got[2].config_from_host);
   EXPECT_EQ(got[3].t_us, 0xDEADBEEFu);
   EXPECT_EQ(got[3].sensor, 5);
@@ -223,12 +232,13 @@ TEST(Telemetry, WellSealedFramesWithImpossibleValuesAreRejected) {
   bad.push_back(length);
   Frame config;
   config.type = Type::kConfig;
+  config.config = default_config();
   auto algorithm = encoded(config);
   algorithm[3] = kNumAlgorithms;  // no such algorithm
   bad.push_back(algorithm);
   auto distance = encoded(config);
-  distance[4] = 0;  // safe distance 0 mm
-  distance[5] = 0;
+  distance[6] = 0;  // pair 0 (safe_distance_mm) = 0 mm, below its 20 mm
+  distance[7] = 0;
   bad.push_back(distance);
   for (size_t i = 0; i < bad.size(); ++i) {
     reseal(bad[i]);
@@ -239,16 +249,65 @@ TEST(Telemetry, WellSealedFramesWithImpossibleValuesAreRejected) {
 }
 
 TEST(Telemetry, ConfigValidation) {
-  Config c;
+  Config c = default_config();
   EXPECT_TRUE(valid_config(c));
   EXPECT_EQ(c.algorithm, AlgorithmId::kArmFirst);
-  EXPECT_EQ(c.params.safe_distance_mm, 500);
-  c.params.safe_distance_mm = 4001;
+  EXPECT_EQ(c.params.count, 4);
+  EXPECT_EQ(c.params.value[id(PaperParam::kSafeDistanceMm)], 500);
+  c.params.value[id(PaperParam::kSafeDistanceMm)] = 4001;  // the table's max is 4000
   EXPECT_FALSE(valid_config(c));
-  c.params.safe_distance_mm = 4000;
+  c.params.value[id(PaperParam::kSafeDistanceMm)] = 4000;
   EXPECT_TRUE(valid_config(c));
+  c.params.value[id(PaperParam::kArmMapping)] = 2;  // geometric or paper only
+  EXPECT_FALSE(valid_config(c));
+  c = default_config();
+  c.params.count = 3;  // every declared parameter, no fewer
+  EXPECT_FALSE(valid_config(c));
+  c = default_config();
   c.algorithm = static_cast<AlgorithmId>(kNumAlgorithms);
   EXPECT_FALSE(valid_config(c));
+}
+
+// The Config frame of protocol 2, byte by byte (docs/fil.md): algorithm, pair count, then
+// (id u8, value int32 little-endian) pairs; ids left out keep their defaults.
+TEST(Telemetry, ConfigFrameCarriesIdValuePairs) {
+  Frame f;
+  f.type = Type::kConfig;
+  f.config = default_config();
+  f.config.algorithm = AlgorithmId::kBaseFirst;
+  f.config.params.value[id(PaperParam::kSafeDistanceMm)] = 600;  // 0x0258
+  const auto bytes = encoded(f);
+  ASSERT_EQ(bytes.size(), 4u + 2u + 4u * 5u);
+  EXPECT_EQ(bytes[1], 22);    // LEN
+  EXPECT_EQ(bytes[2], 0x81);  // TYPE
+  EXPECT_EQ(bytes[3], 1);     // base-first
+  EXPECT_EQ(bytes[4], 4);     // four pairs
+  EXPECT_EQ(bytes[5], 0);     // id 0: safe_distance_mm
+  EXPECT_EQ(bytes[6], 0x58);
+  EXPECT_EQ(bytes[7], 0x02);
+  EXPECT_EQ(bytes[8], 0);
+  EXPECT_EQ(bytes[9], 0);
+
+  // a host may send only some pairs: here just id 2 (base_hold_ms) = 300
+  const uint8_t payload[] = {0, 1, 2, 0x2C, 0x01, 0, 0};
+  Frame got;
+  ASSERT_TRUE(parse_payload(Type::kConfig, payload, sizeof payload, &got));
+  EXPECT_EQ(got.config.params.count, 4);
+  EXPECT_EQ(got.config.params.value[id(PaperParam::kBaseHoldMs)], 300);
+  EXPECT_EQ(got.config.params.value[id(PaperParam::kSafeDistanceMm)], 500);  // default
+
+  // an unknown id, a repeated id, a value out of range, a wrong length: rejected
+  const uint8_t unknown_id[] = {0, 1, 4, 0, 0, 0, 0};
+  const uint8_t repeated[] = {0, 2, 1, 1, 0, 0, 0, 1, 2, 0, 0, 0};
+  const uint8_t too_far[] = {0, 1, 0, 0xA1, 0x0F, 0, 0};  // 4001 mm
+  const uint8_t short_pair[] = {0, 1, 0, 0xF4, 0x01, 0};
+  EXPECT_FALSE(parse_payload(Type::kConfig, unknown_id, sizeof unknown_id, &got));
+  EXPECT_FALSE(parse_payload(Type::kConfig, repeated, sizeof repeated, &got));
+  EXPECT_FALSE(parse_payload(Type::kConfig, too_far, sizeof too_far, &got));
+  EXPECT_FALSE(parse_payload(Type::kConfig, short_pair, sizeof short_pair, &got));
+  // a protocol-1 Config (algorithm, three u16, mapping) reads as a bad pair count
+  const uint8_t v1[] = {0, 0xF4, 0x01, 0xC8, 0x00, 0xF4, 0x01, 0};
+  EXPECT_FALSE(parse_payload(Type::kConfig, v1, sizeof v1, &got));
 }
 
 TEST(Telemetry, EchoFieldMarksNoEchoAndKeepsRealEchoes) {

@@ -90,10 +90,9 @@ Scenario rich_scenario() {
   s.robot.start = {-1.0 / 3.0, 2.0 / 7.0};
   s.robot.heading_deg = -123.456;
   s.robot.algorithm = controller::AlgorithmId::kBaseFirst;
-  s.robot.safe_distance_m = 0.7071067811865476;
-  s.robot.arm_mapping = controller::ArmMapping::kPaper;
-  s.robot.arm_hold_s = 0.15;
-  s.robot.base_hold_s = 1e-3;
+  s.robot.params = {
+      {"safe_distance_mm", 707}, {"arm_mapping", 1}, {"arm_hold_ms", 150}, {"base_hold_ms", 1}};
+  s.metrics.safe_distance_m = 0.7071067811865476;
   sim::HumanSpec walker;
   walker.start = {3.0, -0.1};
   walker.radius_m = 0.25;
@@ -140,8 +139,9 @@ TEST(ScenarioYaml, MinimalExampleGetsTheDefaults) {
   // the defaults themselves, spelled out where the schema states them
   EXPECT_EQ(s.seed, 1u);
   EXPECT_EQ(s.log_period_s, 0.01);
-  EXPECT_EQ(s.robot.arm_mapping, controller::ArmMapping::kGeometric);
-  EXPECT_EQ(s.robot.safe_distance_m, 0.5);
+  EXPECT_TRUE(s.robot.params.empty());
+  EXPECT_EQ(s.params(), controller::algorithm_defaults(s.robot.algorithm));
+  EXPECT_EQ(s.metrics.safe_distance_m, 0.5);
   EXPECT_EQ(s.humans[0].radius_m, 0.2);
   EXPECT_TRUE(s.humans[0].path.empty());
   EXPECT_TRUE(s.obstacles.empty());
@@ -157,10 +157,12 @@ TEST(ScenarioYaml, FullExampleParsesToItsValues) {
   EXPECT_EQ(s.robot.start, sim::Vec2(0.0, 0.0));
   EXPECT_EQ(s.robot.heading_deg, 0.0);
   EXPECT_EQ(s.robot.algorithm, controller::AlgorithmId::kArmFirst);
-  EXPECT_EQ(s.robot.safe_distance_m, 0.5);
-  EXPECT_EQ(s.robot.arm_mapping, controller::ArmMapping::kGeometric);
-  EXPECT_EQ(s.robot.arm_hold_s, 0.2);
-  EXPECT_EQ(s.robot.base_hold_s, 0.5);
+  // the old spellings of the paper parameters, in their declared units
+  EXPECT_EQ(s.param("safe_distance_mm"), 500);
+  EXPECT_EQ(s.param("arm_mapping"), 0);
+  EXPECT_EQ(s.param("arm_hold_ms"), 200);
+  EXPECT_EQ(s.param("base_hold_ms"), 500);
+  EXPECT_EQ(s.metrics.safe_distance_m, 0.5);
   ASSERT_EQ(s.humans.size(), 1u);
   EXPECT_EQ(s.humans[0].start, sim::Vec2(2.0, 0.0));
   EXPECT_EQ(s.humans[0].radius_m, 0.2);
@@ -580,7 +582,7 @@ TEST(ScenarioYaml, WritesEveryKeyInSchemaOrder) {
   const YAML::Node y = scenario_to_yaml(rich_scenario());
   using V = std::vector<std::string>;
   EXPECT_EQ(keys(y), (V{"name", "duration_s", "seed", "log_period_s", "robot", "humans",
-                        "obstacles", "sensors", "platform", "ssm"}));
+                        "obstacles", "sensors", "platform", "ssm", "metrics"}));
   EXPECT_EQ(keys(y["robot"]), (V{"start", "heading_deg", "algorithm", "safe_distance_m",
                                  "arm_mapping", "arm_hold_s", "base_hold_s"}));
   EXPECT_EQ(keys(y["humans"][0]),
@@ -603,6 +605,21 @@ TEST(ScenarioYaml, WritesEveryKeyInSchemaOrder) {
                                "intrusion_distance_m", "position_uncertainty_m"}));
   EXPECT_EQ(y["robot"]["algorithm"].Scalar(), "base-first");
   EXPECT_EQ(y["robot"]["arm_mapping"].Scalar(), "paper");
+  EXPECT_EQ(y["robot"]["safe_distance_m"].Scalar(), "0.707");
+  EXPECT_EQ(keys(y["metrics"]), (V{"safe_distance_m"}));
+  // canonically, every declared parameter under robot.params instead
+  const YAML::Node c = scenario_to_yaml(rich_scenario(), ParamSpelling::kCanonical);
+  EXPECT_EQ(keys(c["robot"]), (V{"start", "heading_deg", "algorithm", "params"}));
+  EXPECT_EQ(keys(c["robot"]["params"]),
+            (V{"safe_distance_mm", "arm_hold_ms", "base_hold_ms", "arm_mapping"}));
+  EXPECT_EQ(c["robot"]["params"]["arm_mapping"].Scalar(), "paper");
+  expect_same(parse_scenario(c, "x"), rich_scenario());
+}
+
+TEST(ScenarioYaml, MetricsAreLeftOutAtTheirDefault) {
+  // a file without metrics: writes as before this section existed
+  const YAML::Node y = scenario_to_yaml(parse_scenario_text(kFull, kSource));
+  EXPECT_FALSE(y["metrics"].IsDefined());
 }
 
 /// Every key below `node`, recursively.

@@ -21,6 +21,11 @@ using core::ActuatorEvent;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 const std::string kElf = HRIBENCH_FIRMWARE_ELF;
+// ids of the paper algorithms' parameters in a Config
+constexpr uint8_t kSafeDistance = static_cast<uint8_t>(ctl::PaperParam::kSafeDistanceMm);
+constexpr uint8_t kArmHold = static_cast<uint8_t>(ctl::PaperParam::kArmHoldMs);
+constexpr uint8_t kBaseHold = static_cast<uint8_t>(ctl::PaperParam::kBaseHoldMs);
+constexpr uint8_t kArmMapping = static_cast<uint8_t>(ctl::PaperParam::kArmMapping);
 
 // A robot at the origin and one person standing `clearance_m` from the rim straight in
 // front of sensor k (0-based), so only sensor k sees anyone.
@@ -86,21 +91,21 @@ TEST(FilRunner, EachSensorDrivesTheBaseAwayThroughTheL293dInputs) {
 
 TEST(FilRunner, TheScenariosConfigurationTravelsOverSerial) {
   core::Scenario s = person_at_sensor(1, 0.3, ctl::AlgorithmId::kBaseFirst, 1.0);
-  s.robot.arm_hold_s = 0.35;
-  s.robot.base_hold_s = 0.25;
+  s.robot.params["arm_hold_ms"] = 350;
+  s.robot.params["base_hold_ms"] = 250;
   const auto out = run_fil(s, kElf, {.trace = false});
   EXPECT_TRUE(out.stats.config_acked);
   EXPECT_TRUE(out.stats.config_from_host);
   EXPECT_EQ(out.stats.config.algorithm, ctl::AlgorithmId::kBaseFirst);
-  EXPECT_EQ(out.stats.config.params.arm_hold_ms, 350);
-  EXPECT_EQ(out.stats.config.params.base_hold_ms, 250);
+  EXPECT_EQ(out.stats.config.params.value[kArmHold], 350);
+  EXPECT_EQ(out.stats.config.params.value[kBaseHold], 250);
   // the config exchange is quick: Hello, Config and ConfigAck are a few bytes at 115200 Bd
   EXPECT_LT(out.stats.boot_s, 0.01);
 
   // a person at 30 cm with a 25 cm safe distance is no intrusion: nothing moves
-  s.robot.safe_distance_m = 0.25;
+  s.robot.params["safe_distance_mm"] = 250;
   const auto calm = run_fil(s, kElf, {.trace = false});
-  EXPECT_EQ(calm.stats.config.params.safe_distance_mm, 250);
+  EXPECT_EQ(calm.stats.config.params.value[kSafeDistance], 250);
   EXPECT_EQ(calm.run.summary.arm_reactions, 0);
   EXPECT_EQ(calm.run.summary.base_moves, 0);
 }
@@ -112,10 +117,10 @@ TEST(FilRunner, WithoutAConfigurationTheFirmwareRunsItsDefaultsAfterTheTimeout) 
   const auto out = run_fil(s, kElf, {.trace = false, .send_config = false});
   EXPECT_FALSE(out.stats.config_from_host);
   EXPECT_EQ(out.stats.config.algorithm, ctl::AlgorithmId::kArmFirst);
-  EXPECT_EQ(out.stats.config.params.safe_distance_mm, 500);
-  EXPECT_EQ(out.stats.config.params.arm_hold_ms, 200);
-  EXPECT_EQ(out.stats.config.params.base_hold_ms, 500);
-  EXPECT_EQ(out.stats.config.params.arm_mapping, ctl::ArmMapping::kGeometric);
+  EXPECT_EQ(out.stats.config.params.value[kSafeDistance], 500);
+  EXPECT_EQ(out.stats.config.params.value[kArmHold], 200);
+  EXPECT_EQ(out.stats.config.params.value[kBaseHold], 500);
+  EXPECT_EQ(out.stats.config.params.value[kArmMapping], 0);  // geometric
   EXPECT_GE(out.stats.boot_s, ctl::telemetry::kConfigTimeoutMs / 1000.0);
   EXPECT_NE(first_reaction(out.run, core::ActuatorEvent::Kind::kArm), nullptr);
 }

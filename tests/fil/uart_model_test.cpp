@@ -20,12 +20,14 @@ std::vector<uint8_t> encoded(const tm::Frame& f) {
 }
 
 tm::Config scenario_config() {
+  using P = controller::PaperParam;
   tm::Config c;
   c.algorithm = controller::AlgorithmId::kBaseFirst;
-  c.params.safe_distance_mm = 750;
-  c.params.arm_hold_ms = 150;
-  c.params.base_hold_ms = 400;
-  c.params.arm_mapping = controller::ArmMapping::kPaper;
+  c.params = controller::algorithm_defaults(c.algorithm);
+  c.params.value[static_cast<uint8_t>(P::kSafeDistanceMm)] = 750;
+  c.params.value[static_cast<uint8_t>(P::kArmHoldMs)] = 150;
+  c.params.value[static_cast<uint8_t>(P::kBaseHoldMs)] = 400;
+  c.params.value[static_cast<uint8_t>(P::kArmMapping)] = 1;  // paper
   return c;
 }
 
@@ -72,7 +74,7 @@ TEST(UartModel, ConfigFrameCarriesTheConfigurationAndItsAckIsChecked) {
   ack.config_from_host = false;
   EXPECT_FALSE(uart.acknowledges(ack));
   ack.config_from_host = true;
-  ack.config.params.base_hold_ms = 401;
+  ack.config.params.value[static_cast<uint8_t>(controller::PaperParam::kBaseHoldMs)] = 401;
   EXPECT_FALSE(uart.acknowledges(ack));
 }
 

@@ -28,7 +28,7 @@ core::Scenario lab_scenario() {
 }
 
 std::string handshake() {
-  tm::Config config;
+  const tm::Config config = tm::default_config();
   return wire(hello()) + wire(ack(config)) + wire(timed(tm::Type::kStart, kT0));
 }
 

@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -16,6 +17,8 @@
 
 namespace hribench::sweep {
 namespace {
+
+using ::testing::HasSubstr;
 
 std::filesystem::path sweeps_dir() {
   return test_support::source_dir() / "sweeps";
@@ -60,7 +63,7 @@ TEST(SweepExpansion, GridIsTheProductOfItsAxesTimesRepetitionsTimesAlgorithms) {
   EXPECT_EQ(r.point_id, 5u);
   EXPECT_EQ(r.repetition, 2u);
   EXPECT_DOUBLE_EQ(r.scenario.humans[0].path[0].speed_mps, 0.6);
-  EXPECT_DOUBLE_EQ(r.scenario.robot.safe_distance_m, 0.5);
+  EXPECT_EQ(r.scenario.param("safe_distance_mm"), 500);
   EXPECT_EQ(r.values[0], "0.6");
   EXPECT_EQ(r.values[1], "0.5");
   // the rest of the scenario is the base's
@@ -256,6 +259,29 @@ TEST(SweepErrors, GridWhosePointCountOverflowsIsRefusedAtVary) {
             "the sweep expands to more than 18446744073709551615 runs (more than "
             "18446744073709551615 grid points x 1 runs_per_point x 1 algorithms); at most "
             "1000000 are allowed: split it into several sweeps");
+}
+
+TEST(SweepExpansion, ADeclaredParameterVariesByItsName) {
+  // robot.params.NAME over a base that spells the paper parameters the old way
+  const Sweep s = parse(std::string(kHeader) +
+                        "vary:\n"
+                        "  robot.params.safe_distance_mm: {grid: [300, 800]}\n"
+                        "  robot.params.arm_mapping: {grid: [geometric, paper]}\n");
+  const auto reps = expand_sweep(s);
+  ASSERT_EQ(reps.size(), 12u);  // 2 x 2 points x 3 repetitions
+  EXPECT_EQ(reps[0].scenario.param("safe_distance_mm"), 300);
+  EXPECT_EQ(reps[0].scenario.param("arm_mapping"), 0);
+  EXPECT_EQ(reps[11].scenario.param("safe_distance_mm"), 800);
+  EXPECT_EQ(reps[11].scenario.param("arm_mapping"), 1);
+  // the scoring distance stays the scenario's, the same at every point
+  EXPECT_EQ(reps[11].scenario.metrics.safe_distance_m, 0.5);
+}
+
+TEST(SweepErrors, AnUndeclaredParameterIsRefusedWithTheValidNames) {
+  const core::ScenarioError e =
+      error_of(std::string(kHeader) + "vary:\n  robot.params.stop_distance_mm: {grid: [1]}\n");
+  EXPECT_THAT(e.message(), HasSubstr("unknown key 'stop_distance_mm' in robot.params of"));
+  EXPECT_THAT(e.message(), HasSubstr("safe_distance_mm"));
 }
 
 TEST(SweepErrors, TenMillionRunsAreRefusedAtRunsPerPointBeforeAnyExpansion) {

@@ -1,24 +1,22 @@
 #include "hribench/core/scenario.h"
 
+#include "hribench/core/robot_params.h"
+
 #include <cmath>
 #include <numbers>
 
 namespace hribench::core {
-namespace {
-
-uint16_t to_ms(double s) {
-  return static_cast<uint16_t>(std::lround(s * 1000.0));
+controller::ParamValues Scenario::params() const {
+  return resolve_params(robot, source);
 }
 
-}  // namespace
-
-controller::Params Scenario::params() const {
-  controller::Params p;
-  p.safe_distance_mm = static_cast<uint16_t>(std::lround(robot.safe_distance_m * 1000.0));
-  p.arm_hold_ms = to_ms(robot.arm_hold_s);
-  p.base_hold_ms = to_ms(robot.base_hold_s);
-  p.arm_mapping = robot.arm_mapping;
-  return p;
+std::optional<int32_t> Scenario::param(std::string_view name) const {
+  const controller::ParamTable table = controller::algorithm_params(robot.algorithm);
+  const std::string key(name);
+  const int8_t id = controller::find_param(controller::algorithm_param_text(robot.algorithm),
+                                           table.count, key.c_str());
+  if (id < 0) return std::nullopt;
+  return params().value[id];
 }
 
 sim::WorldModel Scenario::world_model() const {

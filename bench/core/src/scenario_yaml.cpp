@@ -12,10 +12,11 @@
 
 #include <fmt/format.h>
 
-#include "human_yaml.h"
-#include "hribench/core/ssm_yaml.h"
 #include "hribench/core/faults_yaml.h"
 #include "hribench/core/plausible_ranges.h"
+#include "hribench/core/robot_params.h"
+#include "hribench/core/ssm_yaml.h"
+#include "human_yaml.h"
 
 namespace hribench::core {
 namespace {
@@ -53,7 +54,6 @@ class Reader : public StrictReader {
   void read(const Value& v, const Range&, controller::AlgorithmId& out) const {
     out = algorithm(v);
   }
-  void read(const Value& v, const Range& range, controller::ArmMapping& out) const;
   void read(const Value& v, const Range&, bool& out) const {
     out = choose(v, kBoolNames, ("value of " + v.name).c_str()) == 1;
   }
@@ -72,6 +72,7 @@ class Reader : public StrictReader {
   void read(const Value& v, const Range& range, RobotSpec& out) const;
   void read(const Value& v, const Range& range, sim::SonarSpec& out) const;
   void read(const Value& v, const Range& range, sim::PlatformSpec& out) const;
+  void read(const Value& v, const Range& range, MetricsSpec& out) const;
   void read(const Value& v, const Range&, SsmSpec& out) const { out = read_ssm(*this, v); }
   void read(const Value& v, const Range&, std::vector<FaultSpec>& out) const {
     out = read_faults(*this, v);
@@ -86,7 +87,6 @@ YAML::Node to_node(uint64_t v);
 YAML::Node to_node(const std::string& v);
 YAML::Node to_node(const sim::Vec2& v);
 YAML::Node to_node(controller::AlgorithmId v);
-YAML::Node to_node(controller::ArmMapping v);
 YAML::Node to_node(bool v) {
   return YAML::Node(std::string(kBoolNames[v ? 1 : 0]));
 }
@@ -105,6 +105,7 @@ YAML::Node to_node(const sim::HumanSpec& v);
 YAML::Node to_node(const RobotSpec& v);
 YAML::Node to_node(const sim::SonarSpec& v);
 YAML::Node to_node(const sim::PlatformSpec& v);
+YAML::Node to_node(const MetricsSpec& v);
 YAML::Node to_node(const SsmSpec& v) {
   return ssm_to_yaml(v);
 }
@@ -169,10 +170,12 @@ const Field<RobotSpec> kRobotFields[] = {
     field<&RobotSpec::start>("start", plausible::kCoordinateM, kRequired),
     field<&RobotSpec::heading_deg>("heading_deg", plausible::kHeadingDeg),
     field<&RobotSpec::algorithm>("algorithm", kAnyFinite, kRequired),
-    field<&RobotSpec::safe_distance_m>("safe_distance_m", plausible::kSafeDistanceM),
-    field<&RobotSpec::arm_mapping>("arm_mapping"),
-    field<&RobotSpec::arm_hold_s>("arm_hold_s", plausible::kHoldS),
-    field<&RobotSpec::base_hold_s>("base_hold_s", plausible::kHoldS),
+    // then the algorithm's declared parameters: `params:` and the old spellings of the
+    // paper's (robot_params.h), read once the algorithm is known
+};
+
+const Field<MetricsSpec> kMetricsFields[] = {
+    field<&MetricsSpec::safe_distance_m>("safe_distance_m", plausible::kSafeDistanceM),
 };
 
 const Field<sim::Leg> kGoLegFields[] = {
@@ -235,6 +238,7 @@ const Field<Scenario> kScenarioFields[] = {
     field<&Scenario::sensors>("sensors"),
     field<&Scenario::platform>("platform"),
     field<&Scenario::ssm>("ssm"),
+    field<&Scenario::metrics>("metrics"),
     field<&Scenario::faults>("faults"),
 };
 
@@ -244,10 +248,8 @@ const Section<sim::Leg> kWaitLeg{kLegWhat, kWaitLegFields};
 const Section<sim::HumanSpec> kHuman{"a person", kHumanFields};
 const Section<sim::SonarSpec> kSonar{"sensors", kSonarFields};
 const Section<sim::PlatformSpec> kPlatform{"platform", kPlatformFields};
+const Section<MetricsSpec> kMetrics{"metrics", kMetricsFields};
 const Section<Scenario> kScenario{"the scenario", kScenarioFields};
-
-/// Names of the arm mappings, in the order of controller::ArmMapping.
-constexpr std::string_view kArmMappingNames[] = {"geometric", "paper"};
 
 template <class S>
 std::vector<std::string_view> keys_of(const Section<S>& section) {
@@ -288,10 +290,6 @@ template <class S>
 void Reader::read_fields(const Value& v, const Section<S>& section, S& out) const {
   const std::vector<std::string_view> keys = keys_of(section);
   read_entries(entries(v, section.what, keys), section, out);
-}
-
-void Reader::read(const Value& v, const Range&, controller::ArmMapping& out) const {
-  out = static_cast<controller::ArmMapping>(choose(v, kArmMappingNames, "arm_mapping"));
 }
 
 void Reader::read(const Value& v, const Range&, sim::Leg& out) const {
@@ -342,7 +340,14 @@ void Reader::read(const Value& v, const Range&, sim::HumanSpec& out) const {
   check_person(*this, v, out);  // human_yaml.cpp
 }
 void Reader::read(const Value& v, const Range&, RobotSpec& out) const {
-  read_fields(v, kRobot, out);
+  std::vector<std::string_view> keys = keys_of(kRobot);
+  for (const auto key : robot_param_keys()) keys.push_back(key);
+  const Entries e = entries(v, kRobot.what, keys);
+  read_entries(e, kRobot, out);
+  read_robot_params(*this, e, out);
+}
+void Reader::read(const Value& v, const Range&, MetricsSpec& out) const {
+  read_fields(v, kMetrics, out);
 }
 void Reader::read(const Value& v, const Range&, sim::SonarSpec& out) const {
   read_fields(v, kSonar, out);
@@ -384,9 +389,6 @@ YAML::Node to_node(const sim::Vec2& v) {
 YAML::Node to_node(controller::AlgorithmId v) {
   return YAML::Node(std::string(controller::algorithm_name(v)));
 }
-YAML::Node to_node(controller::ArmMapping v) {
-  return YAML::Node(std::string(kArmMappingNames[static_cast<size_t>(v)]));
-}
 YAML::Node to_node(const sim::Leg& v) {
   YAML::Node n = write_fields(v.is_wait ? kWaitLeg : kGoLeg, v);
   if (!v.is_wait && v.speed_mps == 0.0) n.remove("speed_mps");  // a reactive person's leg
@@ -405,7 +407,12 @@ YAML::Node to_node(const sim::HumanSpec& v) {
   return write_fields(kHuman, v);
 }
 YAML::Node to_node(const RobotSpec& v) {
-  return write_fields(kRobot, v);
+  YAML::Node map = write_fields(kRobot, v);
+  write_robot_params(v, ParamSpelling::kAliases, map);
+  return map;
+}
+YAML::Node to_node(const MetricsSpec& v) {
+  return write_fields(kMetrics, v);
 }
 YAML::Node to_node(const sim::SonarSpec& v) {
   return write_fields(kSonar, v);
@@ -527,18 +534,29 @@ std::vector<KeyRange> scenario_key_ranges() {
   std::vector<KeyRange> out;
   add_key_ranges("", kScenario, &out);
   add_key_ranges("robot", kRobot, &out);
+  for (const ParamAlias& a : param_aliases()) {
+    if (a.range.why != nullptr) out.push_back({"robot", std::string(a.key), a.range});
+  }
   add_key_ranges("humans", kHuman, &out);
   add_key_ranges("path", kGoLeg, &out);
   add_key_ranges("path", kWaitLeg, &out);
   out.push_back({"obstacles", "box", plausible::kCoordinateM});
   add_key_ranges("sensors", kSonar, &out);
   add_key_ranges("platform", kPlatform, &out);
+  add_key_ranges("metrics", kMetrics, &out);
   return out;
 }
 
-YAML::Node scenario_to_yaml(const Scenario& scenario) {
+YAML::Node scenario_to_yaml(const Scenario& scenario, ParamSpelling spelling) {
   YAML::Node node = write_fields(kScenario, scenario);
   if (scenario.faults.empty()) node.remove("faults");  // a healthy robot's file is unchanged
+  // scoring by the paper's 0.5 m is left unsaid, so files written before stay byte-equal
+  if (scenario.metrics == MetricsSpec{}) node.remove("metrics");
+  if (spelling == ParamSpelling::kCanonical) {
+    YAML::Node robot = write_fields(kRobot, scenario.robot);
+    write_robot_params(scenario.robot, spelling, robot);
+    node["robot"] = robot;
+  }
   return node;
 }
 

@@ -18,7 +18,7 @@ int64_t to_us(double s) {
 WorldDriver::WorldDriver(const Scenario& scenario, const sim::WorldModel& model, bool trace)
     : model_(model),
       state_(sim::make_state(model, scenario.seed)),
-      metrics_(model, scenario.robot.safe_distance_m, scenario.ssm),
+      metrics_(model, scenario.metrics.safe_distance_m, scenario.ssm),
       faults_(scenario.faults),
       trace_(trace),
       end_us_(to_us(scenario.duration_s)),
@@ -86,7 +86,7 @@ RunOutput WorldDriver::finish(const Scenario& scenario) {
   out.scenario = scenario.name;
   out.algorithm = controller::algorithm_name(scenario.robot.algorithm);
   out.seed = scenario.seed;
-  out.safe_distance_m = scenario.robot.safe_distance_m;
+  out.safe_distance_m = scenario.metrics.safe_distance_m;
   out.summary = metrics_.finish(state_);
   out.trace = std::move(rows_);
   out.num_humans = model_.humans.size();

@@ -21,6 +21,7 @@ void write_recording_files(const std::filesystem::path& dir, const std::string& 
   j["algorithm"] = info.algorithm.empty() ? nlohmann::ordered_json(nullptr)
                                           : nlohmann::ordered_json(info.algorithm);
   j["seed"] = info.seed ? nlohmann::ordered_json(*info.seed) : nlohmann::ordered_json(nullptr);
+  j["params"] = info.params;
   j["scenario"] =
       info.scenario ? nlohmann::ordered_json("scenario.yaml") : nlohmann::ordered_json(nullptr);
   j["duration_s"] = info.duration_s;
@@ -49,6 +50,8 @@ RecordingInfo read_recording_info(const std::filesystem::path& path) {
     info.port = j.at("port").get<std::string>();
     if (!j.at("algorithm").is_null()) info.algorithm = j.at("algorithm").get<std::string>();
     if (!j.at("seed").is_null()) info.seed = j.at("seed").get<uint64_t>();
+    // recordings from before --param have no "params"
+    if (j.contains("params")) info.params = j.at("params").get<std::vector<std::string>>();
     info.scenario = !j.at("scenario").is_null();
     info.duration_s = j.at("duration_s").get<double>();
     const std::string stopped = j.at("stopped").get<std::string>();

@@ -68,11 +68,11 @@ std::vector<plot::FigureFiles> draw_overlaid_panels(const std::filesystem::path&
 
   // every run's data in its own folder, and what the axes must hold
   Box2 box;
-  double t_end = 0.0, lo = -0.1, hi = 0.0, safe_m = scenario.robot.safe_distance_m;
+  double t_end = 0.0, lo = -0.1, hi = 0.0, safe_m = scenario.metrics.safe_distance_m;
   std::vector<std::string> dirs;
   for (const CompareRun& r : runs) {
     FigureRun f = r.figure;
-    if (std::isnan(f.safe_distance_m)) f.safe_distance_m = scenario.robot.safe_distance_m;
+    if (std::isnan(f.safe_distance_m)) f.safe_distance_m = scenario.metrics.safe_distance_m;
     if (&r == &runs.front()) safe_m = f.safe_distance_m;
     const std::filesystem::path dir = out / r.label;
     std::filesystem::create_directories(dir);

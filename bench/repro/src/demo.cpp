@@ -74,7 +74,7 @@ DemoResult run_demo(const std::vector<core::Scenario>& scenarios,
 
   // where the sensors see a person at the safe distance (docs/coverage.md)
   SensorCoverage cov(robot.platform, robot.sensors, 0.2);
-  result.coverage = cov.ring(robot.robot.safe_distance_m);
+  result.coverage = cov.ring(robot.param("safe_distance_mm").value_or(500) / 1000.0);
   std::filesystem::create_directories(out_dir / "coverage");
   io::write_file_atomic(out_dir / "coverage" / "coverage.json",
                         coverage_json(cov, result.coverage).dump(2) + "\n");

@@ -30,7 +30,8 @@ ApproachModel approach_model(const core::Scenario& scenario) {
   const core::FirmwareCosts& fw = core::kFirmwareCosts;
   auto us = [](int64_t t_us) { return static_cast<double>(t_us) * 1e-6; };
   ApproachModel m;
-  m.safe_distance_m = scenario.robot.safe_distance_m;
+  // the algorithm's own threshold (the paper algorithms' parameter), not the scoring distance
+  m.safe_distance_m = scenario.param("safe_distance_mm").value_or(500) / 1000.0;
   m.top_speed_mps = scenario.platform.top_speed_mps;
   m.spin_up_tau_s = scenario.platform.spin_up_tau_s;
   // a ping: setup and trigger, then the module senses; burst, round trip, range conversion
@@ -46,8 +47,8 @@ ApproachModel approach_model(const core::Scenario& scenario) {
   const double report_s = us(fw.state_setup_us + fw.state_us);
   m.sense_to_base_s = after_sense_s + report_s + us(fw.wheels_setup_us);
   if (scenario.robot.algorithm == controller::AlgorithmId::kArmFirst) {
-    m.sense_to_base_s +=
-        us(fw.arm_setup_us + fw.arm_us) + report_s + scenario.robot.arm_hold_s + m.ping_s;
+    m.sense_to_base_s += us(fw.arm_setup_us + fw.arm_us) + report_s +
+                         scenario.param("arm_hold_ms").value_or(200) / 1000.0 + m.ping_s;
   }
   return m;
 }
@@ -138,10 +139,8 @@ std::vector<TheoryRow> compare_head_on(const core::Scenario& base,
         core::Scenario s = head_on_scenario(algorithm, v, r.start_clearance_m, r.cross_s + after_s);
         s.platform = base.platform;
         s.sensors = base.sensors;
-        s.robot.safe_distance_m = base.robot.safe_distance_m;
-        s.robot.arm_hold_s = base.robot.arm_hold_s;
-        s.robot.base_hold_s = base.robot.base_hold_s;
-        s.robot.arm_mapping = base.robot.arm_mapping;
+        s.robot.params = base.robot.params;
+        s.metrics = base.metrics;
         const core::RunOutput out = core::run_native(s, false);
         r.sim_min_clearance_m = out.summary.min_clearance_m;
         if (out.summary.first_contact_s)

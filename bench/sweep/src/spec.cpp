@@ -285,6 +285,14 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
       sw.vary.push_back(read_vary_entry(r, key, it->second));
     }
   }
+  // a sweep over robot.params.NAME expands a base that spells every parameter that way, so
+  // the base's old robot: spelling (safe_distance_m, ...) cannot clash with the varied one
+  for (const auto& v : sw.vary) {
+    if (v.path.rfind("robot.params.", 0) == 0) {
+      sw.scenario_node = core::scenario_to_yaml(sw.scenario, core::ParamSpelling::kCanonical);
+      break;
+    }
+  }
   check_run_count(r, sw, e);
   return sw;
 }

@@ -125,7 +125,7 @@ json geometry(const json& summary, double trace_period_s, int num_people,
   if (safe != summary.end() && safe->is_number()) {
     g["safe_distance_m"] = safe->get<double>();
   } else if (scenario) {
-    g["safe_distance_m"] = scenario->robot.safe_distance_m;
+    g["safe_distance_m"] = scenario->metrics.safe_distance_m;
   } else {
     throw ViewError((dir / "summary.json").string(), 0, 0, "no safe_distance_m; give --scenario");
   }

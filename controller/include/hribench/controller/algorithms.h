@@ -11,7 +11,8 @@
 namespace hribench {
 namespace controller {
 
-/// X(Class, "name", "one-line description"). Add a line to add an algorithm.
+/// X(Class, "name", "one-line description"). Add a line to add an algorithm; its class
+/// provides param_table() and param_text() (params.h).
 #define HRIBENCH_ALGORITHMS(X)                                                   \
   X(ArmFirst, "arm-first", "Algorithm 1: tilt the arm away, then move the base") \
   X(BaseFirst, "base-first", "Algorithm 2: move the base away, then tilt the arm")
@@ -29,6 +30,16 @@ constexpr uint8_t kNumAlgorithms = static_cast<uint8_t>(AlgorithmId::kCount);
 const char* algorithm_name(AlgorithmId id);
 /// One-line description of an algorithm.
 const char* algorithm_description(AlgorithmId id);
+/// The parameter table of an algorithm (the numbers: defaults and ranges).
+ParamTable algorithm_params(AlgorithmId id);
+/// Names, units and descriptions of its parameters, algorithm_params(id).count of them
+/// (host use: on the Mega the texts are left out by the linker unless this is called).
+const ParamText* algorithm_param_text(AlgorithmId id);
+/// Every parameter of the algorithm at its default.
+inline ParamValues algorithm_defaults(AlgorithmId id) {
+  return default_values(algorithm_params(id));
+}
+
 /// Looks an algorithm up by name; returns false when there is none of that name.
 bool find_algorithm(const char* name, AlgorithmId* id);
 

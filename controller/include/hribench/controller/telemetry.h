@@ -20,11 +20,15 @@ namespace controller {
 namespace telemetry {
 
 /// Protocol version carried in the Hello frame; bump on any incompatible change.
-constexpr uint8_t kProtocolVersion = 1;
+/// 2: the Config and ConfigAck frames carry (id, value) pairs of the algorithm's declared
+/// parameters instead of three fixed fields.
+constexpr uint8_t kProtocolVersion = 2;
 /// First byte of every frame.
 constexpr uint8_t kSync = 0xA5;
-/// Largest payload of any frame type, bytes.
-constexpr uint8_t kMaxPayload = 16;
+/// Bytes of one (id, value) pair in a Config or ConfigAck frame: id u8, value int32.
+constexpr uint8_t kParamPairBytes = 5;
+/// Largest payload of any frame type, bytes: a ConfigAck with kMaxParams pairs.
+constexpr uint8_t kMaxPayload = 3 + kParamPairBytes * kMaxParams;
 /// SYNC + LEN + TYPE + CRC.
 constexpr uint8_t kOverhead = 4;
 /// Largest frame on the wire, bytes.
@@ -51,11 +55,21 @@ enum class Type : uint8_t {
   kConfig = 0x81,     ///< Host to robot: the start-up configuration.
 };
 
-/// The start-up configuration: which algorithm, with which parameters.
+/// The start-up configuration: which algorithm, with which parameters. A decoded Config
+/// holds every parameter of the algorithm (the pairs of the frame applied over the
+/// defaults); default_config() is arm-first at its defaults.
 struct Config {
   AlgorithmId algorithm = AlgorithmId::kArmFirst;  ///< Default: Algorithm 1.
-  Params params;                                   ///< Defaults of Params.
+  ParamValues params;                              ///< By id of algorithm_params(algorithm).
 };
+
+/// Arm-first with every parameter at its default: what the firmware runs without a Config.
+inline Config default_config() {
+  Config c;
+  c.algorithm = AlgorithmId::kArmFirst;
+  c.params = algorithm_defaults(c.algorithm);
+  return c;
+}
 
 /// Same algorithm and parameters.
 inline bool operator==(const Config& a, const Config& b) {
@@ -103,8 +117,9 @@ uint8_t crc8(const uint8_t* data, uint8_t n, uint8_t crc = 0);
 /// when the frame holds an invalid value (e.g. an unknown type).
 uint8_t encode(const Frame& frame, uint8_t* out);
 
-/// Validates a configuration: a known algorithm and mapping, a safe distance in
-/// 1..4000 mm. Both ends call it; the firmware falls back to the defaults when it fails.
+/// Validates a configuration: a known algorithm and every one of its declared parameters
+/// within its range. Both ends call it; the firmware falls back to default_config() when
+/// it fails.
 bool valid_config(const Config& config);
 
 /// Byte-at-a-time frame decoder with resynchronisation. Feed it bytes; it returns a frame

@@ -4,33 +4,46 @@
 #define HRIBENCH_CORE_SCENARIO_H_
 
 #include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hribench/controller/algorithms.h"
-#include "hribench/core/ssm.h"
 #include "hribench/core/faults.h"
+#include "hribench/core/ssm.h"
 #include "hribench/sim/world_model.h"
 
 namespace hribench::core {
 
-/// The `robot:` section. The controller's defaults are controller::Params's, converted to
-/// SI units, so a scenario that names none runs the firmware's defaults.
+/// The `robot:` section. The algorithm's parameters are its own declared ones
+/// (controller/params.h): `params` holds those a file or --param set, by name, in the
+/// parameter's unit; the rest keep the table's defaults, so a scenario that names none runs
+/// the firmware's defaults. The old keys safe_distance_m, arm_hold_s, base_hold_s and
+/// arm_mapping are other spellings of the paper algorithms' parameters (robot_params.h).
 struct RobotSpec {
   sim::Vec2 start{0.0, 0.0};  ///< start: [x, y], m.
   double heading_deg = 0.0;   ///< heading_deg: initial heading, deg CCW from +x.
   controller::AlgorithmId algorithm = controller::AlgorithmId::kArmFirst;  ///< algorithm.
-  /// safe_distance_m: paper's 50 cm; (0, 4]. Default: Params::safe_distance_mm.
-  double safe_distance_m = controller::Params{}.safe_distance_mm / 1000.0;
-  /// arm_mapping. Default: Params::arm_mapping (geometric).
-  controller::ArmMapping arm_mapping = controller::Params{}.arm_mapping;
-  /// arm_hold_s: wait after a new arm pose, s. Default: Params::arm_hold_ms (0.2 s).
-  double arm_hold_s = controller::Params{}.arm_hold_ms / 1000.0;
-  /// base_hold_s: base drive before re-measure, s. Default: Params::base_hold_ms (0.5 s).
-  double base_hold_s = controller::Params{}.base_hold_ms / 1000.0;
+  /// params: NAME -> value in the unit of NAME (a choice's index), as set; none by default.
+  std::map<std::string, int32_t, std::less<>> params;
+
+  /// Equal start, heading, algorithm and resolved parameters (a value set to its default
+  /// equals one left out), so a scenario written out and read back is equal.
+  bool operator==(const RobotSpec& other) const;
+};
+
+/// The `metrics:` section: how a run is scored, the same for every algorithm compared.
+struct MetricsSpec {
+  /// safe_distance_m: a person closer than this to the base's rim is an intrusion (time
+  /// unsafe, intrusion counts, the figures' safe-distance circle), m. Paper: 0.5 m. Not the
+  /// algorithm's threshold, which is its own parameter (robot.params.safe_distance_mm).
+  double safe_distance_m = 0.5;
 
   /// Field-by-field equality.
-  bool operator==(const RobotSpec&) const = default;
+  bool operator==(const MetricsSpec&) const = default;
 };
 
 /// A parsed scenario. Validated: every value is in range and the start is free.
@@ -45,11 +58,16 @@ struct Scenario {
   sim::SonarSpec sensors;              ///< sensors: noise, dropout, temperature, geometry.
   sim::PlatformSpec platform;          ///< platform: base, motors and arm constants.
   SsmSpec ssm;                         ///< ssm: the separation check's terms (docs/ssm.md).
+  MetricsSpec metrics;                 ///< metrics: how runs are scored.
   std::vector<FaultSpec> faults;       ///< faults: hardware faults and their windows (none).
   std::string source;                  ///< File the scenario came from ("" when built in code).
 
-  /// Controller parameters implied by the robot section.
-  controller::Params params() const;
+  /// Every declared parameter of robot.algorithm: the defaults with robot.params applied.
+  /// A name the algorithm does not declare, or a value out of its range (possible after
+  /// --algorithm picks another algorithm), throws InputError naming this file.
+  controller::ParamValues params() const;
+  /// The resolved value of parameter `name` of robot.algorithm; nullopt when it has none.
+  std::optional<int32_t> param(std::string_view name) const;
   /// The const world the simulator runs on.
   sim::WorldModel world_model() const;
 

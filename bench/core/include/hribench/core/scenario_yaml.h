@@ -11,6 +11,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "hribench/core/robot_params.h"
 #include "hribench/core/scenario.h"
 #include "hribench/core/strict_yaml.h"
 
@@ -31,8 +32,13 @@ Scenario parse_scenario(const YAML::Node& root, const std::string& source);
 Scenario parse_scenario_text(const std::string& text, const std::string& source);
 
 /// Every key of the scenario, defaults included, in the schema's order; parse_scenario of
-/// the result gives back an equal scenario.
-YAML::Node scenario_to_yaml(const Scenario& scenario);
+/// the result gives back an equal scenario. Two exceptions keep files written before
+/// unchanged: `faults:` is left out when there are none and `metrics:` when it holds the
+/// defaults. `spelling` picks how the paper parameters are written (robot_params.h):
+/// the old robot: keys by default; kCanonical puts every parameter under robot.params (a
+/// sweep that varies robot.params.NAME expands such a base).
+YAML::Node scenario_to_yaml(const Scenario& scenario,
+                            ParamSpelling spelling = ParamSpelling::kAliases);
 
 /// A number key of the schema and its plausible range (core/plausible_ranges.h).
 struct KeyRange {

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "hribench/lab/recording.h"
 
@@ -17,11 +18,12 @@ namespace hribench::lab {
 
 /// DIR/recording.json.
 struct RecordingInfo {
-  std::string port;              ///< The port recorded from.
-  std::string algorithm;         ///< --algorithm given at record time; "" for none.
-  std::optional<uint64_t> seed;  ///< --seed given at record time.
-  bool scenario = false;         ///< DIR/scenario.yaml holds the scenario.
-  double duration_s = 0.0;       ///< The run's longest duration on the robot's clock, s.
+  std::string port;                 ///< The port recorded from.
+  std::string algorithm;            ///< --algorithm given at record time; "" for none.
+  std::optional<uint64_t> seed;     ///< --seed given at record time.
+  std::vector<std::string> params;  ///< --param NAME=VALUE given at record time, in order.
+  bool scenario = false;            ///< DIR/scenario.yaml holds the scenario.
+  double duration_s = 0.0;          ///< The run's longest duration on the robot's clock, s.
   StopReason stop = StopReason::kDuration;
   bool track = false;           ///< DIR/track.csv holds the track.
   double track_offset_s = 0.0;  ///< Its alignment (track.h).

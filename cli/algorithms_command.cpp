@@ -1,0 +1,87 @@
+// hribench algorithms [--json]
+//
+// Lists every built-in algorithm with its declared parameters (controller/params.h): name,
+// unit, default, valid range and description, the same table scenario files
+// (robot.params.NAME), --param, sweeps and the firmware's Config frame read.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "hribench/controller/algorithms.h"
+#include "hribench/core/robot_params.h"
+
+namespace hribench::cli {
+namespace {
+
+struct AlgorithmsArgs {
+  bool json = false;
+};
+
+/// "[20, 4000] mm" or "geometric | paper".
+std::string range_text(const core::ParamInfo& p) {
+  if (!p.choices.empty()) return fmt::format("{}", fmt::join(p.choices, " | "));
+  return fmt::format("[{}, {}]{}{}", p.min_value, p.max_value, p.unit.empty() ? "" : " ", p.unit);
+}
+
+std::string listing_text() {
+  std::string out;
+  for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
+    const auto id = static_cast<controller::AlgorithmId>(i);
+    out += fmt::format("{}: {}\n", controller::algorithm_name(id),
+                       controller::algorithm_description(id));
+    const auto params = core::algorithm_param_info(id);
+    if (params.empty()) out += "  (no parameters)\n";
+    for (const auto& p : params) {
+      out += fmt::format("  {:<18} default {:<9} {:<20} {}\n", p.name,
+                         core::param_value_text(p, p.default_value), range_text(p), p.description);
+    }
+  }
+  out +=
+      "Set them with robot.params.NAME in a scenario, --param NAME=VALUE, or vary "
+      "robot.params.NAME in a sweep.\n";
+  return out;
+}
+
+nlohmann::ordered_json listing_json() {
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
+    const auto id = static_cast<controller::AlgorithmId>(i);
+    nlohmann::ordered_json a;
+    a["name"] = controller::algorithm_name(id);
+    a["description"] = controller::algorithm_description(id);
+    a["params"] = nlohmann::ordered_json::array();
+    for (const auto& p : core::algorithm_param_info(id)) {
+      nlohmann::ordered_json j;
+      j["name"] = p.name;
+      j["unit"] = p.unit;
+      j["default"] = p.default_value;
+      j["min"] = p.min_value;
+      j["max"] = p.max_value;
+      if (!p.choices.empty()) j["choices"] = p.choices;  // names of min..max
+      j["description"] = p.description;
+      a["params"].push_back(j);
+    }
+    all.push_back(a);
+  }
+  return all;
+}
+
+void add_algorithms_command(CLI::App& app) {
+  auto args = std::make_shared<AlgorithmsArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "algorithms", "List the algorithms and their parameters (name, unit, default, range)");
+  cmd->add_flag("--json", args->json, "Print JSON: a list of {name, description, params}");
+  cmd->callback([args] {
+    const std::string text = args->json ? listing_json().dump(2) + "\n" : listing_text();
+    std::fputs(text.c_str(), stdout);
+  });
+}
+
+const CommandRegistration kRegistration{8, add_algorithms_command};
+
+}  // namespace
+}  // namespace hribench::cli
