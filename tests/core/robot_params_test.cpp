@@ -140,7 +140,7 @@ TEST(RobotParams, ParamOverridesReplaceTheFilesValue) {
 }
 
 TEST(RobotParams, ADifferentThresholdChangesWhenTheArmReacts) {
-  // a person walks straight at sensor 1 at 0.5 m/s from 1.5 m: the arm turns when the
+  // a person walks straight at sensor 1 (bearing 30 deg) at 0.5 m/s: the arm turns when the
   // reading drops below the threshold, so a 0.9 m threshold reacts about 0.8 s before 0.5 m
   const std::string text =
       "name: approach\n"
@@ -149,9 +149,9 @@ TEST(RobotParams, ADifferentThresholdChangesWhenTheArmReacts) {
       "  start: [0, 0]\n"
       "  algorithm: arm-first\n"
       "humans:\n"
-      "  - start: [1.75, 0]\n"
+      "  - start: [1.516, 0.875]\n"
       "    path:\n"
-      "      - go: [0.3, 0]\n"
+      "      - go: [0.26, 0.15]\n"
       "        speed_mps: 0.5\n";
   Scenario near = parse_scenario_text(text, kSource);
   Scenario far = near;

@@ -83,6 +83,7 @@ TEST(UartModel, WithoutAConfigTheFirmwareDefaultsMustBeAcknowledged) {
   EXPECT_FALSE(uart.sends_config());
   tm::Frame ack;
   ack.type = tm::Type::kConfigAck;
+  ack.config = tm::default_config();  // a decoded ack holds every parameter
   ack.config_from_host = false;
   EXPECT_TRUE(uart.acknowledges(ack));
   ack.config_from_host = true;
