@@ -87,3 +87,10 @@ add_test(NAME search_cli_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/search_cli_test.sh $<TARGET_FILE:hribench>
           ${PROJECT_SOURCE_DIR} ${HRIBENCH_CHECK_OUTPUTS} ${CMAKE_CURRENT_BINARY_DIR}/search_cli)
 set_tests_properties(search_cli_end_to_end PROPERTIES SKIP_RETURN_CODE 77)
+
+# declared parameters as a user meets them: `algorithms` (text and --json), --param on run
+# (output contract checked), and bad parameters in a file or on the command line
+hribench_test(params_cli_test params_cli_test.cpp)
+target_compile_definitions(params_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>"
+                                                   HRIBENCH_CHECKER="${HRIBENCH_CHECK_OUTPUTS}")
+add_dependencies(params_cli_test hribench)
