@@ -49,10 +49,16 @@ void Metrics::observe_motion(const sim::WorldState& state, double dt_s) {
   // velocities from successive positions: nothing here depends on how the world moves
   // people or the robot; at the start (dt 0) everything stands
   const double inv_dt = dt_s > 0.0 ? 1.0 / dt_s : 0.0;
-  const sim::Vec2 robot_v = (state.position - last_robot_m_) * inv_dt;
+  // a robot at rest (most steps) skips the root and the remainder: both would give +0
+  // exactly, so the sums below are unchanged to the bit
+  const bool moved = state.position != last_robot_m_;
+  const sim::Vec2 robot_v =
+      moved ? sim::Vec2((state.position - last_robot_m_) * inv_dt) : sim::Vec2(0.0, 0.0);
   const double turn_radps =
-      std::remainder(state.heading_rad - last_heading_rad_, 2.0 * std::numbers::pi) * inv_dt;
-  s_.path_length_m += (state.position - last_robot_m_).norm();
+      state.heading_rad == last_heading_rad_
+          ? 0.0
+          : std::remainder(state.heading_rad - last_heading_rad_, 2.0 * std::numbers::pi) * inv_dt;
+  if (moved) s_.path_length_m += (state.position - last_robot_m_).norm();
   if (dt_s > 0.0 && robot_v.norm() < kStillMps && std::abs(turn_radps) < kStillRadps) {
     s_.time_not_moving_s += dt_s;
   }
@@ -99,7 +105,7 @@ void Metrics::observe_motion(const sim::WorldState& state, double dt_s) {
 
   last_robot_m_ = state.position;
   last_heading_rad_ = state.heading_rad;
-  last_people_m_ = state.humans;
+  std::copy(state.humans.begin(), state.humans.end(), last_people_m_.begin());
 }
 
 void Metrics::on_step(const sim::WorldState& state, int64_t dt_us) {
