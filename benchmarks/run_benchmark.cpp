@@ -1,4 +1,5 @@
-// Real-time factor of a native run: simulated seconds per wall second.
+// Real-time factor of a native run: simulated seconds per wall second. Arguments:
+// algorithm, traced (1) or not, reference step (1) or adaptive (0).
 #include <benchmark/benchmark.h>
 
 #include "hribench/core/runner.h"
@@ -32,6 +33,7 @@ void BM_Run60s(benchmark::State& state) {
   Scenario s = sixty_second_scenario();
   s.robot.algorithm = static_cast<controller::AlgorithmId>(state.range(0));
   const bool trace = state.range(1) != 0;
+  s.step_mode = state.range(2) != 0 ? StepMode::kReference : StepMode::kAdaptive;
   for (auto _ : state) {
     RunOutput r = run_native(s, trace);
     benchmark::DoNotOptimize(r.summary.min_clearance_m);
@@ -39,9 +41,10 @@ void BM_Run60s(benchmark::State& state) {
   state.counters["realtime_factor"] = benchmark::Counter(
       s.duration_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.SetLabel(std::string(controller::algorithm_name(s.robot.algorithm)) +
-                 (trace ? " traced" : ""));
+                 (trace ? " traced" : "") +
+                 (s.step_mode == StepMode::kReference ? " reference-step" : " adaptive"));
 }
-BENCHMARK(BM_Run60s)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Run60s)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hribench::core

@@ -1,4 +1,5 @@
 // hribench run SCENARIO.yaml [--algorithm NAME] [--seed N] [--out DIR]
+//              [--reference-step | --adaptive-step]
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -18,10 +19,14 @@ struct RunArgs {
   std::string scenario;
   ScenarioOverrides overrides;
   std::string out;
+  bool reference_step = false;
+  bool adaptive_step = false;
 };
 
 void run(const RunArgs& args) {
-  const core::Scenario scenario = load_scenario(args.scenario, args.overrides);
+  core::Scenario scenario = load_scenario(args.scenario, args.overrides);
+  if (args.adaptive_step) scenario.step_mode = core::StepMode::kAdaptive;
+  if (args.reference_step) scenario.step_mode = core::StepMode::kReference;
   const std::filesystem::path dir =
       args.out.empty() ? default_run_dir(scenario) : std::filesystem::path(args.out);
   const core::RunOutput result = core::run_native(scenario);
@@ -39,6 +44,13 @@ void add_run_command(CLI::App& app) {
   add_override_options(*cmd, args->overrides);
   cmd->add_option("--out", args->out, "Output directory (default: out/<scenario>-<algorithm>)")
       ->check(kNonEmpty);
+  CLI::Option* reference = cmd->add_flag(
+      "--reference-step", args->reference_step,
+      "Step the world on the fixed 1 ms grid throughout: the reference (the default today)");
+  cmd->add_flag("--adaptive-step", args->adaptive_step,
+                "Step the world in long steps where nothing can change an outcome, on the 1 ms "
+                "grid elsewhere: same events, clearances within 1 mm (docs/performance.md)")
+      ->excludes(reference);
   cmd->callback([args] { run(*args); });
 }
 

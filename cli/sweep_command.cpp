@@ -1,4 +1,5 @@
 // hribench sweep SWEEP.yaml [--out DIR] [--jobs N] [--shard K/N] [--no-report] [--replays]
+//                [--reference-step | --adaptive-step]
 #include <atomic>
 #include <csignal>
 #include <filesystem>
@@ -41,6 +42,8 @@ struct SweepArgs {
   std::string shard = "1/1";
   bool no_report = false;
   bool replays = false;
+  bool reference_step = false;
+  bool adaptive_step = false;
 };
 
 void run(const SweepArgs& args) {
@@ -52,7 +55,12 @@ void run(const SweepArgs& args) {
                                    sweep::kMaxShards, args.shard));
   }
   const sweep::Sweep sweep = sweep::load_sweep_file(args.sweep);
-  const std::vector<sweep::Replicate> replicates = sweep::expand_sweep(sweep);
+  std::vector<sweep::Replicate> replicates = sweep::expand_sweep(sweep);
+  if (args.adaptive_step || args.reference_step) {
+    const core::StepMode mode =
+        args.adaptive_step ? core::StepMode::kAdaptive : core::StepMode::kReference;
+    for (sweep::Replicate& r : replicates) r.scenario.step_mode = mode;
+  }
   sweep::SweepOptions options;
   options.out_dir = args.out.empty() ? std::filesystem::path("out") / ("sweep-" + sweep.name)
                                      : std::filesystem::path(args.out);
@@ -115,6 +123,14 @@ void add_sweep_command(CLI::App& app) {
                 "point again with a trace into DIR/worst/ALGORITHM-pPOINT/, with its "
                 "replay.html, linked from report.md")
       ->excludes(no_report);
+  CLI::Option* reference = cmd->add_flag("--reference-step", args->reference_step,
+                                         "Step every run's world on the fixed 1 ms grid "
+                                         "throughout: the reference (the default today)");
+  cmd->add_flag(
+         "--adaptive-step", args->adaptive_step,
+         "Step every run's world in long steps where nothing can change an outcome, on the 1 ms "
+         "grid elsewhere: same events, clearances within 1 mm (docs/performance.md)")
+      ->excludes(reference);
   cmd->callback([args] { run(*args); });
 }
 

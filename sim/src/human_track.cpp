@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <limits>
 
 #include "hribench/sim/world_model.h"
 
@@ -37,6 +38,17 @@ Vec2 HumanTrack::position_at(double t_s, size_t* hint) const {
   if (t_s <= s.t0_s) return s.p0;
   const double f = (t_s - s.t0_s) / (s.t1_s - s.t0_s);
   return s.p0 + f * (s.p1 - s.p0);
+}
+
+HumanTrack::Piece HumanTrack::piece_at(double t_s, size_t* hint) const {
+  size_t i = *hint < segments_.size() ? *hint : 0;
+  // the same search as position_at, so both agree on the segment
+  if (i < segments_.size() && t_s < segments_[i].t0_s) i = 0;
+  while (i < segments_.size() && t_s >= segments_[i].t1_s) ++i;
+  *hint = i;
+  if (i == segments_.size()) return {std::numeric_limits<double>::infinity(), {0.0, 0.0}};
+  const Segment& s = segments_[i];
+  return {s.t1_s, (s.p1 - s.p0) / (s.t1_s - s.t0_s)};
 }
 
 double behavior_dist_m(const HumanSpec& spec) {

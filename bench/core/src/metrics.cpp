@@ -108,6 +108,28 @@ void Metrics::observe_motion(const sim::WorldState& state, double dt_s) {
   std::copy(state.humans.begin(), state.humans.end(), last_people_m_.begin());
 }
 
+double Metrics::threshold_gap_m(double edge_m, int64_t t_us) const {
+  if (longest_loop_us_ < 0) return 0.0;
+  double gap_m = std::abs(edge_m);  // contact
+  for (const double limit_m : {kDangerM, kIntimateM, kPersonalM, kSocialM, safe_m_}) {
+    gap_m = std::min(gap_m, std::abs(edge_m - limit_m));
+  }
+  // margin = edge - S_p(edge), S_p rising with edge at a slope below 1: the margin moves by
+  // at most what the edge moves, so |margin| bounds the edge's way to its sign change
+  const double margin_m = edge_m - ssm_.at(0.0, reaction_time_s(t_us), edge_m).total_m;
+  return std::min(gap_m, std::abs(margin_m));
+}
+
+void Metrics::observe_between(double clearance_m, double arm_clearance_m, int64_t t_us) {
+  s_.min_clearance_m = std::min(s_.min_clearance_m, clearance_m);
+  s_.min_arm_clearance_m = std::min(s_.min_arm_clearance_m, arm_clearance_m);
+  if (!model_.humans.empty()) {
+    // with the robot at rest every person's margin is one rising function of its clearance
+    const double margin_m = clearance_m - ssm_.at(0.0, reaction_time_s(t_us), clearance_m).total_m;
+    s_.min_ssm_margin_m = std::min(s_.min_ssm_margin_m, margin_m);
+  }
+}
+
 void Metrics::on_step(const sim::WorldState& state, int64_t dt_us) {
   clearance_m_ = sim::clearance_m(model_, state);
   arm_clearance_m_ = sim::arm_clearance_m(model_, state);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "hribench/controller/actuation.h"
 #include "hribench/controller/algorithms.h"
@@ -11,6 +12,22 @@ namespace {
 
 int64_t to_us(double s) {
   return std::llround(s * 1e6);
+}
+
+// Whether every person walks a scripted path (the adaptive step's people; reactive people
+// decide from the robot's motion at their own period, so they keep the fixed grid).
+bool scripted_only(const sim::WorldModel& model) {
+  return std::all_of(model.humans.begin(), model.humans.end(), [](const sim::HumanTrack& t) {
+    return t.spec().model == sim::HumanModelKind::kScripted;
+  });
+}
+
+// Distance from c to the chord a -> a + d, m.
+double chord_distance_m(const sim::Vec2& a, const sim::Vec2& d, const sim::Vec2& c) {
+  const sim::Vec2 q = a - c;
+  const double dd = d.squaredNorm();
+  const double f = dd > 0.0 ? std::clamp(-q.dot(d) / dd, 0.0, 1.0) : 0.0;
+  return (q + f * d).norm();
 }
 
 }  // namespace
@@ -24,7 +41,10 @@ WorldDriver::WorldDriver(const Scenario& scenario, const sim::WorldModel& model,
       end_us_(to_us(scenario.duration_s)),
       step_us_(std::max<int64_t>(1, to_us(model.max_step_s))),
       log_us_(std::max<int64_t>(1, to_us(scenario.log_period_s))),
-      next_log_us_(0) {
+      next_log_us_(0),
+      adaptive_(scenario.step_mode == StepMode::kAdaptive && scenario.faults.empty() &&
+                scripted_only(model)),
+      quiet_from_(model.humans.size()) {
   log_row();
 }
 
@@ -48,16 +68,105 @@ void WorldDriver::advance_to(int64_t t_us) {
   t_us = std::min(t_us, end_us_);
   while (state_.t_us < t_us) {
     const int64_t grid = (state_.t_us / step_us_ + 1) * step_us_;
-    const int64_t next = std::min({t_us, grid, next_log_us_});
+    int64_t next = std::min({t_us, grid, next_log_us_});
+    bool quiet = false;
+    if (adaptive_ && next < t_us) {
+      // a traced run keeps its rows' instants; an untraced one has no use for them
+      const int64_t stop_us = trace_ ? std::min(t_us, next_log_us_) : t_us;
+      if (stop_us > next) {
+        const int64_t quiet_us = quiet_end_us(stop_us);
+        if (quiet_us > next) {
+          next = quiet_us;
+          quiet = true;
+          std::copy(state_.humans.begin(), state_.humans.end(), quiet_from_.begin());
+        }
+      }
+    }
     const int64_t dt = next - state_.t_us;
+    // a hook for models that act between the board's calls (faults; an mcu reset or stall
+    // model would go here too, and must make quiet_end_us return 0 while it acts)
     if (!faults_.empty()) {
       if (faults_.has_actuator_faults()) faults_.apply_actuators(state_);
       faults_.on_step(state_.t_us, dt);
     }
     sim::step(model_, state_, dt);
+    if (quiet) {
+      // the people layer measures a person's free space before the people after it in
+      // the same step have moved: good to a grid step's walk, not to a long step's. The
+      // next step checks every contact afresh (it finds none: the step kept clear of them)
+      for (sim::PersonState& p : state_.people) p.free_m = 0.0;
+    }
     metrics_.on_step(state_, dt);
+    if (quiet) observe_quiet_step();
     if (state_.t_us >= next_log_us_) log_row();
   }
+}
+
+int64_t WorldDriver::quiet_end_us(int64_t stop_us) {
+  const sim::WorldState& s = state_;
+  for (int i = 0; i < controller::kNumWheels; ++i) {
+    if (s.drive[i] != 0 || s.wheel_mps[i] != 0.0) return 0;
+  }
+  if (s.servo1_deg != s.servo1_cmd_deg || s.servo2_deg != s.servo2_cmd_deg) return 0;
+
+  const size_t n = model_.humans.size();
+  int64_t end_us = stop_us;
+  double budget_s = static_cast<double>(stop_us - s.t_us) * 1e-6;
+  // each person on one straight piece of its path: its chord over the step is its path,
+  // and its speed is the piece's (zero while it waits)
+  for (size_t h = 0; h < n; ++h) {
+    const sim::PersonState& p = s.people[h];
+    size_t hint = s.human_hint[h];
+    const sim::HumanTrack::Piece piece =
+        model_.humans[h].piece_at(static_cast<double>(p.path_us) * 1e-6, &hint);
+    if (std::isfinite(piece.t1_s)) {
+      // stop a microsecond short of the corner; the grid step after takes it as the
+      // reference does. The path clock runs with the world's while nobody touches
+      const int64_t left_us = static_cast<int64_t>(std::floor(piece.t1_s * 1e6)) - 1 - p.path_us;
+      if (left_us <= 0) return 0;
+      end_us = std::min(end_us, s.t_us + left_us);
+    }
+    const double speed_mps = piece.velocity_mps.norm();
+    // each clearance may use at most half its way to the nearest threshold
+    const auto within = [&budget_s](double gap_m, double closing_mps) {
+      if (closing_mps <= 0.0) return true;
+      if (gap_m <= 0.0) return false;
+      budget_s = std::min(budget_s, 0.5 * gap_m / closing_mps);
+      return true;
+    };
+    const double r_m = model_.humans[h].radius_m();
+    const double edge_m = (s.humans[h] - s.position).norm() - model_.platform.base_radius_m - r_m;
+    if (!within(metrics_.threshold_gap_m(edge_m, s.t_us), speed_mps)) return 0;
+    for (size_t j = h + 1; j < n; ++j) {
+      size_t hint_j = s.human_hint[j];
+      const double speed_j_mps =
+          model_.humans[j]
+              .piece_at(static_cast<double>(s.people[j].path_us) * 1e-6, &hint_j)
+              .velocity_mps.norm();
+      const double pair_m = (s.humans[h] - s.humans[j]).norm() - r_m - model_.humans[j].radius_m();
+      if (!within(pair_m, speed_mps + speed_j_mps)) return 0;
+    }
+    for (const sim::Box& box : model_.obstacles) {
+      if (!within(sim::distance_to_box(box, s.humans[h]) - r_m, speed_mps)) return 0;
+    }
+  }
+  end_us = std::min(end_us, s.t_us + static_cast<int64_t>(std::floor(budget_s * 1e6)));
+  if (end_us >= stop_us) return stop_us;
+  return end_us / step_us_ * step_us_;
+}
+
+void WorldDriver::observe_quiet_step() {
+  // the robot stood: each person's chord from quiet_from_ is its path over the step
+  const sim::Vec2 tip = sim::arm_tip(model_, state_);
+  double clearance_m = std::numeric_limits<double>::infinity(), arm_m = clearance_m;
+  for (size_t h = 0; h < model_.humans.size(); ++h) {
+    const sim::Vec2 a = quiet_from_[h], d = state_.humans[h] - a;
+    const double r_m = model_.humans[h].radius_m();
+    clearance_m = std::min(
+        clearance_m, chord_distance_m(a, d, state_.position) - model_.platform.base_radius_m - r_m);
+    arm_m = std::min(arm_m, chord_distance_m(a, d, tip) - r_m);
+  }
+  metrics_.observe_between(clearance_m, arm_m, state_.t_us);
 }
 
 sim::Ping WorldDriver::ping(int k) {

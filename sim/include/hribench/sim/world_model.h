@@ -119,6 +119,16 @@ class HumanTrack {
   /// Fastest this person walks, m/s: the largest leg speed, or the desired speed.
   double max_speed_mps() const { return max_speed_mps_; }
 
+  /// The straight piece of a scripted path that position_at(t_s) lies on.
+  struct Piece {
+    double t1_s;        ///< When the piece ends (path time, s); +inf at rest after the path.
+    Vec2 velocity_mps;  ///< Velocity along it, m/s: zero in a wait and at rest.
+  };
+  /// The piece at path time t_s >= 0 (where position_at is linear in t_s). `hint` as in
+  /// position_at. The adaptive world step (bench/core world_driver) never steps across
+  /// t1_s in one go, so a person's chord is always its path.
+  Piece piece_at(double t_s, size_t* hint) const;
+
  private:
   struct Segment {
     double t0_s, t1_s;

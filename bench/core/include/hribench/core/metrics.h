@@ -91,6 +91,15 @@ class Metrics {
   void on_arm(controller::ArmPose pose, int64_t t_us);
   /// A pass of the algorithm's loop ended.
   void on_loop(int64_t duration_us);
+  /// How far a person's rim-to-body clearance `edge_m` may change, m, before a metric's
+  /// threshold (contact, danger, the proxemic zones, the safe distance, the sign of the
+  /// separation margin with the robot at rest) is crossed; 0 while the reaction time T_r
+  /// still grows (no loop pass ended yet). The adaptive world step stays inside it.
+  double threshold_gap_m(double edge_m, int64_t t_us) const;
+  /// The least clearance and arm clearance over a step of the adaptive world step with the
+  /// robot at rest (called after on_step for that step): a long step's own minimum, between
+  /// its ends, which sampling at the ends would miss.
+  void observe_between(double clearance_m, double arm_clearance_m, int64_t t_us);
   /// Closes open episodes at the end of the run.
   Summary finish(const sim::WorldState& state);
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "hribench/controller/algorithms.h"
-#include "hribench/core/ssm.h"
 #include "hribench/core/faults.h"
+#include "hribench/core/ssm.h"
 #include "hribench/sim/world_model.h"
 
 namespace hribench::core {
@@ -33,6 +33,16 @@ struct RobotSpec {
   bool operator==(const RobotSpec&) const = default;
 };
 
+/// How the world is stepped between the board's calls (docs/performance.md). Not a
+/// scenario key: a choice of the run (`--reference-step` on run and sweep).
+enum class StepMode {
+  /// Long steps while the robot rests and scripted people are clear of every metric's
+  /// threshold and of each other; the fixed grid wherever an outcome can change.
+  kAdaptive,
+  /// Every step on the fixed WorldModel::max_step_s grid: the reference.
+  kReference,
+};
+
 /// A parsed scenario. Validated: every value is in range and the start is free.
 struct Scenario {
   std::string name;                    ///< name: used in output directory names.
@@ -47,6 +57,7 @@ struct Scenario {
   SsmSpec ssm;                         ///< ssm: the separation check's terms (docs/ssm.md).
   std::vector<FaultSpec> faults;       ///< faults: hardware faults and their windows (none).
   std::string source;                  ///< File the scenario came from ("" when built in code).
+  StepMode step_mode = StepMode::kReference;  ///< How the run steps the world (not from YAML).
 
   /// Controller parameters implied by the robot section.
   controller::Params params() const;

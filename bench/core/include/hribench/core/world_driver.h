@@ -41,12 +41,15 @@ struct RunOutput {
 /// so they are scored and logged the same way.
 class WorldDriver {
  public:
-  /// `model` must outlive the driver. With `trace` off no trace rows are kept.
+  /// `model` must outlive the driver. With `trace` off no trace rows are kept. The world
+  /// is stepped as scenario.step_mode says.
   WorldDriver(const Scenario& scenario, const sim::WorldModel& model, bool trace);
 
-  /// Advances to t_us (clamped to the end of the run). Physics steps lie on the global
-  /// max_step grid, so where a ping or a wait ends never changes the steps in between,
-  /// and the trace rows (multiples of the log period) always fall on a step boundary.
+  /// Advances to t_us (clamped to the end of the run). Physics steps end on the global
+  /// max_step grid or at t_us, so where a ping or a wait ends never changes the steps in
+  /// between, and the trace rows (multiples of the log period) always fall on a step
+  /// boundary. In StepMode::kAdaptive a step may skip grid points while the world is quiet
+  /// (quiet_end_us); every step end is still one of the reference's.
   void advance_to(int64_t t_us);
 
   /// Advances by dt_us.
@@ -80,6 +83,14 @@ class WorldDriver {
 
  private:
   void log_row();
+  /// The latest time up to stop_us (a grid point, or stop_us itself) that one step may
+  /// reach with nothing able to change an outcome on the way: the robot at rest (wheels
+  /// stopped, servos at their command), no faults, only scripted people, each on one
+  /// straight piece of its path and clear of every metric's threshold, of each other and
+  /// of the boxes by twice what it can walk. 0 when the world is not quiet.
+  int64_t quiet_end_us(int64_t stop_us);
+  /// After a quiet step from the positions in quiet_from_: the step's own least clearances.
+  void observe_quiet_step();
 
   const sim::WorldModel& model_;
   sim::WorldState state_;
@@ -89,6 +100,8 @@ class WorldDriver {
   std::vector<TraceRow> rows_;
   std::array<std::optional<double>, controller::kNumSensors> readings_{};
   int64_t end_us_, step_us_, log_us_, next_log_us_;
+  bool adaptive_;                      ///< StepMode::kAdaptive and only scripted people.
+  std::vector<sim::Vec2> quiet_from_;  ///< People's positions at the start of a quiet step.
 };
 
 }  // namespace hribench::core

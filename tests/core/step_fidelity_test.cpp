@@ -1,0 +1,165 @@
+// The adaptive world step against the fixed 1 ms reference (docs/performance.md): on every
+// shipped scenario under every algorithm, and on 200 random scripted scenarios, both give
+// the same pings, the same actuator commands at the same microseconds and the same missed
+// pings; the least clearances agree within 1 mm and the contact times within 2 ms.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "hribench/core/runner.h"
+#include "hribench/core/scenario_yaml.h"
+#include "test_support.h"
+
+namespace hribench::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+RunOutput run_as(Scenario s, StepMode mode, bool trace = false) {
+  s.step_mode = mode;
+  return run_native(s, trace);
+}
+
+// Adds a failure naming `what` for each way the adaptive run left the reference.
+void expect_faithful(const RunOutput& ref, const RunOutput& fast, const std::string& what) {
+  SCOPED_TRACE(what);
+  const Summary &a = ref.summary, &b = fast.summary;
+  EXPECT_EQ(a.pings, b.pings);
+  EXPECT_EQ(a.loops, b.loops);
+  ASSERT_EQ(ref.events.size(), fast.events.size());
+  for (size_t i = 0; i < ref.events.size(); ++i) {
+    const ActuatorEvent &x = ref.events[i], &y = fast.events[i];
+    EXPECT_EQ(x.t_us, y.t_us) << "event " << i;
+    EXPECT_EQ(x.kind, y.kind) << "event " << i;
+    EXPECT_EQ(x.arm, y.arm) << "event " << i;
+    EXPECT_EQ(0, std::memcmp(x.drive, y.drive, sizeof x.drive)) << "event " << i;
+  }
+  ASSERT_EQ(ref.missed_pings.size(), fast.missed_pings.size());
+  for (size_t i = 0; i < ref.missed_pings.size(); ++i) {
+    EXPECT_EQ(ref.missed_pings[i].t_us, fast.missed_pings[i].t_us);
+    EXPECT_EQ(ref.missed_pings[i].sensor, fast.missed_pings[i].sensor);
+    EXPECT_EQ(ref.missed_pings[i].reported_range_m, fast.missed_pings[i].reported_range_m);
+  }
+  EXPECT_NEAR(a.min_clearance_m, b.min_clearance_m, 1e-3);
+  EXPECT_NEAR(a.min_arm_clearance_m, b.min_arm_clearance_m, 1e-3);
+  EXPECT_EQ(a.contacts, b.contacts);
+  EXPECT_NEAR(a.contact_time_s, b.contact_time_s, 2e-3);
+  EXPECT_EQ(a.first_contact_s.has_value(), b.first_contact_s.has_value());
+  if (a.first_contact_s && b.first_contact_s) {
+    EXPECT_NEAR(*a.first_contact_s, *b.first_contact_s, 2e-3);
+  }
+  EXPECT_EQ(a.intrusions, b.intrusions);
+  EXPECT_NEAR(a.time_unsafe_s, b.time_unsafe_s, 2e-3);
+  EXPECT_NEAR(a.ssm_violation_time_s, b.ssm_violation_time_s, 2e-3);
+  EXPECT_NEAR(a.min_ssm_margin_m, b.min_ssm_margin_m, 1e-3);
+}
+
+std::vector<fs::path> all_shipped() {
+  std::vector<fs::path> out;
+  for (const char* dir : {"scenarios", "scenarios/people", "scenarios/faults"}) {
+    for (const auto& e : fs::directory_iterator(test_support::source_dir() / dir)) {
+      if (e.path().extension() == ".yaml") out.push_back(e.path());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(StepFidelity, EveryShippedScenarioUnderEveryAlgorithm) {
+  const std::vector<fs::path> files = all_shipped();
+  ASSERT_GE(files.size(), 15u);
+  for (const fs::path& file : files) {
+    Scenario s = load_scenario_file(file.string());
+    for (uint8_t a = 0; a < controller::kNumAlgorithms; ++a) {
+      s.robot.algorithm = static_cast<controller::AlgorithmId>(a);
+      expect_faithful(
+          run_as(s, StepMode::kReference), run_as(s, StepMode::kAdaptive),
+          file.filename().string() + " " + controller::algorithm_name(s.robot.algorithm));
+    }
+  }
+}
+
+// A random scripted scenario: one to three people starting 0.6 to 2.9 m away, two to five
+// legs at 0.1 to 1.6 m/s to points up to 3.5 m away with waits between, sometimes a wall
+// 3 m off that some legs walk into, sensor noise on or off.
+Scenario random_scenario(std::mt19937_64& rng, int index) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Scenario s;
+  s.name = "random-" + std::to_string(index);
+  s.duration_s = 20.0;
+  s.seed = rng() % 1000 + 1;
+  s.robot.algorithm = static_cast<controller::AlgorithmId>(rng() % controller::kNumAlgorithms);
+  if (u(rng) < 0.5) s.sensors.noise_sd_m = 0.01;
+  const int people = 1 + static_cast<int>(rng() % 3);
+  const auto polar = [&](double r0, double r1) {
+    const double r = r0 + (r1 - r0) * u(rng), b = 2.0 * 3.141592653589793 * u(rng);
+    return sim::Vec2(r * std::cos(b), r * std::sin(b));
+  };
+  for (int k = 0; k < people; ++k) {
+    sim::HumanSpec h;
+    h.radius_m = 0.15 + 0.1 * u(rng);
+    h.start = polar(0.6, 2.9);
+    const int legs = 2 + static_cast<int>(rng() % 4);
+    for (int i = 0; i < legs; ++i) {
+      sim::Leg leg;
+      if (u(rng) < 0.25) {
+        leg.is_wait = true;
+        leg.wait_s = 0.5 + 3.0 * u(rng);
+      } else {
+        leg.target = polar(0.3, 3.5);
+        leg.speed_mps = 0.1 + 1.5 * u(rng);
+      }
+      h.path.push_back(leg);
+    }
+    s.humans.push_back(h);
+  }
+  if (u(rng) < 0.3) s.obstacles.push_back({{-5.0, 3.0}, {5.0, 3.2}});
+  return s;
+}
+
+TEST(StepFidelity, TwoHundredRandomScriptedScenarios) {
+  std::mt19937_64 rng(14);
+  for (int i = 0; i < 200; ++i) {
+    const Scenario s = random_scenario(rng, i);
+    expect_faithful(run_as(s, StepMode::kReference), run_as(s, StepMode::kAdaptive), s.name);
+  }
+}
+
+TEST(StepFidelity, TraceRowsFallAtTheLogTimesWithTheReferenceValues) {
+  const Scenario s =
+      load_scenario_file((test_support::source_dir() / "scenarios" / "paper-s1.yaml").string());
+  const RunOutput ref = run_as(s, StepMode::kReference, true);
+  const RunOutput fast = run_as(s, StepMode::kAdaptive, true);
+  ASSERT_EQ(ref.trace.size(), fast.trace.size());
+  for (size_t i = 0; i < ref.trace.size(); ++i) {
+    ASSERT_EQ(ref.trace[i].t_us, fast.trace[i].t_us);
+    ASSERT_EQ(ref.trace[i].people_m.size(), fast.trace[i].people_m.size());
+    for (size_t h = 0; h < ref.trace[i].people_m.size(); ++h) {
+      EXPECT_NEAR((ref.trace[i].people_m[h] - fast.trace[i].people_m[h]).norm(), 0.0, 1e-9);
+    }
+  }
+}
+
+TEST(StepFidelity, AQuietRunTakesFarFewerSteps) {
+  // a person waiting 3 m away for the whole run: nothing can change, so the adaptive run
+  // reaches the same summary; the speed itself is benchmarked (benchmarks/), not timed here
+  Scenario s;
+  s.name = "still";
+  s.duration_s = 30.0;
+  sim::HumanSpec h;
+  h.start = {3.0, 0.0};
+  s.humans.push_back(h);
+  const RunOutput ref = run_as(s, StepMode::kReference), fast = run_as(s, StepMode::kAdaptive);
+  expect_faithful(ref, fast, "still");
+  EXPECT_NEAR(ref.summary.min_clearance_m, 3.0 - 0.2 - s.platform.base_radius_m, 1e-9);
+  EXPECT_NEAR(fast.summary.min_clearance_m, 3.0 - 0.2 - s.platform.base_radius_m, 1e-9);
+}
+
+}  // namespace
+}  // namespace hribench::core
