@@ -7,6 +7,11 @@ add_test(NAME scenarios_keep_output_contract
           ${PROJECT_SOURCE_DIR}/scenarios ${HRIBENCH_CHECK_OUTPUTS} ${CMAKE_CURRENT_BINARY_DIR}/scenario_runs)
 set_tests_properties(scenarios_keep_output_contract PROPERTIES SKIP_RETURN_CODE 77)
 
+# run --adaptive-step: same events and trace as the reference step, output contract kept
+add_test(NAME run_adaptive_step_keeps_events_and_trace
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/adaptive_step_test.sh $<TARGET_FILE:hribench>
+          ${PROJECT_SOURCE_DIR}/scenarios ${HRIBENCH_CHECK_OUTPUTS} ${CMAKE_CURRENT_BINARY_DIR}/adaptive_step_runs)
+
 # the reproduction commands: demo, figures, drive, calibrate, coverage, theory
 hribench_test(repro_cli_test repro_cli_test.cpp)
 target_compile_definitions(repro_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>")
