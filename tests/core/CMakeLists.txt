@@ -11,4 +11,7 @@ hribench_test(people_run_test people_run_test.cpp)
 hribench_test(social_metrics_test social_metrics_test.cpp)
 hribench_test(ssm_test ssm_test.cpp)
 hribench_test(faults_test faults_test.cpp)
-hribench_test(step_fidelity_test step_fidelity_test.cpp)
+# adaptive against reference step; the 200 random scenarios take seconds natively, minutes
+# under the sanitizers
+hribench_test(step_fidelity_test step_fidelity_test.cpp SLOW_CASES
+  "StepFidelity.TwoHundredRandomScriptedScenarios")
