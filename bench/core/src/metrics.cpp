@@ -49,10 +49,16 @@ void Metrics::observe_motion(const sim::WorldState& state, double dt_s) {
   // velocities from successive positions: nothing here depends on how the world moves
   // people or the robot; at the start (dt 0) everything stands
   const double inv_dt = dt_s > 0.0 ? 1.0 / dt_s : 0.0;
-  const sim::Vec2 robot_v = (state.position - last_robot_m_) * inv_dt;
+  // a robot at rest (most steps) skips the root and the remainder: both would give +0
+  // exactly, so the sums below are unchanged to the bit
+  const bool moved = state.position != last_robot_m_;
+  const sim::Vec2 robot_v =
+      moved ? sim::Vec2((state.position - last_robot_m_) * inv_dt) : sim::Vec2(0.0, 0.0);
   const double turn_radps =
-      std::remainder(state.heading_rad - last_heading_rad_, 2.0 * std::numbers::pi) * inv_dt;
-  s_.path_length_m += (state.position - last_robot_m_).norm();
+      state.heading_rad == last_heading_rad_
+          ? 0.0
+          : std::remainder(state.heading_rad - last_heading_rad_, 2.0 * std::numbers::pi) * inv_dt;
+  if (moved) s_.path_length_m += (state.position - last_robot_m_).norm();
   if (dt_s > 0.0 && robot_v.norm() < kStillMps && std::abs(turn_radps) < kStillRadps) {
     s_.time_not_moving_s += dt_s;
   }
@@ -99,7 +105,29 @@ void Metrics::observe_motion(const sim::WorldState& state, double dt_s) {
 
   last_robot_m_ = state.position;
   last_heading_rad_ = state.heading_rad;
-  last_people_m_ = state.humans;
+  std::copy(state.humans.begin(), state.humans.end(), last_people_m_.begin());
+}
+
+double Metrics::threshold_gap_m(double edge_m, int64_t t_us) const {
+  if (longest_loop_us_ < 0) return 0.0;
+  double gap_m = std::abs(edge_m);  // contact
+  for (const double limit_m : {kDangerM, kIntimateM, kPersonalM, kSocialM, safe_m_}) {
+    gap_m = std::min(gap_m, std::abs(edge_m - limit_m));
+  }
+  // margin = edge - S_p(edge), S_p rising with edge at a slope below 1: the margin moves by
+  // at most what the edge moves, so |margin| bounds the edge's way to its sign change
+  const double margin_m = edge_m - ssm_.at(0.0, reaction_time_s(t_us), edge_m).total_m;
+  return std::min(gap_m, std::abs(margin_m));
+}
+
+void Metrics::observe_between(double clearance_m, double arm_clearance_m, int64_t t_us) {
+  s_.min_clearance_m = std::min(s_.min_clearance_m, clearance_m);
+  s_.min_arm_clearance_m = std::min(s_.min_arm_clearance_m, arm_clearance_m);
+  if (!model_.humans.empty()) {
+    // with the robot at rest every person's margin is one rising function of its clearance
+    const double margin_m = clearance_m - ssm_.at(0.0, reaction_time_s(t_us), clearance_m).total_m;
+    s_.min_ssm_margin_m = std::min(s_.min_ssm_margin_m, margin_m);
+  }
 }
 
 void Metrics::on_step(const sim::WorldState& state, int64_t dt_us) {

@@ -46,6 +46,16 @@ struct MetricsSpec {
   bool operator==(const MetricsSpec&) const = default;
 };
 
+/// How the world is stepped between the board's calls (docs/performance.md). Not a
+/// scenario key: a choice of the run (`--reference-step` on run and sweep).
+enum class StepMode {
+  /// Long steps while the robot rests and scripted people are clear of every metric's
+  /// threshold and of each other; the fixed grid wherever an outcome can change.
+  kAdaptive,
+  /// Every step on the fixed WorldModel::max_step_s grid: the reference.
+  kReference,
+};
+
 /// A parsed scenario. Validated: every value is in range and the start is free.
 struct Scenario {
   std::string name;                    ///< name: used in output directory names.
@@ -61,6 +71,7 @@ struct Scenario {
   MetricsSpec metrics;                 ///< metrics: how runs are scored.
   std::vector<FaultSpec> faults;       ///< faults: hardware faults and their windows (none).
   std::string source;                  ///< File the scenario came from ("" when built in code).
+  StepMode step_mode = StepMode::kReference;  ///< How the run steps the world (not from YAML).
 
   /// Every declared parameter of robot.algorithm: the defaults with robot.params applied.
   /// A name the algorithm does not declare, or a value out of its range (possible after
