@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -207,6 +208,36 @@ TEST(TraceColumns, NameEveryColumnWithTheDecimalsItIsPrintedWith) {
   EXPECT_DOUBLE_EQ(*trace_value(row, 4), row.drive[0] / 100.0);
   EXPECT_EQ(trace_value(row, 12), row.reading_m[0]);
   EXPECT_EQ(trace_value(example_row(), 22), -0.25);  // one person: ssm_margin_m is column 22
+}
+
+TEST(TraceColumns, DocsTraceMdDescribesEveryColumnAtItsPrecision) {
+  // every column of the header (trace_columns and the faults text column) has a table row
+  // in docs/trace.md, and a number column's row gives the step it is printed to
+  const auto docs = std::filesystem::path(__FILE__).parent_path() / "../../docs/trace.md";
+  std::ifstream in(docs);
+  ASSERT_TRUE(in) << "cannot open " << docs;
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (line.starts_with("| `")) rows.push_back(line);
+  }
+  const auto row_of = [&rows](const std::string& name) -> std::string {
+    for (const std::string& r : rows) {
+      if (r.find("`" + name + "`") != std::string::npos) return r;
+    }
+    return "";
+  };
+  const std::vector<TraceColumn> columns = trace_columns(2);
+  for (const TraceColumn& c : columns) {
+    const std::string row = row_of(c.name);
+    EXPECT_FALSE(row.empty()) << "docs/trace.md has no row for " << c.name;
+    const std::string step =
+        c.decimals == 0 ? "| 1 |" : "| 0." + std::string(c.decimals - 1, '0') + "1 |";
+    EXPECT_NE(row.find(step), std::string::npos)
+        << "docs/trace.md: " << c.name << " is printed to " << step << ": " << row;
+  }
+  const std::string header = trace_csv({}, 2);
+  EXPECT_TRUE(header.ends_with(",faults\n"));
+  EXPECT_FALSE(row_of("faults").empty()) << "docs/trace.md has no row for faults";
 }
 
 TEST_F(TraceFile, ATraceFromBeforeTheSeparationMarginReadsWithoutIt) {
