@@ -18,15 +18,32 @@ using detail::TraceView;
 using plot::style::screen_margins;
 
 constexpr const char* kRobotColour = plot::style::kBlue;
-constexpr const char* kPersonColours[] = {plot::style::kRed, plot::style::kPurple,
-                                          plot::style::kBrown, plot::style::kPink};
+// Six people get tab10's six hues that the robot, cones and safe distance leave free; the
+// next six the same hues lightened (tab20's pairs), so that a crowd of up to 12 has no
+// repeated colour.
+constexpr const char* kPersonColours[] = {plot::style::kRed,   plot::style::kPurple,
+                                          plot::style::kBrown, plot::style::kPink,
+                                          plot::style::kOlive, plot::style::kCyan,
+                                          "#ff9896",           "#c5b0d5",
+                                          "#c49c94",           "#f7b6d2",
+                                          "#dbdb8d",           "#9edae5"};
 constexpr const char* kSafeColour = plot::style::kGreen;
 constexpr const char* kConeColour = plot::style::kOrange;
 constexpr const char* kArmTipColour = plot::style::kDarkGrey;
 constexpr const char* kContactColour = plot::style::kRed;
 
-const char* person_colour(size_t k) {
-  return kPersonColours[k % std::size(kPersonColours)];
+// The colour of person k (from 0). Past the table, hues a golden angle apart (137.5 deg)
+// at the table's saturation and value, so that any number of people stay apart.
+std::string person_colour(size_t k) {
+  if (k < std::size(kPersonColours)) return kPersonColours[k];
+  const double h = std::fmod(static_cast<double>(k) * 137.508, 360.0) / 60.0;
+  const double s = 0.75, v = 0.8, c = v * s, x = c * (1.0 - std::abs(std::fmod(h, 2.0) - 1.0));
+  const int sector = static_cast<int>(h);
+  const double rgb[6][3] = {{c, x, 0}, {x, c, 0}, {0, c, x}, {0, x, c}, {x, 0, c}, {c, 0, x}};
+  const auto byte = [&](int i) {
+    return static_cast<int>(std::lround((rgb[sector][i] + v - c) * 255.0));
+  };
+  return fmt::format("#{:02x}{:02x}{:02x}", byte(0), byte(1), byte(2));
 }
 
 // Everything the gnuplot snippets need to know about one run.
@@ -84,7 +101,7 @@ std::string step_tics(double step_s, double end_s) {
 // One body's path from trace.csv (columns X_COL, Y_COL) with its step markers and labels
 // from steps.csv (rows whose `body` is BODY): three plot elements, no leading comma.
 std::string body_path(const std::string& d, const std::string& x_col, const std::string& y_col,
-                      const std::string& body, const char* colour, const std::string& title,
+                      const std::string& body, const std::string& colour, const std::string& title,
                       int label_font_pt) {
   return fmt::format(
       "'{0}trace.csv' using '{1}':'{2}' with lines lw 2 lc rgb '{4}' title '{5}', \\\n"
