@@ -30,7 +30,7 @@ Effect behave(const HumanSpec& spec, PersonState& st, const Vec2& pos, const Sur
   const Vec2 to_robot = around.robot.position_m - pos;
   const double centre_m = to_robot.norm();
   const double clearance_m = centre_m - around.robot.radius_m - spec.radius_m;
-  const double dist_m = behavior_dist_m(spec);
+  const double dist_m = st.behavior_dist_m;
   // curious and threatening people act at their distance but notice the robot farther off
   const bool approaches =
       spec.behavior == Behavior::kCurious || spec.behavior == Behavior::kThreatening;
@@ -46,7 +46,7 @@ Effect behave(const HumanSpec& spec, PersonState& st, const Vec2& pos, const Sur
   if (st.behavior_since_us < 0) return e;
   // end after duration_s, or once the robot is out of reach (scared people run past dist)
   const bool expired =
-      around.t_us - st.behavior_since_us >= std::llround(spec.behavior_duration_s * 1e6);
+      around.t_us - st.behavior_since_us >= std::llround(st.behavior_duration_s * 1e6);
   const bool gone = clearance_m > notice_m + (spec.behavior == Behavior::kScared ? dist_m : 0.5);
   if (expired || gone) {
     st.behavior_since_us = -1;
@@ -64,7 +64,7 @@ Effect behave(const HumanSpec& spec, PersonState& st, const Vec2& pos, const Sur
     case Behavior::kCurious:
       // walk up to the robot, stop at dist edge to edge, and feel no repulsion from it
       e.override_aim = true;
-      e.aim = {around.robot.position_m, spec.desired_speed_mps, true,
+      e.aim = {around.robot.position_m, st.desired_speed_mps, true,
                dist_m + around.robot.radius_m + spec.radius_m};
       e.robot_factor = 0.0;
       break;
@@ -79,7 +79,7 @@ Effect behave(const HumanSpec& spec, PersonState& st, const Vec2& pos, const Sur
           around.robot.position_m +
           (around.robot.radius_m + spec.radius_m + dist_m) * unit(around.robot_heading_rad);
       e.override_aim = true;
-      e.aim = {ahead, spec.desired_speed_mps, true, 0.0};
+      e.aim = {ahead, st.desired_speed_mps, true, 0.0};
       e.robot_factor = 0.0;
       break;
     }

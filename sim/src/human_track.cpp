@@ -7,6 +7,10 @@ namespace hribench::sim {
 HumanTrack::HumanTrack(const HumanSpec& spec)
     : rest_(spec.start), radius_m_(spec.radius_m), spec_(spec) {
   max_speed_mps_ = spec.model == HumanModelKind::kScripted ? 0.0 : spec.desired_speed_mps;
+  // a drawn speed is at most the spread's upper end
+  if (spec.model != HumanModelKind::kScripted && spec.desired_speed_spread.drawn()) {
+    max_speed_mps_ = std::max(max_speed_mps_, spec.desired_speed_spread.hi);
+  }
   for (const Leg& leg : spec.path) max_speed_mps_ = std::max(max_speed_mps_, leg.speed_mps);
   double t_s = 0.0;
   Vec2 at = spec.start;
@@ -41,7 +45,11 @@ Vec2 HumanTrack::position_at(double t_s, size_t* hint) const {
 
 double behavior_dist_m(const HumanSpec& spec) {
   if (spec.behavior_dist_m > 0.0) return spec.behavior_dist_m;
-  switch (spec.behavior) {
+  return default_behavior_dist_m(spec.behavior);
+}
+
+double default_behavior_dist_m(Behavior behavior) {
+  switch (behavior) {
     case Behavior::kSurprised:
       return 4.0;
     case Behavior::kCurious:

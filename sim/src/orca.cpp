@@ -135,10 +135,12 @@ size_t solve_2d(const std::vector<Line>& lines, double radius, const Vec2& opt, 
 // largest violation of the agent lines (from `first` on), keeping the first `hard` lines.
 void solve_3d(const std::vector<Line>& lines, size_t hard, size_t first, double radius,
               Vec2& result) {
+  // one buffer per thread, so that a decision allocates nothing once it has grown
+  thread_local std::vector<Line> projected;
   double depth = 0.0;
   for (size_t i = first; i < lines.size(); ++i) {
     if (det(lines[i].dir, lines[i].point - result) <= depth) continue;
-    std::vector<Line> projected(lines.begin(), lines.begin() + static_cast<long>(hard));
+    projected.assign(lines.begin(), lines.begin() + static_cast<long>(hard));
     for (size_t j = hard; j < i; ++j) {
       Line p;
       const double d = det(lines[i].dir, lines[j].dir);
@@ -168,10 +170,12 @@ class Orca final : public HumanModel {
     const Body& me = around.people[around.self];
     const Vec2 pos = me.position_m, v = st.velocity_mps;
     const detail::Aim aim = detail::path_aim(spec, st, pos, around.t_us);
-    const double v_max = std::max(aim.speed_mps, spec.desired_speed_mps);
+    const double v_max = std::max(aim.speed_mps, st.desired_speed_mps);
     const Vec2 preferred = detail::preferred_velocity(aim, pos);
 
-    std::vector<Line> lines;
+    // per-thread buffers: a decision allocates nothing once they have grown
+    thread_local std::vector<Line> lines;
+    lines.clear();
     // hard lines first: walls and boxes (a half-plane from each nearest point) and the
     // robot when it is a static obstacle
     for (const Box& box : around.obstacles) {
@@ -199,7 +203,8 @@ class Orca final : public HumanModel {
       double dist_sq;
       size_t j;
     };
-    std::vector<Near> near;
+    thread_local std::vector<Near> near;
+    near.clear();
     for (size_t j = 0; j < around.people.size(); ++j) {
       if (j == around.self) continue;
       const double d_sq = (around.people[j].position_m - pos).squaredNorm();

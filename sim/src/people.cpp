@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "hribench/sim/world.h"
 #include "people_internal.h"
@@ -126,6 +127,23 @@ const HumanModel* human_model(HumanModelKind kind) {
   }
 }
 
+double draw_number(const Spread& spread, double fixed, std::mt19937_64& rng) {
+  // 53-bit uniforms in [0, 1), as the sonar draws them
+  const auto uniform01 = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  switch (spread.kind) {
+    case Spread::Kind::kNormal: {
+      // Box-Muller: always two draws, so the stream after it does not depend on the values
+      const double u1 = 1.0 - uniform01(), u2 = uniform01();
+      const double z = std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+      return std::clamp(spread.mean + spread.sd * z, spread.lo, spread.hi);
+    }
+    case Spread::Kind::kUniform:
+      return spread.lo + (spread.hi - spread.lo) * uniform01();
+    default:
+      return fixed;
+  }
+}
+
 void init_people(const WorldModel& model, WorldState& s) {
   s.human_hint.assign(model.humans.size(), 0);
   s.people.assign(model.humans.size(), PersonState{});
@@ -133,6 +151,13 @@ void init_people(const WorldModel& model, WorldState& s) {
   for (size_t h = 0; h < model.humans.size(); ++h) {
     s.humans.push_back(model.humans[h].position_at(0.0, &s.human_hint[h]));
     const HumanSpec& spec = model.humans[h].spec();
+    PersonState& p = s.people[h];
+    // the drawn numbers, in the documented order (people.h)
+    p.desired_speed_mps = draw_number(spec.desired_speed_spread, spec.desired_speed_mps, s.rng);
+    const double dist_m = draw_number(spec.behavior_dist_spread, spec.behavior_dist_m, s.rng);
+    p.behavior_dist_m = dist_m > 0.0 ? dist_m : default_behavior_dist_m(spec.behavior);
+    p.behavior_duration_s =
+        draw_number(spec.behavior_duration_spread, spec.behavior_duration_s, s.rng);
     if (spec.model != HumanModelKind::kScripted) s.people[h].path_us = -1;  // no wait begun
     // face the first goal
     for (const Leg& leg : spec.path) {
@@ -240,7 +265,7 @@ Aim path_aim(const HumanSpec& spec, PersonState& st, const Vec2& pos, int64_t t_
       st.path_us = -1;
       continue;
     }
-    const double speed = leg.speed_mps > 0.0 ? leg.speed_mps : spec.desired_speed_mps;
+    const double speed = leg.speed_mps > 0.0 ? leg.speed_mps : st.desired_speed_mps;
     return {leg.target, speed, stop, 0.0};
   }
   return {pos, 0.0, true, 0.0};

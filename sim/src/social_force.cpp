@@ -58,7 +58,7 @@ class SocialForce final : public HumanModel {
     const Vec2 pos = me.position_m, v = st.velocity_mps;
     const detail::Effect fx = detail::behave(spec, st, pos, around);
     const detail::Aim aim = fx.override_aim ? fx.aim : detail::path_aim(spec, st, pos, around.t_us);
-    const double v_max = std::max(aim.speed_mps, spec.desired_speed_mps);
+    const double v_max = std::max(aim.speed_mps, st.desired_speed_mps);
 
     // goal: relax toward the preferred velocity (a scared person's never toward the robot)
     Vec2 preferred = detail::preferred_velocity(aim, pos);

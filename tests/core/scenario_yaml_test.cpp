@@ -113,6 +113,9 @@ Scenario rich_scenario() {
   stander.behavior_dist_m = 2.5;
   stander.behavior_duration_s = 12.5;
   stander.behavior_once = true;
+  // drawn per run; the numbers above are the spreads' centres, as the reader sets them
+  stander.desired_speed_spread = {sim::Spread::Kind::kNormal, 1.3, 0.25, 0.7, 1.9};
+  stander.behavior_dist_spread = {sim::Spread::Kind::kUniform, 0.0, 0.0, 2.0, 3.0};
   sim::Leg free_go;  // a reactive person's leg needs no speed
   free_go.target = {-2.0, -1.0};
   stander.path = {free_go};
@@ -457,6 +460,42 @@ const ErrorCase kErrorCases[] = {
      {{"    radius_m: 0.2", "    radius_m: 0.2\n    desired_speed_mps: -1"}},
      "16:24",
      {"desired_speed_mps must be > 0, got -1"}},
+    // drawn per person
+    {"NormalSpreadWithANegativeStd",
+     {{"    radius_m: 0.2",
+       "    radius_m: 0.2\n    desired_speed_mps: {normal: {mean: 1.2, std: -0.1, min: 0.5, max: "
+       "1.6}}"}},
+     "16:50",
+     {"desired_speed_mps.normal.std must be >= 0, got -0.1"}},
+    {"NormalSpreadWithoutMax",
+     {{"    radius_m: 0.2",
+       "    radius_m: 0.2\n    desired_speed_mps: {normal: {mean: 1.2, std: 0.1, min: 0.5}}"}},
+     "16:33",
+     {"missing required key 'max' in the normal distribution of desired_speed_mps"}},
+    {"NormalSpreadMeanOutsideItsClamp",
+     {{"    radius_m: 0.2",
+       "    radius_m: 0.2\n    desired_speed_mps: {normal: {mean: 1.8, std: 0.1, min: 0.5, max: "
+       "1.6}}"}},
+     "16:33",
+     {"needs min <= mean <= max, got min 0.5, mean 1.8, max 1.6"}},
+    {"NormalSpreadMinOutsideTheKeysRange",
+     {{"    radius_m: 0.2",
+       "    radius_m: 0.2\n    desired_speed_mps: {normal: {mean: 1.2, std: 0.1, min: 0, max: "
+       "1.6}}"}},
+     "16:60",
+     {"desired_speed_mps.normal.min must be > 0, got 0"}},
+    {"UniformSpreadPastTheKeysRange",
+     {{"    radius_m: 0.2", "    radius_m: 0.2\n    behavior_duration_s: {uniform: [10, 5000]}"}},
+     "16:41",
+     {"behavior_duration_s.uniform[1] must be <= 3600, got 5000"}},
+    {"UniformSpreadBackwards",
+     {{"    radius_m: 0.2", "    radius_m: 0.2\n    behavior_dist_m: {uniform: [2, 1]}"}},
+     "16:32",
+     {"behavior_dist_m.uniform needs lo <= hi, got [2, 1]"}},
+    {"UnknownSpread",
+     {{"    radius_m: 0.2", "    radius_m: 0.2\n    desired_speed_mps: {gauss: {mean: 1}}"}},
+     "16:25",
+     {"unknown key 'gauss' in the distribution of desired_speed_mps"}},
     {"BehaviorOnceNotABoolean",
      {{"    radius_m: 0.2", "    radius_m: 0.2\n    behavior_once: maybe"}},
      "16:20",

@@ -3,6 +3,7 @@
 // the robot at the contact, within 1 cm).
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -49,6 +50,29 @@ TEST(SocialForce, OneInteractionMatchesTheHandWorkedValue) {
   const Vec2 f = social_force_between({0.0, 0.0}, {1.0, 0.0}, {2.0, 1.0}, {0.0, 0.0});
   EXPECT_NEAR(f.x(), -0.07007, 1e-4);
   EXPECT_NEAR(f.y(), -0.17084, 1e-4);
+}
+
+TEST(SocialForce, OneWholeStepOfTwoAgentsMatchesTheHandWorkedValue) {
+  // i at (0, 0), at rest, goal (10, 0) at 1.2 m/s; j at (2, 1), at rest, no goal. The first
+  // decision (t = 0, period dt = 0.05 s), by hand:
+  //   goal on i: alpha (v_des e_goal - v) / tau = 2 (1.2, 0) / 0.5 = (4.8, 0); on j: 0
+  //   interaction, both at rest: D = e, t = e, theta = 0 (no sideways term), B = 0.35,
+  //     |d| = 2.23607, exp(-|d| / B) = exp(-6.38877) = 0.0016803
+  //     on i: -2.1 * 0.0016803 * (0.89443, 0.44721) = (-0.0031562, -0.0015781); on j: minus
+  //   semi-implicit Euler: v_i = 0 + 0.05 (4.8 - 0.0031562, -0.0015781)
+  //                            = (0.2398422, -0.0000789); v_j = (0.0001578, 0.0000789)
+  //   both under the 1.2 m/s clamp; after the 1 ms step p_i = v_i * 0.001
+  WorldModel m = far_robot();
+  m.humans.emplace_back(person(HumanModelKind::kSocialForce, {0.0, 0.0}, {{10.0, 0.0}}));
+  m.humans.emplace_back(person(HumanModelKind::kSocialForce, {2.0, 1.0}, {}));
+  WorldState s = make_state(m, 1);
+  step(m, s, 1000);
+  EXPECT_NEAR(s.people[0].command_mps.x(), 0.2398422, 1e-7);
+  EXPECT_NEAR(s.people[0].command_mps.y(), -0.0000789, 1e-7);
+  EXPECT_NEAR(s.people[1].command_mps.x(), 0.0001578, 1e-7);
+  EXPECT_NEAR(s.people[1].command_mps.y(), 0.0000789, 1e-7);
+  EXPECT_NEAR(s.humans[0].x(), 0.2398422e-3, 1e-10);
+  EXPECT_NEAR(s.humans[1].y(), 1.0 + 0.0000789e-3, 1e-10);
 }
 
 TEST(SocialForce, HeadOnAtTheSameSpeedRepelsAlongTheLine) {
@@ -137,6 +161,83 @@ TEST(SolidBodies, ARobotDrivingIntoAPersonStopsAtTheContact) {
   const double clearance = clearance_m(m, s);
   EXPECT_LE(clearance, 0.0);
   EXPECT_GT(clearance, -0.01);
+}
+
+TEST(DrawnParameters, AFixedNumberDrawsNothingFromTheStream) {
+  WorldModel m = far_robot();
+  m.humans.emplace_back(person(HumanModelKind::kSocialForce, {0.0, 0.0}, {{3.0, 0.0}}));
+  WorldState s = make_state(m, 7);
+  std::mt19937_64 fresh(7);
+  EXPECT_EQ(s.rng(), fresh());  // the run's stream is where it was
+  EXPECT_EQ(s.people[0].desired_speed_mps, 1.2);
+  EXPECT_EQ(s.people[0].behavior_duration_s, 40.0);
+}
+
+TEST(DrawnParameters, AUniformSpeedIsTheStreamsFirstNumberScaledIntoItsRange) {
+  HumanSpec h = person(HumanModelKind::kSocialForce, {0.0, 0.0}, {{3.0, 0.0}});
+  h.desired_speed_spread = {Spread::Kind::kUniform, 0.0, 0.0, 0.8, 1.4};
+  WorldModel m = far_robot();
+  m.humans.emplace_back(h);
+  const WorldState s = make_state(m, 7);
+  // by hand: the first 53 bits of mt19937_64(7) as a fraction of [0, 1), into [0.8, 1.4)
+  std::mt19937_64 fresh(7);
+  const double u = static_cast<double>(fresh() >> 11) * 0x1.0p-53;
+  EXPECT_DOUBLE_EQ(s.people[0].desired_speed_mps, 0.8 + 0.6 * u);
+}
+
+TEST(DrawnParameters, NormalDrawsAreClampedAndCentredOnTheMean) {
+  HumanSpec h = person(HumanModelKind::kSocialForce, {0.0, 0.0}, {{3.0, 0.0}});
+  h.behavior = Behavior::kCurious;
+  h.desired_speed_spread = {Spread::Kind::kNormal, 1.2, 0.2, 0.9, 1.6};
+  h.behavior_duration_spread = {Spread::Kind::kUniform, 0.0, 0.0, 10.0, 20.0};
+  WorldModel m = far_robot();
+  m.humans.emplace_back(h);
+  double sum = 0.0, lowest = 9.0, highest = 0.0;
+  const int n = 4000;
+  for (int seed = 1; seed <= n; ++seed) {
+    const WorldState s = make_state(m, static_cast<uint64_t>(seed));
+    const double v = s.people[0].desired_speed_mps;
+    sum += v;
+    lowest = std::min(lowest, v);
+    highest = std::max(highest, v);
+    EXPECT_GE(s.people[0].behavior_duration_s, 10.0);
+    EXPECT_LT(s.people[0].behavior_duration_s, 20.0);
+    EXPECT_EQ(s.people[0].behavior_dist_m, 1.5);  // not drawn: curious's default
+  }
+  // 1.5 sd below the mean (6.7% of draws) and 2 sd above (2.3%) both happen in 4000
+  // draws: they sit exactly on min and max, never beyond
+  EXPECT_EQ(lowest, 0.9);
+  EXPECT_EQ(highest, 1.6);
+  // the clamp at 0.9 lifts the mean a little: E = 1.2 + 0.2 (phi(1.5) - 1.5 Phi(-1.5)) ...
+  // near 1.2 either way; 4000 draws give a standard error of 0.003
+  EXPECT_NEAR(sum / n, 1.2, 0.02);
+}
+
+TEST(DrawnParameters, TheSameSeedDrawsTheSamePeopleInAFixedOrder) {
+  HumanSpec a = person(HumanModelKind::kSocialForce, {0.0, 0.0}, {{3.0, 0.0}});
+  a.desired_speed_spread = {Spread::Kind::kUniform, 0.0, 0.0, 0.8, 1.4};
+  WorldModel one = far_robot();
+  one.humans.emplace_back(a);
+  WorldModel two = one;
+  HumanSpec b = a;
+  b.start = {0.0, 2.0};
+  b.desired_speed_spread = {Spread::Kind::kNormal, 1.0, 0.1, 0.5, 1.5};
+  two.humans.emplace_back(b);
+  const WorldState s1 = make_state(one, 3), s2 = make_state(two, 3), s3 = make_state(two, 3);
+  // person 1 draws first, so a second person's draws leave its value alone
+  EXPECT_EQ(s1.people[0].desired_speed_mps, s2.people[0].desired_speed_mps);
+  EXPECT_EQ(s2.people[1].desired_speed_mps, s3.people[1].desired_speed_mps);
+  EXPECT_NE(s2.people[1].desired_speed_mps, make_state(two, 4).people[1].desired_speed_mps);
+}
+
+TEST(DrawnParameters, AFreeWalkerWalksAtItsDrawnSpeed) {
+  HumanSpec h = person(HumanModelKind::kOrca, {0.0, 0.0}, {{20.0, 0.0}});
+  h.desired_speed_spread = {Spread::Kind::kUniform, 0.0, 0.0, 0.5, 1.5};
+  WorldModel m = far_robot();
+  m.humans.emplace_back(h);
+  WorldState s = make_state(m, 11);
+  advance(m, s, 2'000'000);
+  EXPECT_NEAR(s.people[0].velocity_mps.norm(), s.people[0].desired_speed_mps, 1e-9);
 }
 
 }  // namespace

@@ -21,6 +21,17 @@ inline constexpr std::string_view kBehaviorNames[] = {"regular", "impassive", "s
 /// true / false.
 inline constexpr std::string_view kBoolNames[] = {"false", "true"};
 
+/// A person's number that may be drawn per run (desired_speed_mps, behavior_dist_m,
+/// behavior_duration_s): a number (fixed), `{normal: {mean: M, std: S, min: LO, max: HI}}`
+/// (all four required; min <= mean <= max) or `{uniform: [LO, HI]}` (LO <= HI), every
+/// number but std in `range`. A drawn number's `value` is the spread's centre (mean, or
+/// the middle of the uniform range).
+void read_drawn(const StrictReader& r, const YamlValue& v, const Range& range, double& value,
+                sim::Spread& spread);
+
+/// The number as the scenario file writes it: the value, or the spread's map.
+YAML::Node drawn_to_yaml(double value, const sim::Spread& spread);
+
 /// The rules across one person's keys, after its table was read from `v`: a scripted
 /// person's go legs need speed_mps; behavior is for social-force people only; an orca
 /// person without desired_speed_mps walks at CrowdNav's 1.0 m/s.

@@ -12,10 +12,10 @@
 
 #include <fmt/format.h>
 
-#include "human_yaml.h"
-#include "hribench/core/ssm_yaml.h"
 #include "hribench/core/faults_yaml.h"
 #include "hribench/core/plausible_ranges.h"
+#include "hribench/core/ssm_yaml.h"
+#include "human_yaml.h"
 
 namespace hribench::core {
 namespace {
@@ -161,6 +161,18 @@ constexpr Field<typename MemberOf<decltype(M)>::Class> field(const char* key,
       [](const S& s) { return to_node(s.*M); });
 }
 
+/// The field of a person's number that may be drawn per run (human_yaml.h, read_drawn):
+/// member M holds the number, D its spread.
+template <auto M, auto D>
+constexpr Field<sim::HumanSpec> drawn_field(const char* key, Range range) {
+  return Field<sim::HumanSpec>(
+      key, range, kOptional,
+      [](const Reader& r, const Value& v, const Range& rg, sim::HumanSpec& s) {
+        read_drawn(r, v, rg, s.*M, s.*D);
+      },
+      [](const sim::HumanSpec& s) { return drawn_to_yaml(s.*M, s.*D); });
+}
+
 // The schema. Every number has its plausible range (core/plausible_ranges.h: what is
 // physically impossible or outside the model, with the reason); docs/scenarios.md lists
 // the same ranges.
@@ -191,11 +203,14 @@ const Field<sim::HumanSpec> kHumanFields[] = {
     field<&sim::HumanSpec::radius_m>("radius_m", plausible::kBodyRadiusM),
     field<&sim::HumanSpec::path>("path"),
     field<&sim::HumanSpec::model>("model"),
-    field<&sim::HumanSpec::desired_speed_mps>("desired_speed_mps", positive_up_to(5.0)),
+    drawn_field<&sim::HumanSpec::desired_speed_mps, &sim::HumanSpec::desired_speed_spread>(
+        "desired_speed_mps", positive_up_to(5.0)),
     field<&sim::HumanSpec::robot_as>("robot_as"),
     field<&sim::HumanSpec::behavior>("behavior"),
-    field<&sim::HumanSpec::behavior_dist_m>("behavior_dist_m", closed(0.0, 20.0)),
-    field<&sim::HumanSpec::behavior_duration_s>("behavior_duration_s", positive_up_to(3600.0)),
+    drawn_field<&sim::HumanSpec::behavior_dist_m, &sim::HumanSpec::behavior_dist_spread>(
+        "behavior_dist_m", closed(0.0, 20.0)),
+    drawn_field<&sim::HumanSpec::behavior_duration_s, &sim::HumanSpec::behavior_duration_spread>(
+        "behavior_duration_s", positive_up_to(3600.0)),
     field<&sim::HumanSpec::behavior_once>("behavior_once"),
 };
 

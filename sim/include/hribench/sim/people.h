@@ -5,6 +5,7 @@
 #define HRIBENCH_SIM_PEOPLE_H_
 
 #include <cstdint>
+#include <random>
 #include <span>
 
 #include "hribench/sim/geometry.h"
@@ -30,6 +31,11 @@ struct PersonState {
   double free_m = 0.0;             ///< Distance it may still move before contacts are checked.
   int64_t behavior_since_us = -1;  ///< When the behaviour became active; -1: not active.
   bool behavior_spent = false;     ///< A `once` behaviour has run.
+  /// This run's values of the person's drawn numbers (HumanSpec::*_spread), set by
+  /// init_people: the spec's numbers, or draws from the run's stream.
+  double desired_speed_mps = 0.0;
+  double behavior_dist_m = 0.0;      ///< Resolved: never 0 for a behaviour with a distance.
+  double behavior_duration_s = 0.0;  ///< s.
 };
 
 /// One body as a person perceives it.
@@ -65,8 +71,14 @@ class HumanModel {
 /// position is its path at its own clock (HumanTrack), not a velocity.
 const HumanModel* human_model(HumanModelKind kind);
 
-/// Sets up the people of a fresh state (positions at t = 0, PersonState).
+/// Sets up the people of a fresh state (positions at t = 0, PersonState). Draws each
+/// person's drawn numbers from state.rng in a fixed order: person by person, and for each
+/// desired speed, behaviour distance, behaviour duration (a normal draw takes two numbers
+/// of the stream, a uniform one); fixed numbers draw nothing.
 void init_people(const WorldModel& model, WorldState& state);
+
+/// One value of `spread` from `rng` (kFixed: `fixed`, drawing nothing).
+double draw_number(const Spread& spread, double fixed, std::mt19937_64& rng);
 
 /// Moves every person by dt_us, after the robot has moved; state.t_us is already the new
 /// time. Reactive people decide a new velocity every model.people_period_s.

@@ -84,6 +84,27 @@ enum class Behavior {
   kThreatening,  ///< Cuts in front of the robot, behavior_dist_m ahead of it.
 };
 
+/// How one of a person's numbers is drawn at the start of each run from the run's seeded
+/// stream (WorldState::rng), as HuNavSim's random_normal and random_uniform behaviour
+/// configurations do (docs/people.md, "Drawn parameters"). kFixed: not drawn.
+struct Spread {
+  enum class Kind : uint8_t {
+    kFixed,    ///< The number as written.
+    kNormal,   ///< normal: {mean, std, min, max}: mean + std * N(0, 1), clamped to [min, max].
+    kUniform,  ///< uniform: [lo, hi]: uniform in [lo, hi).
+  };
+  Kind kind = Kind::kFixed;
+  double mean = 0.0;  ///< kNormal: mean.
+  double sd = 0.0;    ///< kNormal: standard deviation, >= 0.
+  double lo = 0.0;    ///< kNormal: min (clamp); kUniform: lower end.
+  double hi = 0.0;    ///< kNormal: max (clamp); kUniform: upper end; >= lo.
+
+  /// Whether the number is drawn.
+  bool drawn() const { return kind != Kind::kFixed; }
+  /// Field-by-field equality.
+  bool operator==(const Spread&) const = default;
+};
+
 /// A person: a vertical cylinder that walks its path, scripted (default) or reactive.
 /// After the last leg the person stands.
 struct HumanSpec {
@@ -101,6 +122,9 @@ struct HumanSpec {
   double behavior_dist_m = 0.0;
   double behavior_duration_s = 40.0;  ///< behavior_duration_s: how long it lasts once seen, s.
   bool behavior_once = false;         ///< behavior_once: at most one time per run.
+  /// How desired_speed_mps, behavior_dist_m and behavior_duration_s are drawn per run
+  /// (kFixed: as written above; when drawn, the number above is the spread's centre).
+  Spread desired_speed_spread, behavior_dist_spread, behavior_duration_spread;
 
   /// Field-by-field equality.
   bool operator==(const HumanSpec&) const = default;
@@ -133,6 +157,10 @@ class HumanTrack {
 
 /// The behaviour's distance for `spec`: behavior_dist_m, or the behaviour's default, m.
 double behavior_dist_m(const HumanSpec& spec);
+
+/// The distance of `behavior` when behavior_dist_m is 0 (surprised 4, curious 1.5, scared
+/// 3, threatening 1.4; 0 for the others), m.
+double default_behavior_dist_m(Behavior behavior);
 
 /// Scared people feel the robot's social force this many times stronger (HuNavSim).
 inline constexpr double kScaredFactor = 20.0;
