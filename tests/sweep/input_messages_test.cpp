@@ -81,7 +81,7 @@ TEST(InputMessages, AnUnknownKey) {
             "mean 'seed'?");
   EXPECT_EQ(sweep_error(std::string(kSweep) + "sed: 3\n"),
             "t.yaml:3:1: unknown key 'sed' in the sweep (expected: name, base, scenario, "
-            "algorithms, runs_per_point, seed, vary, expanded); did you mean 'seed'?");
+            "algorithms, baseline, runs_per_point, seed, vary, expanded); did you mean 'seed'?");
 }
 
 TEST(InputMessages, AnUnknownAlgorithm) {
@@ -91,6 +91,14 @@ TEST(InputMessages, AnUnknownAlgorithm) {
             "you mean 'arm-first'?");
   EXPECT_EQ(sweep_error(std::string(kSweep) + "algorithms: [base-first, arm-frist]\n"),
             "t.yaml:3:26: unknown algorithm 'arm-frist' (expected: arm-first, base-first); did "
+            "you mean 'arm-first'?");
+}
+
+TEST(InputMessages, ABaselineThatIsNotOneOfTheAlgorithms) {
+  EXPECT_EQ(sweep_error(std::string(kSweep) + "algorithms: [arm-first]\nbaseline: base-first\n"),
+            "t.yaml:4:11: baseline 'base-first' is not one of the sweep's algorithms (arm-first)");
+  EXPECT_EQ(sweep_error(std::string(kSweep) + "baseline: arm-frist\n"),
+            "t.yaml:3:11: unknown algorithm 'arm-frist' (expected: arm-first, base-first); did "
             "you mean 'arm-first'?");
 }
 

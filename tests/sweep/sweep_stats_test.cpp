@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "hribench/sweep/expansion.h"
+#include "hribench/sweep/report_markdown.h"
 #include "hribench/sweep/results.h"
 #include "hribench/sweep/stats.h"
 #include "hribench/sweep/sweep_stats.h"
@@ -116,7 +117,7 @@ const CellEstimate& cell(const SweepStats& st, size_t a, size_t p, const std::st
 }
 
 const PairedEstimate& pair(const SweepStats& st, size_t p, const std::string& metric) {
-  for (const auto& e : st.paired[0][p]) {
+  for (const auto& e : st.paired[0].by_point[p]) {
     if (e.metric == metric) return e;
   }
   throw std::runtime_error("no metric " + metric);
@@ -167,6 +168,55 @@ TEST(SweepStats, RatesMeansAndPairedDifferencesOfATinySweep) {
   EXPECT_LE(d_rate.hi, 0.0);
   // a latency exists only for arm-first: no pairs
   EXPECT_EQ(pair(st, 0, "reaction_latency_s").pairs, 0u);
+}
+
+TEST(SweepStats, ABaselineTurnsTheComparisonAround) {
+  Sweep s = tiny_sweep();
+  const SweepStats first = compute_sweep_stats(s, tiny_rows(s));
+  ASSERT_EQ(first.paired.size(), 1u);
+  EXPECT_EQ(first.paired[0].algorithm, 1u);  // base-first - arm-first
+  EXPECT_EQ(first.paired[0].reference, 0u);
+  s.baseline = 1;  // baseline: base-first
+  const SweepStats turned = compute_sweep_stats(s, tiny_rows(s));
+  ASSERT_EQ(turned.paired.size(), 1u);
+  EXPECT_EQ(turned.paired[0].algorithm, 0u);  // arm-first - base-first
+  EXPECT_EQ(turned.paired[0].reference, 1u);
+  const auto& d = turned.paired[0].by_point[0][turned.index("min_clearance_m")];
+  EXPECT_NEAR(d.mean_diff, -0.1, 1e-12);  // arm-first is 0.1 m closer in every pair
+  const auto& r = turned.paired[0].by_point[0][turned.index("contact_rate")];
+  EXPECT_EQ(r.only_algorithm, 2u);  // only arm-first had contacts, in 2 pairs
+  EXPECT_EQ(r.only_reference, 0u);
+}
+
+TEST(SweepStats, WithoutABaselineEveryPairIsCompared) {
+  Sweep s = tiny_sweep();
+  s.algorithms.push_back(s.algorithms[0]);  // a third column (the same algorithm again)
+  EXPECT_EQ(s.comparisons(), (std::vector<std::pair<size_t, size_t>>{{1, 0}, {2, 0}, {2, 1}}));
+  s.baseline = 2;
+  EXPECT_EQ(s.comparisons(), (std::vector<std::pair<size_t, size_t>>{{0, 2}, {1, 2}}));
+}
+
+TEST(PairedText, TinyDifferencesGetTheirDigitsAndNoneReadsNoDifference) {
+  PairedEstimate e;
+  e.pairs = 5;
+  EXPECT_EQ(paired_text(e, false), "no difference");
+  EXPECT_EQ(paired_text(e, true), "no difference");
+  e.mean_diff = -0.00042;
+  e.lo = -0.00051;
+  e.hi = -0.00033;
+  EXPECT_EQ(paired_text(e, false), "**-0.00042 [-0.00051, -0.00033]**");
+  e.mean_diff = 0.012;
+  e.lo = -1e-9;  // prints as zero: no "-0.000"
+  e.hi = 0.02;
+  EXPECT_EQ(paired_text(e, false), "+0.012 [0.000, 0.020]");
+  e.mean_diff = 0.25;
+  e.lo = 0.1;
+  e.hi = 0.4;
+  e.only_algorithm = 3;
+  e.only_reference = 1;
+  EXPECT_EQ(paired_text(e, true), "**+0.25 [0.10, 0.40] (3:1)**");
+  e.pairs = 0;
+  EXPECT_EQ(paired_text(e, false), "n/a");
 }
 
 TEST(SweepStats, RowOrderDoesNotChangeTheEstimates) {

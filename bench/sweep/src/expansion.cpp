@@ -208,6 +208,10 @@ std::string sweep_expanded_yaml(const Sweep& sweep, const Shard& shard) {
   e << YAML::Key << "algorithms" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (auto a : sweep.algorithms) e << controller::algorithm_name(a);
   e << YAML::EndSeq;
+  if (sweep.baseline) {
+    e << YAML::Key << "baseline" << YAML::Value
+      << controller::algorithm_name(sweep.algorithms[*sweep.baseline]);
+  }
   e << YAML::Key << "vary" << YAML::Value;
   if (sweep.vary.empty()) {
     e << YAML::Flow << YAML::BeginMap << YAML::EndMap;

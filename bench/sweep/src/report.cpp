@@ -37,19 +37,19 @@ std::string stats_csv_text(const Sweep& sweep, const SweepStats& s) {
   return stats;
 }
 
-/// paired.csv: every paired difference against the first algorithm, one per line.
+/// paired.csv: every paired difference of every comparison, one per line.
 std::string paired_csv_text(const Sweep& sweep, const SweepStats& s) {
   const size_t points = sweep.num_points();
   std::string paired =
       "algorithm,reference,point_id,metric,pairs,mean_diff,lo,hi,only_algorithm,only_reference\n";
-  for (size_t b = 1; b < sweep.algorithms.size(); ++b) {
+  for (const PairedComparison& pc : s.paired) {
     for (size_t p = 0; p <= points; ++p) {
       if (p == points && points == 1) continue;
-      for (const auto& e : s.paired[b - 1][p]) {
-        paired += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", alg_name(sweep, b),
-                              alg_name(sweep, 0), point_name(sweep, p), e.metric, e.pairs,
-                              shortest_cell(e.mean_diff), shortest_cell(e.lo), shortest_cell(e.hi),
-                              e.only_algorithm, e.only_reference);
+      for (const auto& e : pc.by_point[p]) {
+        paired += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", alg_name(sweep, pc.algorithm),
+                              alg_name(sweep, pc.reference), point_name(sweep, p), e.metric,
+                              e.pairs, shortest_cell(e.mean_diff), shortest_cell(e.lo),
+                              shortest_cell(e.hi), e.only_algorithm, e.only_reference);
       }
     }
   }

@@ -1,6 +1,7 @@
 // report.md of a sweep, one function per section.
 #include "hribench/sweep/report_markdown.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -51,18 +52,30 @@ std::string cell_text(const CellEstimate& e) {
   return fmt::format("{} [{}, {}]", num(e.estimate, d), num(e.lo, d), num(e.hi, d));
 }
 
-std::string paired_text(const PairedEstimate& e, bool is_rate) {
-  if (e.pairs == 0) return "n/a";
-  const int d = is_rate ? 2 : 3;
-  // an interval that excludes zero is a difference the sweep resolves
-  const bool resolved = e.lo > 0.0 || e.hi < 0.0;
-  std::string s = fmt::format("{}{} [{}, {}]", e.mean_diff > 0 ? "+" : "", num(e.mean_diff, d),
-                              num(e.lo, d), num(e.hi, d));
-  if (is_rate) s += fmt::format(" ({}:{})", e.only_algorithm, e.only_reference);
-  return resolved ? "**" + s + "**" : s;
+/// `v` at `digits` decimals, without the sign of a value that prints as zero.
+std::string signed_num(double v, int digits, bool plus) {
+  std::string s = num(v, digits);
+  if (s.find_first_not_of("-0.") == std::string::npos) return s[0] == '-' ? s.substr(1) : s;
+  return plus && v > 0.0 ? "+" + s : s;
 }
 
 }  // namespace
+
+std::string paired_text(const PairedEstimate& e, bool is_rate) {
+  if (e.pairs == 0) return "n/a";
+  if (e.mean_diff == 0.0 && e.lo == 0.0 && e.hi == 0.0) return "no difference";
+  // enough decimals for two significant digits of the largest magnitude shown
+  const double big = std::max({std::abs(e.mean_diff), std::abs(e.lo), std::abs(e.hi)});
+  int d = is_rate ? 2 : 3;
+  if (big > 0.0 && big < 0.1)
+    d = std::clamp(static_cast<int>(std::ceil(-std::log10(big))) + 1, d, 9);
+  // an interval that excludes zero is a difference the sweep resolves
+  const bool resolved = e.lo > 0.0 || e.hi < 0.0;
+  std::string s = fmt::format("{} [{}, {}]", signed_num(e.mean_diff, d, true),
+                              signed_num(e.lo, d, false), signed_num(e.hi, d, false));
+  if (is_rate) s += fmt::format(" ({}:{})", e.only_algorithm, e.only_reference);
+  return resolved ? "**" + s + "**" : s;
+}
 
 std::string report_intro_section(const Sweep& sweep, size_t num_rows, const Shard& shard) {
   const size_t algs = sweep.algorithms.size();
@@ -164,13 +177,14 @@ std::string key_metrics_section(const Sweep& sweep, const SweepStats& stats) {
   return md;
 }
 
-std::string paired_differences_section(const Sweep& sweep, const SweepStats& stats,
-                                       size_t algorithm) {
-  const std::string b = alg_name(sweep, algorithm), ref = alg_name(sweep, 0);
+std::string paired_differences_section(const Sweep& sweep, const SweepStats& stats, size_t k) {
+  const PairedComparison& pc = stats.paired[k];
+  const std::string b = alg_name(sweep, pc.algorithm), ref = alg_name(sweep, pc.reference);
   std::string md = fmt::format(
       "## Paired differences: {} - {}\n\nMean over replicates of ({} - {}) [95% bootstrap "
-      "interval]; **bold** when the interval excludes 0. For rates, (x:y) counts the "
-      "replicates where only {} (x) or only {} (y) had the event.\n\n| point | pairs |",
+      "interval]; **bold** when the interval excludes 0; \"no difference\" when every pair "
+      "is equal. For rates, (x:y) counts the replicates where only {} (x) or only {} (y) had "
+      "the event.\n\n| point | pairs |",
       b, ref, b, ref, b, ref);
   for (const auto& km : kTableMetrics) md += fmt::format(" {} |", km.label);
   md += "\n|---|---|";
@@ -178,7 +192,7 @@ std::string paired_differences_section(const Sweep& sweep, const SweepStats& sta
   md += "\n";
   for (size_t p = 0; p <= sweep.num_points(); ++p) {
     if (!shown(sweep, p)) continue;
-    const auto& pe = stats.paired[algorithm - 1][p];
+    const auto& pe = pc.by_point[p];
     md += fmt::format("| {} | {} |", point_name(sweep, p), pe[stats.index("contact_rate")].pairs);
     for (const auto& km : kTableMetrics) {
       const size_t m = stats.index(km.name);
@@ -238,8 +252,8 @@ std::string report_markdown(const Sweep& sweep, const SweepStats& stats, size_t 
   md += what_varies_section(sweep);
   md += grid_points_section(sweep);
   md += key_metrics_section(sweep, stats);
-  for (size_t b = 1; b < sweep.algorithms.size(); ++b)
-    md += paired_differences_section(sweep, stats, b);
+  for (size_t k = 0; k < stats.paired.size(); ++k)
+    md += paired_differences_section(sweep, stats, k);
   md += every_metric_section(sweep, stats);
   md += figures_section(figures);
   return md;

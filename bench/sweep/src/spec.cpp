@@ -19,8 +19,9 @@ using core::StrictReader;
 using core::YamlEntries;
 using core::YamlEntry;
 
-constexpr std::string_view kSweepKeys[] = {"name",           "base", "scenario", "algorithms",
-                                           "runs_per_point", "seed", "vary",     "expanded"};
+constexpr std::string_view kSweepKeys[] = {"name",       "base",     "scenario",
+                                           "algorithms", "baseline", "runs_per_point",
+                                           "seed",       "vary",     "expanded"};
 constexpr std::string_view kKindKeys[] = {"grid", "uniform", "around", "radius_m"};
 constexpr uint64_t kMaxRunsPerPoint = 1'000'000;
 /// The most runs a sweep may expand to. Each run is held in memory as a scenario before the
@@ -189,6 +190,20 @@ std::vector<size_t> Sweep::grid_indices(size_t point_id) const {
   return idx;
 }
 
+std::vector<std::pair<size_t, size_t>> Sweep::comparisons() const {
+  std::vector<std::pair<size_t, size_t>> out;
+  if (baseline) {
+    for (size_t a = 0; a < algorithms.size(); ++a) {
+      if (a != *baseline) out.emplace_back(a, *baseline);
+    }
+    return out;
+  }
+  for (size_t i = 0; i < algorithms.size(); ++i) {
+    for (size_t j = i + 1; j < algorithms.size(); ++j) out.emplace_back(j, i);
+  }
+  return out;
+}
+
 Sweep load_sweep_file(const std::string& path) {
   const std::string text = core::read_yaml_file(path, "sweep");
   // a second document was ignored; it is refused as in a scenario file
@@ -258,6 +273,21 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
     }
   } else {
     sw.algorithms.push_back(sw.scenario.robot.algorithm);
+  }
+
+  if (const YamlEntry* b = e.find("baseline"); b != nullptr) {
+    const controller::AlgorithmId id = r.algorithm(b->value);
+    const auto at = std::find(sw.algorithms.begin(), sw.algorithms.end(), id);
+    if (at == sw.algorithms.end()) {
+      std::string listed;
+      for (controller::AlgorithmId a : sw.algorithms) {
+        listed += fmt::format("{}{}", listed.empty() ? "" : ", ", controller::algorithm_name(a));
+      }
+      r.fail(b->value.where(),
+             fmt::format("baseline '{}' is not one of the sweep's algorithms ({})",
+                         controller::algorithm_name(id), listed));
+    }
+    sw.baseline = static_cast<size_t>(at - sw.algorithms.begin());
   }
 
   if (const YamlEntry* n = e.find("runs_per_point"); n != nullptr) {

@@ -64,19 +64,22 @@ SweepStats compute_sweep_stats(const Sweep& sweep, const std::vector<ResultRow>&
     }
   }
 
-  // paired differences against algorithm 0, by replicate
+  // paired differences of each comparison, by replicate
   const size_t reps = sweep.num_replicates();
   std::vector<std::vector<const MetricTable::Row*>> by_rep(
       reps, std::vector<const MetricTable::Row*>(algs));
   for (const auto& row : t.rows) by_rep[row.replicate][row.algorithm] = &row;
-  s.paired.assign(algs > 0 ? algs - 1 : 0, std::vector<std::vector<PairedEstimate>>(points + 1));
-  for (size_t b = 1; b < algs; ++b) {
+  for (const auto& [b, ref_alg] : sweep.comparisons()) {
+    PairedComparison& pc = s.paired.emplace_back();
+    pc.algorithm = b;
+    pc.reference = ref_alg;
+    pc.by_point.resize(points + 1);
     std::vector<std::vector<std::vector<double>>> diffs(points + 1,
                                                         std::vector<std::vector<double>>(metrics));
     std::vector<std::vector<size_t>> only_b(points + 1, std::vector<size_t>(metrics, 0));
     std::vector<std::vector<size_t>> only_ref(points + 1, std::vector<size_t>(metrics, 0));
     for (size_t r = 0; r < reps; ++r) {
-      const MetricTable::Row* ref = by_rep[r][0];
+      const MetricTable::Row* ref = by_rep[r][ref_alg];
       const MetricTable::Row* alt = by_rep[r][b];
       if (!ref || !alt) continue;
       for (size_t m = 0; m < metrics; ++m) {
@@ -94,21 +97,23 @@ SweepStats compute_sweep_stats(const Sweep& sweep, const std::vector<ResultRow>&
     }
     for (size_t p = 0; p <= points; ++p) {
       if (p == points && points == 1) {
-        s.paired[b - 1][p] = s.paired[b - 1][0];
+        pc.by_point[p] = pc.by_point[0];
         continue;
       }
       for (size_t m = 0; m < metrics; ++m) {
         PairedEstimate e;
         e.metric = t.names[m];
+        // against algorithm 0 the stream of earlier versions (which compared only with it)
+        const size_t stream = (ref_alg * algs + b) * (points + 1) + p;
         const MeanEstimate me = bootstrap_mean(
-            diffs[p][m], derive_seed(derive_seed(sweep.seed ^ kPairSalt, b * (points + 1) + p), m));
+            diffs[p][m], derive_seed(derive_seed(sweep.seed ^ kPairSalt, stream), m));
         e.pairs = me.n;
         e.mean_diff = me.mean;
         e.lo = me.lo;
         e.hi = me.hi;
         e.only_algorithm = only_b[p][m];
         e.only_reference = only_ref[p][m];
-        s.paired[b - 1][p].push_back(e);
+        pc.by_point[p].push_back(e);
       }
     }
   }

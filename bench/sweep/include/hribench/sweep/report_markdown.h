@@ -38,10 +38,17 @@ std::string grid_points_section(const Sweep& sweep);
 /// three; a cell without values is "n/a".
 std::string key_metrics_section(const Sweep& sweep, const SweepStats& stats);
 
-/// "Paired differences: B - A" of algorithm `algorithm` (>= 1) against algorithm 0, over
-/// the key metrics; bold where the interval excludes 0.
-std::string paired_differences_section(const Sweep& sweep, const SweepStats& stats,
-                                       size_t algorithm);
+/// "Paired differences: B - A" of comparison `k` (an index into stats.paired), over the key
+/// metrics; bold where the interval excludes 0, with enough digits to show the difference
+/// (paired_text), and "no difference" where every pair is equal.
+std::string paired_differences_section(const Sweep& sweep, const SweepStats& stats, size_t k);
+
+/// One paired difference as the report prints it: "+0.012 [0.004, 0.020]" (three decimals,
+/// two for rates, more when the numbers are smaller than that shows: two significant digits
+/// of the largest), in bold when the interval excludes 0; rates add "(x:y)", the replicates
+/// where only the algorithm (x) or only the reference (y) had the event. "no difference"
+/// when every pair's difference is 0; "n/a" without pairs. Never "-0.000".
+std::string paired_text(const PairedEstimate& e, bool is_rate);
 
 /// "Every metric": one table per algorithm, every rate and metric per point.
 std::string every_metric_section(const Sweep& sweep, const SweepStats& stats);
@@ -49,8 +56,8 @@ std::string every_metric_section(const Sweep& sweep, const SweepStats& stats);
 /// "Figures": the drawn figures and the parameters not plotted (empty with none).
 std::string figures_section(const std::vector<ReportFigure>& figures);
 
-/// The whole report.md: the sections above in order, paired differences for each
-/// algorithm after the first.
+/// The whole report.md: the sections above in order, paired differences for each of
+/// Sweep::comparisons() (every pair, or every algorithm against the baseline).
 std::string report_markdown(const Sweep& sweep, const SweepStats& stats, size_t num_rows,
                             const Shard& shard, const std::vector<ReportFigure>& figures);
 

@@ -22,7 +22,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -69,6 +71,9 @@ struct Sweep {
   core::Scenario scenario;   ///< The base scenario.
   YAML::Node scenario_node;  ///< scenario_to_yaml(scenario): every key, defaults included.
   std::vector<controller::AlgorithmId> algorithms;  ///< algorithms: default the base's.
+  /// baseline: the algorithm (an index into `algorithms`) every other one is compared
+  /// against; none: every pair of algorithms is compared.
+  std::optional<size_t> baseline;
   int runs_per_point = 1;      ///< runs_per_point: repetitions of each grid point, >= 1.
   uint64_t seed = 1;           ///< seed: the root of every run seed and every drawn value.
   std::vector<VarySpec> vary;  ///< vary: in file order.
@@ -81,6 +86,11 @@ struct Sweep {
   size_t num_runs() const;
   /// Index of each grid entry's value at a point (one per vary entry; 0 for random kinds).
   std::vector<size_t> grid_indices(size_t point_id) const;
+  /// The paired comparisons, as (algorithm, reference) indices into `algorithms`, each
+  /// read as algorithm - reference: with a baseline B, (a, B) for every other a in list
+  /// order; without, every pair (j, i) with i < j, ordered by i then j (two algorithms:
+  /// the second minus the first).
+  std::vector<std::pair<size_t, size_t>> comparisons() const;
 };
 
 /// Reads a sweep file; `base:` is resolved against the file's folder. Errors (in the sweep

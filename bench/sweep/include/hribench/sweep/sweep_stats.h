@@ -51,6 +51,15 @@ struct PairedEstimate {
   size_t only_reference = 0;  ///< Rates: pairs where only the reference had it.
 };
 
+/// The paired differences of one comparison: `algorithm - reference`.
+struct PairedComparison {
+  size_t algorithm = 0;  ///< Index into Sweep::algorithms.
+  size_t reference = 0;  ///< Index into Sweep::algorithms.
+  /// by_point[p]: every rate and metric (SweepStats::names order) at grid point p, and
+  /// pooled over every point at index P.
+  std::vector<std::vector<PairedEstimate>> by_point;
+};
+
 /// The numbers behind a report.
 struct SweepStats {
   /// The estimated quantities: the rates (report_rates() order), then every metric of
@@ -59,8 +68,8 @@ struct SweepStats {
   size_t num_rates = 0;  ///< The first num_rates names are rates.
   /// cells[a][p]: algorithm a at grid point p; cells[a][P] pooled over every point.
   std::vector<std::vector<std::vector<CellEstimate>>> cells;
-  /// paired[b-1][p]: algorithm b against algorithm 0, per point and pooled (index P).
-  std::vector<std::vector<std::vector<PairedEstimate>>> paired;
+  /// One entry per Sweep::comparisons() pair, in that order.
+  std::vector<PairedComparison> paired;
 
   /// The position of a rate or metric in `names` (names.size() when there is none).
   size_t index(const std::string& name) const;
