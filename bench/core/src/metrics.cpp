@@ -174,7 +174,7 @@ void Metrics::on_wheels(const int8_t drive[controller::kNumWheels], int64_t t_us
   if (moving) response(t_us);
   if (std::memcmp(drive, drive_, sizeof drive_) == 0) return;
   std::memcpy(drive_, drive, sizeof drive_);
-  if (moving) ++s_.base_moves;
+  if (base_move_.on_command(drive)) ++s_.base_moves;
   ActuatorEvent e;
   e.t_us = t_us;
   e.kind = ActuatorEvent::Kind::kBase;

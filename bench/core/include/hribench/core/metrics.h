@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hribench/controller/platform.h"
+#include "hribench/core/base_move.h"
 #include "hribench/core/ssm.h"
 #include "hribench/sim/world.h"
 
@@ -125,6 +126,7 @@ class Metrics {
   int64_t loop_sum_us_ = 0;
   controller::ArmPose arm_{90, 90};
   int8_t drive_[controller::kNumWheels] = {0, 0, 0};
+  BaseMoveCounter base_move_;  ///< What a base move is (base_move.h).
   std::vector<ActuatorEvent> events_;
   std::vector<MissedPing> missed_;
 
