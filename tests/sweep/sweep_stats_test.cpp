@@ -201,6 +201,10 @@ TEST(PairedText, TinyDifferencesGetTheirDigitsAndNoneReadsNoDifference) {
   e.pairs = 5;
   EXPECT_EQ(paired_text(e, false), "no difference");
   EXPECT_EQ(paired_text(e, true), "no difference");
+  e.mean_diff = 1.3e-8;  // arithmetic noise of nanometres
+  e.lo = 3e-9;
+  e.hi = 2.5e-8;
+  EXPECT_EQ(paired_text(e, false), "no difference");
   e.mean_diff = -0.00042;
   e.lo = -0.00051;
   e.hi = -0.00033;

@@ -52,6 +52,9 @@ std::string cell_text(const CellEstimate& e) {
   return fmt::format("{} [{}, {}]", num(e.estimate, d), num(e.lo, d), num(e.hi, d));
 }
 
+/// Paired differences smaller than this in every number read "no difference".
+constexpr double kNoDifference = 1e-6;
+
 /// `v` at `digits` decimals, without the sign of a value that prints as zero.
 std::string signed_num(double v, int digits, bool plus) {
   std::string s = num(v, digits);
@@ -63,12 +66,14 @@ std::string signed_num(double v, int digits, bool plus) {
 
 std::string paired_text(const PairedEstimate& e, bool is_rate) {
   if (e.pairs == 0) return "n/a";
-  if (e.mean_diff == 0.0 && e.lo == 0.0 && e.hi == 0.0) return "no difference";
-  // enough decimals for two significant digits of the largest magnitude shown
+  // below a micrometre (or microsecond) a difference is the runs' arithmetic, not a result:
+  // the trace prints positions to 0.1 mm and the physics steps 1 ms
   const double big = std::max({std::abs(e.mean_diff), std::abs(e.lo), std::abs(e.hi)});
+  if (big < kNoDifference) return "no difference";
+  // enough decimals for two significant digits of the largest magnitude shown
   int d = is_rate ? 2 : 3;
   if (big > 0.0 && big < 0.1)
-    d = std::clamp(static_cast<int>(std::ceil(-std::log10(big))) + 1, d, 9);
+    d = std::clamp(static_cast<int>(std::ceil(-std::log10(big))) + 1, d, 7);
   // an interval that excludes zero is a difference the sweep resolves
   const bool resolved = e.lo > 0.0 || e.hi < 0.0;
   std::string s = fmt::format("{} [{}, {}]", signed_num(e.mean_diff, d, true),
@@ -182,8 +187,9 @@ std::string paired_differences_section(const Sweep& sweep, const SweepStats& sta
   const std::string b = alg_name(sweep, pc.algorithm), ref = alg_name(sweep, pc.reference);
   std::string md = fmt::format(
       "## Paired differences: {} - {}\n\nMean over replicates of ({} - {}) [95% bootstrap "
-      "interval]; **bold** when the interval excludes 0; \"no difference\" when every pair "
-      "is equal. For rates, (x:y) counts the replicates where only {} (x) or only {} (y) had "
+      "interval]; **bold** when the interval excludes 0; \"no difference\" when it is "
+      "below 1e-6 (a micrometre, a microsecond). For rates, (x:y) counts the replicates where only "
+      "{} (x) or only {} (y) had "
       "the event.\n\n| point | pairs |",
       b, ref, b, ref, b, ref);
   for (const auto& km : kTableMetrics) md += fmt::format(" {} |", km.label);

@@ -40,14 +40,15 @@ std::string key_metrics_section(const Sweep& sweep, const SweepStats& stats);
 
 /// "Paired differences: B - A" of comparison `k` (an index into stats.paired), over the key
 /// metrics; bold where the interval excludes 0, with enough digits to show the difference
-/// (paired_text), and "no difference" where every pair is equal.
+/// (paired_text), and "no difference" where it is below 1e-6.
 std::string paired_differences_section(const Sweep& sweep, const SweepStats& stats, size_t k);
 
 /// One paired difference as the report prints it: "+0.012 [0.004, 0.020]" (three decimals,
 /// two for rates, more when the numbers are smaller than that shows: two significant digits
 /// of the largest), in bold when the interval excludes 0; rates add "(x:y)", the replicates
 /// where only the algorithm (x) or only the reference (y) had the event. "no difference"
-/// when every pair's difference is 0; "n/a" without pairs. Never "-0.000".
+/// when the mean and both ends are below 1e-6 in magnitude (a micrometre or microsecond:
+/// the runs' arithmetic, not a result); "n/a" without pairs. Never "-0.000".
 std::string paired_text(const PairedEstimate& e, bool is_rate);
 
 /// "Every metric": one table per algorithm, every rate and metric per point.
