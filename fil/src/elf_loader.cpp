@@ -81,6 +81,17 @@ void check_avr_elf(const std::string& path) {
 
 void AvrDeleter::operator()(avr_t* avr) const {
   avr_terminate(avr);
+  // simavr 1.6's avr_terminate frees the IRQs of its peripherals (their names and notify
+  // hooks with them) but not the IRQs that live inside the core: those of the interrupt
+  // table and those of every interrupt vector (the watchdog's reset hooks one
+  // of these at every reset), nor the pool that lists them all. The memory they sit in is
+  // still ours until `avr` is freed, so free what hangs off them here; then a run leaves
+  // nothing behind and LeakSanitizer needs no suppression that could hide a leak of ours.
+  for (uint8_t v = 0; v < avr->interrupts.vector_count; ++v) {
+    avr_free_irq(avr->interrupts.vector[v]->irq, AVR_INT_IRQ_COUNT);
+  }
+  avr_free_irq(avr->interrupts.irq, AVR_INT_IRQ_COUNT);
+  std::free(avr->irq_pool.irq);
   std::free(avr);
 }
 
