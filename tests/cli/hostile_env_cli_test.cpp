@@ -55,6 +55,20 @@ int wait_for(pid_t pid) {
   return status;
 }
 
+/// Waits until the lock file `lock` names process `pid` (DirLock writes "pid N, started
+/// ..."); false if it still does not after 120 s. The wait is for a condition, not a fixed
+/// time: under the sanitizers a sweep takes seconds to reach its lock, where natively it
+/// takes milliseconds.
+bool wait_for_lock(const fs::path& lock, pid_t pid) {
+  const std::string holder = "pid " + std::to_string(pid) + ",";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (read(lock).find(holder) == std::string::npos) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
 /// Every entry under `dir`, recursively, relative to it.
 std::set<std::string> tree(const fs::path& dir) {
   std::set<std::string> out;
@@ -269,9 +283,12 @@ TEST_F(HostileEnvCli, TwoSweepsOnOneOutTheSecondRefusesNamingTheFirst) {
   const std::string sweep = (test_support::source_dir() / "tests/sweep/data/resume.yaml").string();
   const pid_t first = spawn(dir_, {"sweep", sweep, "--out", "sw", "--no-report"}, dir_ / "a.txt");
   // wait until the first holds the lock
-  for (int i = 0; i < 500 && read(dir_ / "sw" / "hribench.lock").empty(); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const bool locked = wait_for_lock(dir_ / "sw" / "hribench.lock", first);
+  if (!locked) {
+    ::kill(first, SIGKILL);
+    wait_for(first);
   }
+  ASSERT_TRUE(locked) << "the first sweep never took its lock: " << read(dir_ / "a.txt");
   const auto second = run("sweep " + sweep + " --out sw --no-report");
   const int status = wait_for(first);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read(dir_ / "a.txt");
@@ -289,11 +306,10 @@ TEST_F(HostileEnvCli, TwoSweepsOnOneOutTheSecondRefusesNamingTheFirst) {
 TEST_F(HostileEnvCli, TheLockOfAKilledSweepDoesNotBlock) {
   const std::string sweep = (test_support::source_dir() / "tests/sweep/data/resume.yaml").string();
   const pid_t first = spawn(dir_, {"sweep", sweep, "--out", "sw", "--no-report"}, dir_ / "a.txt");
-  for (int i = 0; i < 500 && read(dir_ / "sw" / "hribench.lock").empty(); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
+  const bool locked = wait_for_lock(dir_ / "sw" / "hribench.lock", first);
   ::kill(first, SIGKILL);
   wait_for(first);
+  ASSERT_TRUE(locked) << "the sweep never took its lock: " << read(dir_ / "a.txt");
   // the killed sweep's lock file stays, naming a dead process; it blocks nobody
   EXPECT_THAT(read(dir_ / "sw" / "hribench.lock"), HasSubstr("pid " + std::to_string(first)));
   const auto again = run("sweep " + sweep + " --out sw --no-report");
