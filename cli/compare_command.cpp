@@ -12,6 +12,7 @@
 
 #include "command_support.h"
 #include "commands.h"
+#include "hribench/core/scenario_fit.h"
 #include "hribench/plot/figure_report.h"
 #include "hribench/repro/compare.h"
 
@@ -41,18 +42,8 @@ void compare(const CompareArgs& args) {
   core::Scenario scenario;
   if (!args.scenario.empty()) {
     scenario = load_scenario(args.scenario, {});
-    const std::string& name = runs.front().figure.scenario;
-    if (scenario.name != name && !args.force_different) {
-      throw CommandError(
-          kBadInput,
-          fmt::format("{}: scenario '{}', but {} says the run is of '{}'", args.scenario,
-                      scenario.name, (runs.front().dir / "summary.json").string(), name));
-    }
-    if (scenario.humans.size() != people) {
-      throw CommandError(kBadInput, fmt::format("{}: {} person(s), but {} has {}", args.scenario,
-                                                scenario.humans.size(),
-                                                (runs.front().dir / "trace.csv").string(), people));
-    }
+    core::check_scenario_fits_run(
+        scenario, {runs.front().dir, runs.front().figure.scenario, people}, args.force_different);
   } else {
     // without a scenario file: the platform's default geometry, default-sized people
     scenario.humans.resize(people);

@@ -11,6 +11,7 @@
 #include "hribench/controller/platform.h"
 #include "hribench/core/csv.h"
 #include "hribench/core/run_dir_reader.h"
+#include "hribench/core/scenario_fit.h"
 #include "hribench/core/trace.h"
 #include "hribench/io/files.h"
 #include "hribench/sim/kinematics.h"
@@ -183,16 +184,7 @@ json load_replay_run(const std::filesystem::path& dir, const core::Scenario* sce
   json missed_pings = load_missed_pings(dir / "missed_pings.csv");
   const std::string name = summary_text(summary, "scenario");
   if (scenario) {
-    if (!name.empty() && name != scenario->name) {
-      throw ViewError((dir / "summary.json").string(), 0, 0,
-                      fmt::format("the run is of scenario '{}', but {} is '{}'", name,
-                                  scenario->source, scenario->name));
-    }
-    if (static_cast<size_t>(num_people) != scenario->humans.size()) {
-      throw ViewError((dir / "trace.csv").string(), 0, 0,
-                      fmt::format("the trace has {} people, scenario {} has {}", num_people,
-                                  scenario->source, scenario->humans.size()));
-    }
+    core::check_scenario_fits_run(*scenario, {dir, name, static_cast<size_t>(num_people)});
   }
   json run;
   std::string label = name.empty() ? dir_name(dir) : name;
