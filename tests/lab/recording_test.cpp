@@ -68,6 +68,37 @@ TEST(DecodeRecording, PoseIsTheMotorModelDrivenByTheCommandsAtTheirTimes) {
   EXPECT_EQ(run.run.summary.base_moves, 1);
 }
 
+// State frames say the controller's phase; each trace row has the one in force at its time,
+// in trace.csv's last column
+TEST(DecodeRecording, EachRowHasThePhaseOfTheLastStateFrameBeforeIt) {
+  const core::Scenario s = lab_scenario();
+  auto state = [](uint32_t t_us, controller::Phase phase) {
+    tm::Frame f = timed(tm::Type::kState, t_us);
+    f.phase = phase;
+    f.sensor = 0;
+    return wire(f);
+  };
+  const std::string bytes = handshake() + state(kT0 + 5000, controller::Phase::kIdle) +
+                            state(kT0 + 500000, controller::Phase::kSensing) +
+                            state(kT0 + 505000, controller::Phase::kArmHold) +
+                            state(kT0 + 1200000, controller::Phase::kIdle) +
+                            wire(timed(tm::Type::kLoop, kT0 + 2000000));
+  const RecordedRun run = decode_recording(bytes, settings_for(s));
+  ASSERT_EQ(run.phase.size(), run.run.trace.size());
+  EXPECT_EQ(run.phase[0], "");          // 0.00 s: before the first State frame (5 ms)
+  EXPECT_EQ(run.phase[1], "idle");      // 0.01 s
+  EXPECT_EQ(run.phase[50], "sensing");  // 0.50 s: sensing from 0.500, arm-hold from 0.505
+  EXPECT_EQ(run.phase[51], "arm-hold");
+  EXPECT_EQ(run.phase[119], "arm-hold");
+  EXPECT_EQ(run.phase[120], "idle");  // 1.20 s
+  EXPECT_EQ(run.phase.back(), "idle");
+
+  const std::string csv = recorded_trace_csv(run);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header.substr(header.size() - 13), ",faults,phase");
+  EXPECT_NE(csv.find(",arm-hold\n"), std::string::npos);
+}
+
 TEST(DecodeRecording, AReadingIsLoggedWhenItsEchoEnds) {
   const core::Scenario s = lab_scenario();
   // 2915 µs of echo at 20 °C: 0.5 m
@@ -102,13 +133,14 @@ TEST(DecodeRecording, WithoutATrackClearancesAndPeopleAreUnknown) {
   EXPECT_EQ(j["duration_s"], 2.0);
   EXPECT_EQ(j["bad_frames"], 0);
 
-  // trace.csv leaves the unknowns empty, and reading it back gives NaN again
+  // trace.csv leaves the unknowns empty, and reading it back gives NaN again (the last,
+  // empty field is the phase: this recording has no State frame)
   const auto dir = test_support::fresh_dir("recording-unknowns");
   write_recorded_run_dir(dir, full);
   const std::string text = test_support::read(dir / "trace.csv");
   EXPECT_NE(
       text.find(
-          "\n0.10,0.0000,0.0000,0.00000,0.00,0.00,0.00,90.0,90.0,0.0000,0.0000,0,,,,,,,,,,,,\n"),
+          "\n0.10,0.0000,0.0000,0.00000,0.00,0.00,0.00,90.0,90.0,0.0000,0.0000,0,,,,,,,,,,,,,\n"),
       std::string::npos)
       << text.substr(0, 400);
   const std::vector<core::TraceRow> back = core::read_trace_csv(dir / "trace.csv");

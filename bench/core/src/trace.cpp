@@ -172,13 +172,20 @@ std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
 
   // the header: the fixed columns in order, pairs of person columns, ssm_margin_m, then the
   // text column faults (a trace written before either existed lacks it)
-  const bool has_faults = !t.header.empty() && t.header.back() == "faults";
-  const size_t numeric = t.header.size() - (has_faults ? 1 : 0);
+  // (and, in a recording, the controller's phase after faults: bench/lab writes it, docs/
+  // lab.md; the figures and the replay page do not use it, so it is read past)
+  const bool has_phase = t.header.size() >= 2 && t.header.back() == "phase" &&
+                         t.header[t.header.size() - 2] == "faults";
+  const bool faults_last = !t.header.empty() && t.header.back() == "faults";
+  const size_t text_columns = has_phase ? 2 : (faults_last ? 1 : 0);
+  const bool has_faults = text_columns > 0;
+  const size_t numeric = t.header.size() - text_columns;
   const bool with_ssm = numeric > 0 && t.header[numeric - 1] == kSsmColumn;
   const size_t rest = numeric - (with_ssm ? 1 : 0);
   const size_t people = rest > kNumFixed ? (rest - kNumFixed + 1) / 2 : 0;
   std::vector<std::string> expected = column_names(people, with_ssm);
   if (has_faults) expected.push_back("faults");
+  if (has_phase) expected.push_back("phase");
   for (size_t i = 0; i < std::max(expected.size(), t.header.size()); ++i) {
     if (i < expected.size() && i < t.header.size() && t.header[i] == expected[i]) continue;
     // a short header is pointed at just past its last name

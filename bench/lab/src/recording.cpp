@@ -67,6 +67,58 @@ struct Happening {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
+// trace.csv's name of a phase (controller/board.h)
+const char* phase_name(ctl::Phase phase) {
+  switch (phase) {
+    case ctl::Phase::kIdle:
+      return "idle";
+    case ctl::Phase::kSensing:
+      return "sensing";
+    case ctl::Phase::kArmHold:
+      return "arm-hold";
+    case ctl::Phase::kBaseHold:
+      return "base-hold";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::vector<std::string> row_phases(const std::vector<PhaseChange>& changes,
+                                    const std::vector<core::TraceRow>& rows) {
+  std::vector<std::string> out;
+  out.reserve(rows.size());
+  size_t next = 0;
+  const char* in_force = "";
+  for (const core::TraceRow& row : rows) {
+    while (next < changes.size() && changes[next].t_us <= row.t_us) {
+      in_force = phase_name(changes[next++].phase);
+    }
+    out.emplace_back(in_force);
+  }
+  return out;
+}
+
+std::string recorded_trace_csv(const RecordedRun& run) {
+  // core::trace_csv's lines, each with the phase appended as the last column
+  const std::string plain = core::trace_csv(run.run.trace, run.run.num_humans);
+  std::string text;
+  text.reserve(plain.size() + 12 * (run.phase.size() + 1));
+  size_t line = 0, at = 0;
+  while (at < plain.size()) {
+    const size_t end = plain.find('\n', at);
+    text.append(plain, at, end - at);
+    text += ',';
+    text += line == 0 ? std::string("phase") : run.phase.at(line - 1);
+    text += '\n';
+    at = end + 1;
+    ++line;
+  }
+  return text;
+}
+
+namespace {
+
 // the world the commands drive: the scenario's platform and sensors; the tracked people
 // and the scenario's obstacles when there is a track, nobody and nothing otherwise
 sim::WorldModel recording_world(const RecordingSettings& s) {
@@ -141,6 +193,7 @@ RecordedRun decode_recording(const std::string& bytes, const RecordingSettings& 
   const double c_mps = sim::speed_of_sound_mps(scenario.sensors.temperature_c);
   const int64_t burst_us = std::llround(scenario.sensors.burst_s * 1e6);
   std::vector<Happening> happened;
+  std::vector<PhaseChange> phases;  // in frame order, which is the robot's time order
   int64_t last_us = 0, last_loop_us = 0;
   for (++i; i < frames.size(); ++i) {
     const tm::Frame& f = frames[i];
@@ -179,6 +232,9 @@ RecordedRun decode_recording(const std::string& bytes, const RecordingSettings& 
       case tm::Type::kLoop:
         happened.push_back({t_us, Loop{t_us - last_loop_us}});
         last_loop_us = t_us;
+        break;
+      case tm::Type::kState:
+        phases.push_back({t_us, f.phase});
         break;
       default:
         break;
@@ -234,6 +290,7 @@ RecordedRun decode_recording(const std::string& bytes, const RecordingSettings& 
                                                                  : scenario.robot.algorithm);
   out.tracked_people = settings.track.has_value();
   out.tracked_robot = robot.has_value();
+  out.phase = row_phases(phases, out.run.trace);
 
   // without a track nobody's position is known: the scenario's people columns stay empty
   if (!out.tracked_people) {
@@ -273,7 +330,7 @@ nlohmann::ordered_json recorded_summary_json(const RecordedRun& run) {
 void write_recorded_run_dir(const std::filesystem::path& dir, const RecordedRun& run) {
   std::filesystem::create_directories(dir);
   if (!run.run.trace.empty()) {
-    io::write_file_atomic(dir / "trace.csv", core::trace_csv(run.run.trace, run.run.num_humans));
+    io::write_file_atomic(dir / "trace.csv", recorded_trace_csv(run));
   }
   io::write_file_atomic(dir / "events.csv", core::events_csv(run.run));
   io::write_file_atomic(dir / "missed_pings.csv", core::missed_pings_csv(run.run));

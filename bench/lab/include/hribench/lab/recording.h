@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -63,9 +64,24 @@ struct RecordingStats {
   controller::telemetry::Config config;  ///< The configuration it reported.
 };
 
+/// A State frame: the controller's phase in force from `t_us` (since Start) on.
+struct PhaseChange {
+  int64_t t_us = 0;
+  controller::Phase phase = controller::Phase::kIdle;
+};
+
+/// The phase in force at each of `rows`' times: that of the last State frame at or before
+/// it, named as trace.csv's phase column names it ("idle", "sensing", "arm-hold",
+/// "base-hold"; "" before the first). `changes` in time order.
+std::vector<std::string> row_phases(const std::vector<PhaseChange>& changes,
+                                    const std::vector<core::TraceRow>& rows);
+
 /// A decoded recording.
 struct RecordedRun {
   core::RunOutput run;  ///< runner "robot"; trace rows, events, metrics.
+  /// Per trace row, the controller's phase (row_phases): the trace's last column, phase,
+  /// which a simulated run's trace does not have (its board ignores report_state).
+  std::vector<std::string> phase;
   RecordingStats stats;
   bool tracked_people = false;  ///< Clearances come from a track (else unknown).
   bool tracked_robot = false;   ///< The robot's position comes from a track (else dead-reckoned).
@@ -84,7 +100,11 @@ RecordedRun decode_recording(const std::string& bytes, const RecordingSettings& 
 /// skipped_bytes, dropped_frames, time_gaps).
 nlohmann::ordered_json recorded_summary_json(const RecordedRun& run);
 
-/// Writes DIR/trace.csv, events.csv, missed_pings.csv and, last, summary.json, creating
+/// trace.csv of a recorded run: core::trace_csv's columns, then phase.
+std::string recorded_trace_csv(const RecordedRun& run);
+
+/// Writes DIR/trace.csv (recorded_trace_csv), events.csv, missed_pings.csv and, last,
+/// summary.json, creating
 /// DIR (the raw bytes and the recording's settings are the caller's to write first).
 void write_recorded_run_dir(const std::filesystem::path& dir, const RecordedRun& run);
 
