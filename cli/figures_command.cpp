@@ -1,6 +1,6 @@
 // hribench figures RUN_DIR --scenario FILE [--out DIR]: the Fig. 7 / Fig. 8 panels of any
-// run directory (hribench run, hribench fil, a demo run), drawn from its trace.csv,
-// summary.json and events.csv.
+// run directory (hribench run, hribench fil, a demo run, a recording), drawn from its
+// trace.csv, summary.json and events.csv.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -11,6 +11,7 @@
 #include "command_support.h"
 #include "commands.h"
 #include "hribench/core/csv.h"
+#include "hribench/core/scenario_fit.h"
 #include "hribench/io/files.h"
 #include "hribench/plot/figure_report.h"
 #include "hribench/repro/figure_data.h"
@@ -34,20 +35,12 @@ void figures(const FiguresArgs& args) {
   // a malformed trace.csv or summary.json throws core::InputError, reported at the edge
   const repro::FigureRun run = repro::read_figure_run(run_dir);
   const core::Scenario scenario = load_scenario(args.scenario, {});
-  const std::string summary = (run_dir / "summary.json").string();
-  if (scenario.name != run.scenario) {
-    throw CommandError(kBadInput, fmt::format("{}: scenario '{}', but {} says the run is of '{}'",
-                                              args.scenario, scenario.name, summary, run.scenario));
-  }
   const std::string trace = (run_dir / "trace.csv").string();
   if (run.trace.size() < 2) {
     throw CommandError(kBadInput, fmt::format("{}: the figures need two rows or more", trace));
   }
-  if (run.trace.front().people_m.size() != scenario.humans.size()) {
-    throw CommandError(kBadInput, fmt::format("{}: {} person(s), but scenario '{}' has {}", trace,
-                                              run.trace.front().people_m.size(), scenario.name,
-                                              scenario.humans.size()));
-  }
+  core::check_scenario_fits_run(scenario,
+                                {run_dir, run.scenario, run.trace.front().people_m.size()});
 
   // the panels' scripts read trace.csv beside them: a separate --out gets its own copy
   const std::filesystem::path out = args.out.empty() ? run_dir : std::filesystem::path(args.out);
@@ -68,7 +61,7 @@ void add_figures_command(CLI::App& app) {
       "figures",
       "Draw the Fig. 7 / Fig. 8 panels (paths, clearance, reaction) of a run directory from "
       "its trace.csv, summary.json and events.csv");
-  cmd->add_option("run_dir", args->run_dir, "Run directory (hribench run, fil or demo)")
+  cmd->add_option("run_dir", args->run_dir, "Run directory (hribench run, fil, demo or record)")
       ->required();
   cmd->add_option("--scenario", args->scenario,
                   "The scenario file the run was made from (required): a run directory does "

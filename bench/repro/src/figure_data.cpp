@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -98,8 +99,18 @@ void read_summary(const std::filesystem::path& path, FigureRun& run) {
   field("scenario", run.scenario);
   field("algorithm", run.algorithm);
   field("safe_distance_m", run.safe_distance_m);
-  field("min_clearance_m", run.min_clearance_m);
-  field("contacts", run.contacts);
+  // a recording without a track cannot know these: null
+  const bool unknown = j.is_object() && j.contains("min_clearance_m") &&
+                       j["min_clearance_m"].is_null() && j.contains("contacts") &&
+                       j["contacts"].is_null();
+  if (unknown) {
+    run.min_clearance_m = std::numeric_limits<double>::quiet_NaN();
+    run.contacts = 0;
+  } else {
+    field("min_clearance_m", run.min_clearance_m);
+    field("contacts", run.contacts);
+  }
+  if (j.is_object() && j.contains("pose")) field("pose", run.pose);
 }
 
 }  // namespace
@@ -124,6 +135,11 @@ FigureRun read_figure_run(const std::filesystem::path& run_dir) {
   FigureRun f;
   f.trace = core::read_trace_csv(run_dir / "trace.csv");
   read_summary(run_dir / "summary.json", f);
+  // a recording without a track leaves every person field empty
+  f.people_known = std::any_of(f.trace.begin(), f.trace.end(), [](const core::TraceRow& r) {
+    return std::any_of(r.people_m.begin(), r.people_m.end(),
+                       [](const sim::Vec2& h) { return !std::isnan(h.x()); });
+  });
   // events.csv prints times to the microsecond, which is what a run keeps
   const core::CsvTable events = core::read_csv_file((run_dir / "events.csv").string());
   const size_t t = events.require("t_s");
@@ -156,7 +172,7 @@ RunFigureData write_run_figure_data(const std::filesystem::path& run_dir,
     robot_dir[i] = v.direction(v.x_m, v.y_m, i);
   }
   std::string steps = "body,label,t_s,x_m,y_m,label_x_m,label_y_m\n";
-  for (size_t k = 0; k < v.hx_m.size(); ++k) {
+  for (size_t k = 0; run.people_known && k < v.hx_m.size(); ++k) {
     steps += step_rows(fmt::format("h{}", k + 1), v, v.hx_m[k], v.hy_m[k], options.step_s, end_s,
                        1.0, offset_m, robot_ref);
   }

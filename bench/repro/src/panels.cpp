@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "hribench/controller/platform.h"
 #include "hribench/plot/style.h"
 #include "run_view.h"
 
@@ -37,6 +38,8 @@ struct RunPlot {
   double min_clearance_m = 0.0;
   int contacts = 0;
   bool reacted = false;
+  bool people_known = true;  // false: a recording without a track (no person, no clearance)
+  std::string robot_title = "robot";  // "robot (dead-reckoned)" for a recording
   Box2 paths;
   double clearance_lo_m = -0.1, clearance_hi_m = 1.0;
 };
@@ -53,6 +56,8 @@ RunPlot describe(const std::string& prefix, const core::Scenario& scenario, cons
   p.min_clearance_m = run.min_clearance_m;
   p.contacts = run.contacts;
   p.reacted = run.first_reaction_us.has_value();
+  p.people_known = run.people_known;
+  if (!run.pose.empty()) p.robot_title = fmt::format("robot ({})", run.pose);
   p.paths = path_box(scenario, v, run);
   double hi = 0.0;
   for (double c : v.clearance_m) hi = std::max(hi, std::isfinite(c) ? c : 0.0);
@@ -126,9 +131,15 @@ std::string paths_panel(const RunPlot& p, const Box2& box, const std::string& ke
         d, kConeColour);
   }
   s += "     " +
-       body_path(d, "robot_x_m", "robot_y_m", "robot", kRobotColour, "robot", label_font_pt);
+       body_path(d, "robot_x_m", "robot_y_m", "robot", kRobotColour, p.robot_title, label_font_pt);
   for (size_t k = 1; k <= p.humans; ++k) {
     const std::string who = p.humans == 1 ? "person" : fmt::format("person {}", k);
+    if (!p.people_known) {
+      // nothing to draw; gnuplot would drop an empty column's key entry, so name it here
+      s += fmt::format(", \\\n     NaN with lines lw 2 dt 2 lc rgb '{}' title '{} not tracked'",
+                       person_colour(k - 1), who);
+      continue;
+    }
     s += ", \\\n     " + body_path(d, fmt::format("h{}_x_m", k), fmt::format("h{}_y_m", k),
                                    fmt::format("h{}", k), person_colour(k - 1), who, label_font_pt);
   }
@@ -165,6 +176,35 @@ std::string clearance_panel(const RunPlot& p, double t_end, double lo, double hi
         d, kContactColour);
   }
   s += "\nunset object 1\nunset object 2\n";
+  return s;
+}
+
+// Panel (b) of a recording without a track, which knows no clearance: what the sonars read
+// (the robot's own view of the people), against the safe distance.
+std::string readings_panel(const RunPlot& p, double t_end, const std::string& key) {
+  const std::string& d = p.prefix;
+  std::string s = fmt::format(
+      "set xrange [0:{0:.2f}]\nset x2range [0:{0:.2f}]\nset yrange [0:4.2]\n"
+      "set xlabel 'time (s)'\nset ylabel 'sonar reading (m)'\n"
+      "set grid xtics ytics\n{1}\n"
+      "set object 1 rect from graph 0, first 0 to graph 1, first {2} behind "
+      "fc rgb '{3}' fs solid 1 noborder\n"
+      "plot ",
+      t_end, key, p.safe_m, plot::style::kUnsafeBand);
+  // one colour per sensor (the safe distance keeps its green)
+  constexpr const char* kSensorColours[controller::kNumSensors] = {
+      plot::style::kBlue,   plot::style::kOrange, plot::style::kRed,
+      plot::style::kPurple, plot::style::kBrown,  plot::style::kPink};
+  for (int k = 1; k <= controller::kNumSensors; ++k) {
+    s += fmt::format(
+        "'{}trace.csv' using 't_s':'s{}_m' with points pt 7 ps 0.3 lc rgb '{}' "
+        "title 's{}', \\\n     ",
+        d, k, kSensorColours[k - 1], k);
+  }
+  s += fmt::format(
+      "{0} with lines lw 1.5 dt 2 lc rgb '{1}' title sprintf('safe distance %.2f m', "
+      "{0})\nunset object 1\n",
+      p.safe_m, kSafeColour);
   return s;
 }
 
@@ -219,15 +259,27 @@ std::vector<plot::FigureFiles> draw_run_figures(const std::filesystem::path& run
           paths_panel(p, box, "set key below horizontal maxcols 2 width -2 font ',10'", 9),
       plot::FigureSize{640, paths_height_px(box, 640), 11}));
 
-  // (b) clearance
-  out.push_back(
-      plot::draw_figure(run_dir / "clearance",
-                        head + fmt::format("set title '{}(b) clearance' noenhanced\n", title) +
-                            step_tics(options.step_s, p.duration_s) +
-                            fmt::format("set x2label 'step' offset 0,-0.5\n") +
-                            clearance_panel(p, p.duration_s, p.clearance_lo_m, p.clearance_hi_m,
-                                            "set key below horizontal width -1 font ',10'", true),
-                        plot::FigureSize{640, 420, 11}));
+  // (b) clearance; a recording without a track knows none: its sonar readings instead
+  if (!p.people_known) {
+    out.push_back(plot::draw_figure(
+        run_dir / "readings",
+        head +
+            fmt::format("set title '{}(b) sonar readings (no track: clearance unknown)' "
+                        "noenhanced\n",
+                        title) +
+            step_tics(options.step_s, p.duration_s) + "set x2label 'step' offset 0,-0.5\n" +
+            readings_panel(p, p.duration_s, "set key below horizontal maxcols 4 font ',10'"),
+        plot::FigureSize{640, 420, 11}));
+  } else {
+    out.push_back(
+        plot::draw_figure(run_dir / "clearance",
+                          head + fmt::format("set title '{}(b) clearance' noenhanced\n", title) +
+                              step_tics(options.step_s, p.duration_s) +
+                              fmt::format("set x2label 'step' offset 0,-0.5\n") +
+                              clearance_panel(p, p.duration_s, p.clearance_lo_m, p.clearance_hi_m,
+                                              "set key below horizontal width -1 font ',10'", true),
+                          plot::FigureSize{640, 420, 11}));
+  }
 
   // (c) arm reaction above, base motion below, one time axis
   const double speed_max = std::ceil(p.top_speed_mps * 12.0) / 10.0;

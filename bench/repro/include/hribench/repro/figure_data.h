@@ -31,11 +31,19 @@ struct RunFigureOptions {
 /// What the run figures need of a run. figure_run builds it from a run in memory,
 /// read_figure_run from a run directory on disk; the two give the same figures.
 struct FigureRun {
-  std::string scenario;                      ///< Scenario name, for titles.
-  std::string algorithm;                     ///< Algorithm name, for titles.
-  double safe_distance_m = 0.5;              ///< The run's safe distance, m.
-  double min_clearance_m = 0.0;              ///< Minimum clearance of the summary, m.
-  int contacts = 0;                          ///< Contacts of the summary.
+  std::string scenario;          ///< Scenario name, for titles.
+  std::string algorithm;         ///< Algorithm name, for titles.
+  double safe_distance_m = 0.5;  ///< The run's safe distance, m.
+  /// Minimum clearance of the summary, m; NaN when the run cannot know it (a recording
+  /// without a track, bench/lab: null in summary.json).
+  double min_clearance_m = 0.0;
+  int contacts = 0;  ///< Contacts of the summary (0 when unknown, as min_clearance_m).
+  /// summary.json's "pose" of a recording: "dead-reckoned" or "tracked"; "" for a
+  /// simulated run, whose pose is the simulation's.
+  std::string pose;
+  /// Whether the trace knows where the people were (a recording without a track does not:
+  /// its person columns are empty, NaN).
+  bool people_known = true;
   std::optional<int64_t> first_reaction_us;  ///< First actuator command, µs; none: nullopt.
   /// The trace, every value as trace.csv prints it (core::as_printed).
   std::vector<core::TraceRow> trace;
@@ -46,7 +54,8 @@ struct FigureRun {
 FigureRun figure_run(const core::RunOutput& run);
 
 /// The figures' view of a run directory: DIR/trace.csv (core::read_trace_csv),
-/// DIR/summary.json (scenario, algorithm, safe_distance_m, min_clearance_m, contacts) and
+/// DIR/summary.json (scenario, algorithm, safe_distance_m, min_clearance_m and contacts,
+/// which a recording without a track leaves null, and a recording's pose) and
 /// DIR/events.csv (the first row's t_s). Throws core::CsvError, "FILE:LINE:COL: ...", for a
 /// file that is missing or cannot be read as such.
 FigureRun read_figure_run(const std::filesystem::path& run_dir);
