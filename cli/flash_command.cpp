@@ -2,6 +2,8 @@
 //
 // Uploads the firmware ELF to the Mega 2560 through its bootloader with avrdude
 // (docs/lab.md). Without --port it takes the one /dev/ttyACM* or /dev/ttyUSB* there is.
+#include <cmath>
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -29,6 +31,7 @@ struct FlashArgs {
   std::string port;
   std::string elf;
   bool dry_run = false;
+  double timeout_s = 120.0;
 };
 
 // The ELF the build writes beside this binary (the binary sits at the top of the build
@@ -91,13 +94,23 @@ void flash(const FlashArgs& args) {
                        "installs it)");
   }
   fmt::print("{}\n", lab::shell_line(line));
-  const int status = lab::run_program(*avrdude, arguments);
-  if (status != 0) {
+  // avrdude can wait forever on a port whose other end has gone (a pty whose peer closed,
+  // a board that hangs): a flash of this firmware takes seconds, so give up after a while
+  const lab::ProgramResult result = lab::run_program(*avrdude, arguments, args.timeout_s);
+  if (result.timed_out) {
     throw CommandError(kFlashFailed,
-                       status < 0 ? fmt::format("could not start {}", avrdude->string())
-                                  : fmt::format("avrdude failed (exit status {}); its messages "
-                                                "are above",
-                                                status));
+                       fmt::format("avrdude did not finish within {:g} s and was stopped: is {} "
+                                   "a Mega 2560 with its bootloader, still plugged in? (give "
+                                   "--timeout S for a slower upload)",
+                                   args.timeout_s, port.string()));
+  }
+  if (result.status != 0) {
+    throw CommandError(kFlashFailed,
+                       result.status < 0
+                           ? fmt::format("could not start {}", avrdude->string())
+                           : fmt::format("avrdude failed (exit status {}); its messages "
+                                         "are above",
+                                         result.status));
   }
   fmt::print("{}: flashed {}\n", port.string(), elf.string());
 }
@@ -115,6 +128,20 @@ void add_flash_command(CLI::App& app) {
                   "binary, which the build writes)")
       ->check(kNonEmpty);
   cmd->add_flag("--dry-run", args->dry_run, "Print the avrdude command line and run nothing");
+  cmd->add_option("--timeout", args->timeout_s,
+                  "Stop avrdude if it has not finished after this many seconds (default 120; "
+                  "an upload takes about 10 s)")
+      // CLI::Range lets NaN through (every comparison with it is false)
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              if (std::isfinite(std::stod(text))) return std::string();
+            } catch (const std::exception&) {
+            }
+            return std::string("not a number of seconds: " + text);
+          },
+          "SECONDS"))
+      ->check(CLI::Range(1.0, 3600.0));
   cmd->callback([args] { flash(*args); });
 }
 

@@ -2,6 +2,7 @@
 // would choose, a busy port, no avrdude, and avrdude failing against a pseudo-terminal that
 // is not a bootloader (its message passed on, exit status 1).
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <thread>
@@ -168,6 +169,37 @@ TEST_F(FlashCli, AvrdudeFailingOnAPortThatIsNoBootloaderPassesItsMessageOn) {
   EXPECT_NE(r.err.find("hribench: avrdude failed (exit status 1); its messages are above"),
             std::string::npos)
       << r.err;
+}
+
+// avrdude can hang for good on a port whose other end has gone: flash stops it at its
+// --timeout with a message that says so. The avrdude here is a stand-in that never ends.
+TEST_F(FlashCli, AnAvrdudeThatHangsIsStoppedAtTheTimeout) {
+  const Pty pty;
+  fs::create_directories(dir_ / "bin");
+  test_support::write(dir_ / "bin" / "avrdude", "#!/bin/sh\nexec sleep 60\n");
+  fs::permissions(dir_ / "bin" / "avrdude", fs::perms::owner_all);
+  const auto started = std::chrono::steady_clock::now();
+  const Result r = run("flash --port " + pty.name + " --elf fw.elf --timeout 1",
+                       "PATH='" + (dir_ / "bin").string() + "':\"$PATH\"");
+  const double took_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("hribench: avrdude did not finish within 1 s and was stopped: is " +
+                       pty.name + " a Mega 2560 with its bootloader, still plugged in?"),
+            std::string::npos)
+      << r.err;
+  // stopped by SIGTERM at once, not waited for (sleep 60)
+  EXPECT_LT(took_s, 20.0);
+  EXPECT_GE(took_s, 1.0);
+}
+
+TEST_F(FlashCli, ATimeoutOutsideOneSecondToAnHourIsRefused) {
+  for (const char* bad : {"0", "-5", "7200", "nan", "x"}) {
+    const Result r =
+        run(std::string("flash --dry-run --port /dev/ttyACM3 --elf fw.elf --timeout ") + bad);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("--timeout"), std::string::npos) << bad << ": " << r.err;
+  }
 }
 
 }  // namespace

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <system_error>
+#include <thread>
 
 #include <fcntl.h>
 #include <sys/wait.h>
@@ -137,7 +140,8 @@ std::optional<fs::path> find_on_path(const std::string& name) {
   return std::nullopt;
 }
 
-int run_program(const fs::path& program, const std::vector<std::string>& arguments) {
+ProgramResult run_program(const fs::path& program, const std::vector<std::string>& arguments,
+                          double timeout_s) {
   std::vector<std::string> argv_text = {program.string()};
   argv_text.insert(argv_text.end(), arguments.begin(), arguments.end());
   std::vector<char*> argv;
@@ -145,19 +149,39 @@ int run_program(const fs::path& program, const std::vector<std::string>& argumen
   argv.push_back(nullptr);
   std::fflush(stdout);
   std::fflush(stderr);
+  ProgramResult result;
   const pid_t pid = ::fork();
-  if (pid < 0) return -1;
+  if (pid < 0) return result;
   if (pid == 0) {
     ::execv(program.c_str(), argv.data());
     ::_exit(127);
   }
+  // poll every 10 ms: a flash takes seconds, and this keeps the wait free of signals
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
+  const auto limit = std::chrono::duration<double>(timeout_s);
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
+  bool terminated = false;
+  for (;;) {
+    const pid_t done = ::waitpid(pid, &status, timeout_s > 0.0 ? WNOHANG : 0);
+    if (done == pid) break;
+    if (done < 0) {
+      if (errno == EINTR) continue;
+      return result;
+    }
+    const auto waited = Clock::now() - started;
+    if (!terminated && waited >= limit) {
+      ::kill(pid, SIGTERM);
+      terminated = true;
+      result.timed_out = true;
+    } else if (terminated && waited >= limit + std::chrono::seconds(2)) {
+      ::kill(pid, SIGKILL);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return -1;
+  if (WIFEXITED(status)) result.status = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) result.status = 128 + WTERMSIG(status);
+  return result;
 }
 
 }  // namespace hribench::lab

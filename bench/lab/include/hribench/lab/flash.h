@@ -36,10 +36,18 @@ std::string shell_line(const std::vector<std::string>& argv);
 /// The first executable NAME on PATH, or nullopt.
 std::optional<std::filesystem::path> find_on_path(const std::string& name);
 
+/// How a program run by run_program ended.
+struct ProgramResult {
+  int status = -1;         ///< Exit status, 128 + the signal that ended it, -1: not started.
+  bool timed_out = false;  ///< It was still running at the timeout and was stopped.
+};
+
 /// Runs `program` with `arguments` (its stdin, stdout and stderr are ours, so its progress
-/// and messages reach the user as it prints them) and waits for it. Returns its exit status,
-/// or 128 + the signal that ended it; -1 when it could not be started.
-int run_program(const std::filesystem::path& program, const std::vector<std::string>& arguments);
+/// and messages reach the user as it prints them) and waits for it, at most `timeout_s`
+/// seconds (0, the default: without a limit). A program still running then gets SIGTERM,
+/// and SIGKILL 2 s later if it has not ended; the result says timed_out.
+ProgramResult run_program(const std::filesystem::path& program,
+                          const std::vector<std::string>& arguments, double timeout_s = 0.0);
 
 }  // namespace hribench::lab
 
