@@ -16,6 +16,27 @@ fail() {
   exit 1
 }
 
+# the clearance metrics of a tracked recording (DIR2) against those of the FIL run (DIR1)
+same_tracked_metrics() {
+  python3 - "$1" "$2" <<'PY'
+import json, sys
+sa, sb = (json.load(open(f"{d}/summary.json")) for d in sys.argv[1:])
+assert sb["people"] == "tracked" and sb["pose"] == "tracked"
+assert abs(sa["min_clearance_m"] - sb["min_clearance_m"]) <= 0.002, (sa, sb)
+# the arm tip follows the servos, which the recording moves from the firmware's Arm frames,
+# up to a servo frame (20 ms) before FIL's pulses do: a few mm of tip at 300 deg/s
+assert abs(sa["min_arm_clearance_m"] - sb["min_arm_clearance_m"]) <= 0.01, (sa, sb)
+for k in ("contact_time_s", "time_unsafe_s"):
+    assert abs(sa[k] - sb[k]) <= 0.03, f"{k}: FIL {sa[k]}, tracked {sb[k]}"
+for k in ("contacts", "intrusions", "unanswered_intrusions"):
+    assert sa[k] == sb[k], f"{k}: FIL {sa[k]}, tracked {sb[k]}"
+print(f"  tracked: min clearance {sb['min_clearance_m']:.4f} m (FIL {sa['min_clearance_m']:.4f}), "
+      f"arm {sb['min_arm_clearance_m']:.4f} m (FIL {sa['min_arm_clearance_m']:.4f}), "
+      f"{sb['contacts']} contact(s), {sb['intrusions']} intrusion(s)")
+PY
+
+}
+
 for alg in arm-first base-first; do
   d=$work/$alg
   mkdir -p "$d"
@@ -34,9 +55,9 @@ for alg in arm-first base-first; do
   grep -q "stopped: duration" "$d/rec.out" || fail "record did not stop at the duration: $(cat "$d/rec.out")"
 
   # the recording against the FIL run's own outputs
-  python3 - "$d/fil" "$d/rec" <<'PY' || fail "$alg: recorded trace differs from the FIL run"
+  python3 - "$d/fil" "$d/rec" "$alg" <<'PY' || fail "$alg: recorded trace differs from the FIL run"
 import csv, json, math, sys
-fil, rec = sys.argv[1], sys.argv[2]
+fil, rec, sb_alg = sys.argv[1], sys.argv[2], sys.argv[3]
 def rows(d):
     with open(f"{d}/trace.csv") as f:
         return list(csv.DictReader(f))
@@ -75,6 +96,13 @@ pose = max(math.hypot(float(x["robot_x_m"]) - float(y["robot_x_m"]),
                       float(x["robot_y_m"]) - float(y["robot_y_m"])) for x, y in zip(a, b))
 assert pose <= 0.02, f"dead-reckoned pose {pose:.4f} m from the simulated one"
 assert all(y["clearance_m"] == "" and y["h1_x_m"] == "" for y in b), "a recorded run knows no clearance"
+# the controller's phase, from its State frames: idle from the start, and the algorithm's
+# first move while it answers a reading (arm-first holds its arm, base-first its base)
+phases = [y["phase"] for y in b]
+assert set(phases) <= {"", "idle", "sensing", "arm-hold", "base-hold"}, set(phases)
+assert phases[1] == "idle", phases[:5]
+hold = "arm-hold" if sb_alg == "arm-first" else "base-hold"
+assert hold in phases, f"no {hold} row: {sorted(set(phases))}"
 sa, sb = (json.load(open(f"{d}/summary.json")) for d in (fil, rec))
 assert sb["pose"] == "dead-reckoned" and sb["runner"] == "robot" and sb["min_clearance_m"] is None
 assert sb["bad_frames"] == 0 and sb["dropped_frames"] == 0 and sb["time_gaps"] == 0, sb
@@ -106,24 +134,49 @@ PY
   "$exe" replay "$d/rec/serial.bin" --out "$d/trk" --track "$d/track.csv" >"$d/trk.out" 2>&1 ||
     fail "replay --track: $(cat "$d/trk.out")"
   [ "$("$checker" "$d/trk" "$scenario")" = ok ] || fail "checker on $d/trk: $("$checker" "$d/trk" "$scenario")"
-  python3 - "$d/fil" "$d/trk" <<'PY' || fail "$alg: tracked metrics differ from the FIL run's"
-import json, sys
-sa, sb = (json.load(open(f"{d}/summary.json")) for d in sys.argv[1:])
-assert sb["people"] == "tracked" and sb["pose"] == "tracked"
-assert abs(sa["min_clearance_m"] - sb["min_clearance_m"]) <= 0.002, (sa, sb)
-# the arm tip follows the servos, which the recording moves from the firmware's Arm frames,
-# up to a servo frame (20 ms) before FIL's pulses do: a few mm of tip at 300 deg/s
-assert abs(sa["min_arm_clearance_m"] - sb["min_arm_clearance_m"]) <= 0.01, (sa, sb)
-for k in ("contact_time_s", "time_unsafe_s"):
-    assert abs(sa[k] - sb[k]) <= 0.03, f"{k}: FIL {sa[k]}, tracked {sb[k]}"
-for k in ("contacts", "intrusions", "unanswered_intrusions"):
-    assert sa[k] == sb[k], f"{k}: FIL {sa[k]}, tracked {sb[k]}"
-print(f"  tracked: min clearance {sb['min_clearance_m']:.4f} m (FIL {sa['min_clearance_m']:.4f}), "
-      f"arm {sb['min_arm_clearance_m']:.4f} m (FIL {sa['min_arm_clearance_m']:.4f}), "
-      f"{sb['contacts']} contact(s), {sb['intrusions']} intrusion(s)")
-PY
+  same_tracked_metrics "$d/fil" "$d/trk" || fail "$alg: tracked metrics differ from the FIL run's"
   echo "$alg: ok"
 done
+
+# figures of a recording: without a track the commands, the arm, the readings and the
+# dead-reckoned path, marked as such; with one, the clearance as for a simulated run
+rec=$work/arm-first/rec
+"$exe" figures "$rec" --scenario "$scenario" --out "$work/fig" >"$work/fig.out" 2>&1 ||
+  fail "figures of a recording: $(cat "$work/fig.out")"
+for f in paths readings reaction; do
+  [ -s "$work/fig/$f.png" ] && [ -s "$work/fig/$f.gp" ] || fail "figures of a recording: no $f.png"
+done
+[ ! -e "$work/fig/clearance.png" ] || fail "figures drew a clearance the recording does not know"
+grep -q "title 'robot (dead-reckoned)'" "$work/fig/paths.gp" || fail "paths.gp: the pose is not marked"
+grep -q "title 'person not tracked'" "$work/fig/paths.gp" || fail "paths.gp: the person is not marked"
+for k in 1 2 3 4 5 6; do
+  grep -q "'s${k}_m'" "$work/fig/readings.gp" || fail "readings.gp: no sensor $k"
+done
+"$exe" figures "$work/arm-first/trk" --scenario "$scenario" --out "$work/fig-trk" >"$work/fig.out" 2>&1 ||
+  fail "figures of a tracked recording: $(cat "$work/fig.out")"
+[ -s "$work/fig-trk/clearance.png" ] || fail "figures of a tracked recording: no clearance.png"
+grep -q "title 'robot (tracked)'" "$work/fig-trk/paths.gp" || fail "paths.gp: the tracked pose is not marked"
+echo "figures: ok"
+
+# record --track through the live pty: the FIL run is deterministic, so the ground truth of
+# the run above, written as a track, is that of this one too; the recording scored against it
+# while it is made has the FIL run's clearance metrics
+d=$work/live-track
+mkdir -p "$d"
+"$exe" fil "$elf" "$scenario" --algorithm arm-first --pty --out "$d/fil" >"$d/fil.out" 2>"$d/fil.err" &
+fil_pid=$!
+for _ in $(seq 100); do
+  [ -s "$d/fil.out" ] && break
+  sleep 0.1
+done
+pty=$(head -n1 "$d/fil.out")
+[[ $pty == /dev/* ]] || fail "fil --pty printed no pty path: $(cat "$d/fil.out" "$d/fil.err")"
+"$exe" record "$pty" "$scenario" --algorithm arm-first --track "$work/arm-first/track.csv" \
+  --out "$d/rec" >"$d/rec.out" 2>&1 || fail "record --track from $pty: $(cat "$d/rec.out")"
+wait "$fil_pid" || fail "fil --pty: $(cat "$d/fil.err")"
+[ "$("$checker" "$d/rec" "$scenario")" = ok ] || fail "checker on $d/rec: $("$checker" "$d/rec" "$scenario")"
+same_tracked_metrics "$d/fil" "$d/rec" || fail "record --track: metrics differ from the FIL run's"
+echo "record --track: ok"
 
 # Ctrl-C, and a port that vanishes (fil killed): the recording ends with its data kept
 for ending in interrupted vanished; do
