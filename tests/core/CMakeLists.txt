@@ -17,3 +17,4 @@ hribench_test(robot_params_test robot_params_test.cpp)
 # under the sanitizers
 hribench_test(step_fidelity_test step_fidelity_test.cpp SLOW_CASES
   "StepFidelity.TwoHundredRandomScriptedScenarios")
+hribench_test(scenario_fit_test scenario_fit_test.cpp)
