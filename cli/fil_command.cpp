@@ -52,6 +52,15 @@ void run_fil_command(const FilArgs& args) {
       "  firmware: boot {:.3f} s, {} telemetry frames ({} rejected, {} dropped), {} echo "
       "mismatches\n",
       s.boot_s, s.frames, s.rejected_frames, s.dropped_frames, s.ping_mismatches);
+  // why the firmware started, and why it started again (docs/faults.md)
+  std::string causes;
+  for (const uint8_t cause : s.reset_causes) {
+    causes +=
+        (causes.empty() ? "" : ", ") + std::string(controller::telemetry::reset_cause_name(cause));
+  }
+  fmt::print("  resets: {} during the run; reset causes: {}; config {}\n", s.resets,
+             causes.empty() ? "none seen" : causes,
+             s.config_from_host ? "from the host" : "the firmware's defaults");
 }
 
 void add_fil_command(CLI::App& app) {

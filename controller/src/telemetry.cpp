@@ -39,7 +39,7 @@ struct Reader {
 uint8_t payload_length(Type type) {
   switch (type) {
     case Type::kHello:
-      return 4;
+      return 5;
     case Type::kConfigAck:
       return 9;
     case Type::kStart:
@@ -105,6 +105,15 @@ uint8_t crc8(const uint8_t* data, uint8_t n, uint8_t crc) {
   return crc;
 }
 
+const char* reset_cause_name(uint8_t reset_cause) {
+  if (reset_cause & kResetWatchdog) return "watchdog";
+  if (reset_cause & kResetBrownOut) return "brown-out";
+  if (reset_cause & kResetExternal) return "external";
+  if (reset_cause & kResetPowerOn) return "power-on";
+  if (reset_cause & kResetJtag) return "jtag";
+  return "none";
+}
+
 bool valid_config(const Config& c) {
   return static_cast<uint8_t>(c.algorithm) < kNumAlgorithms &&
          (c.params.arm_mapping == ArmMapping::kGeometric ||
@@ -124,6 +133,7 @@ uint8_t encode(const Frame& f, uint8_t* out) {
       w.u8(f.protocol_version);
       w.u8(f.num_algorithms);
       w.u16(f.config_timeout_ms);
+      w.u8(f.reset_cause);
       break;
     case Type::kConfigAck:
       write_config(w, f.config);
@@ -174,6 +184,7 @@ bool parse_payload(Type type, const uint8_t* payload, uint8_t len, Frame* out) {
       f.protocol_version = r.u8();
       f.num_algorithms = r.u8();
       f.config_timeout_ms = r.u16();
+      f.reset_cause = r.u8();
       break;
     case Type::kConfigAck: {
       f.config = read_config(r);

@@ -84,7 +84,7 @@ void AvrDeleter::operator()(avr_t* avr) const {
   std::free(avr);
 }
 
-AvrPtr load_avr_elf(const std::string& elf_path) {
+AvrPtr load_avr_elf(const std::string& elf_path, uint16_t* hang_addr) {
   avr_global_logger_set(&quiet_logger);
   auto fw = std::make_unique<elf_firmware_t>();
   std::memset(fw.get(), 0, sizeof(elf_firmware_t));
@@ -106,8 +106,15 @@ AvrPtr load_avr_elf(const std::string& elf_path) {
   std::free(fw->eeprom);
   std::free(fw->fuse);
   std::free(fw->lockbits);
+  if (hang_addr != nullptr) *hang_addr = 0;
 #if ELF_SYMBOLS
-  for (uint32_t i = 0; i < fw->symbolcount; ++i) std::free(fw->symbol[i]);
+  for (uint32_t i = 0; i < fw->symbolcount; ++i) {
+    // data symbols sit at 0x800000 + their SRAM address in the linker's flat space
+    if (hang_addr != nullptr && std::strcmp(fw->symbol[i]->symbol, "hribench_fil_hang") == 0) {
+      *hang_addr = static_cast<uint16_t>(fw->symbol[i]->addr & 0xFFFF);
+    }
+    std::free(fw->symbol[i]);
+  }
   std::free(fw->symbol);
 #endif
   avr->frequency = static_cast<uint32_t>(kAvrHz);

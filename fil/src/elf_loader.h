@@ -2,6 +2,7 @@
 #ifndef HRIBENCH_FIL_ELF_LOADER_H_
 #define HRIBENCH_FIL_ELF_LOADER_H_
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -20,7 +21,9 @@ using AvrPtr = std::unique_ptr<avr_t, AvrDeleter>;
 /// ready to run: simavr's logging quiet (HRIBENCH_FIL_VERBOSE=1 shows its errors) and its
 /// real-time pacing off. Throws FilError when the file cannot be read, is not an AVR ELF,
 /// or simavr cannot load it.
-AvrPtr load_avr_elf(const std::string& elf_path);
+/// `hang_addr`, when given, receives the data-space address of the firmware's fault hook
+/// hribench_fil_hang (firmware/mega_board.h), 0 when the ELF has none.
+AvrPtr load_avr_elf(const std::string& elf_path, uint16_t* hang_addr = nullptr);
 
 }  // namespace hribench::fil
 

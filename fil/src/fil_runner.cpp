@@ -6,7 +6,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <deque>
+#include <limits>
 #include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include <avr_ioport.h>
@@ -18,6 +23,8 @@
 #include "avr_clock.h"
 #include "elf_loader.h"
 #include "hribench/controller/telemetry.h"
+#include "hribench/core/mcu_fault.h"
+#include "hribench/core/serial_fault.h"
 #include "hribench/fil/pty_link.h"
 #include "hribench/firmware/pins.h"
 #include "motor_driver_model.h"
@@ -40,6 +47,8 @@ constexpr uint64_t kLockstepCycles = 1000 * kCyclesPerUs;
 constexpr uint64_t kBootLimitCycles = 5 * kAvrHz;
 // --pty: longest wait for a program to open the port, s
 constexpr double kPtyOpenTimeoutS = 120.0;
+// the ATmega2560's MCUSR in the data space (I/O 0x34)
+constexpr uint16_t kMcusrAddr = 0x54;
 
 class Harness;
 
@@ -60,9 +69,27 @@ class Harness {
         elf_path_(elf_path),
         model_(scenario.world_model()),
         world_(scenario, model_, options.trace),
+        serial_(scenario.faults, world_.state()),
         uart_(options.send_config && options.pty == nullptr),
         pty_(options.pty),
-        avr_(load_avr_elf(elf_path)) {
+        avr_(load_avr_elf(elf_path, &hang_addr_)) {
+    for (size_t i = 0; i < scenario.faults.size(); ++i) {
+      const core::FaultSpec& f = scenario.faults[i];
+      if (f.target != core::FaultTarget::kMcu) continue;
+      mcu_events_.push_back({f.type == core::FaultType::kReset ? core::McuEvent::Kind::kReset
+                                                               : core::McuEvent::Kind::kStall,
+                             std::llround(f.at_s * 1e6), i, std::llround(f.for_ms * 1e3)});
+    }
+    std::stable_sort(mcu_events_.begin(), mcu_events_.end(),
+                     [](const auto& a, const auto& b) { return a.t_us < b.t_us; });
+    for (const auto& e : mcu_events_) {
+      if (e.kind == core::McuEvent::Kind::kStall && hang_addr_ == 0) {
+        throw FilError("firmware " + elf_path +
+                       " has no fault hook hribench_fil_hang: it cannot be stalled");
+      }
+    }
+    // the first start is a power-on
+    avr_->data[kMcusrAddr] = tm::kResetPowerOn;
     attach();
   }
 
@@ -85,6 +112,9 @@ class Harness {
       const int state = avr_run(avr_.get());
       // callbacks run inside simavr's C code: they record a failure rather than throw
       if (!error_.empty()) throw FilError(error_);
+      // back at the reset vector: the watchdog (or a crash's jump to 0) reset the part
+      if (avr_->pc == 0 && started_) on_reset(false);
+      if (mcu_due_) on_mcu_event();
       if (state == cpu_Done || state == cpu_Crashed) {
         throw FilError("firmware " + std::string(state == cpu_Done ? "stopped" : "crashed") +
                        " at cycle " + std::to_string(avr_->cycle));
@@ -101,6 +131,8 @@ class Harness {
     stats_.cycles = avr_->cycle;
     stats_.frames = uart_.frames();
     stats_.rejected_frames = uart_.rejected();
+    stats_.host_frames = host_decoder_.frames();
+    stats_.host_rejected_frames = host_decoder_.rejected();
     out.stats = stats_;
     if (pty_ != nullptr) serve_pty_after_run();  // after the stats: they are the run's
     return out;
@@ -123,6 +155,7 @@ class Harness {
   void notify(const pins::PortBit& pin, avr_irq_notify_t fn, int index) {
     refs_.push_back(std::make_unique<PinRef>(PinRef{this, index}));
     hook(port_irq(pin.port, pin.bit), fn, refs_.back().get());
+    watched_.push_back(port_irq(pin.port, pin.bit));
   }
 
   void attach() {
@@ -153,13 +186,154 @@ class Harness {
       avr_cycle_timer_register(avr, kLockstepCycles, &Harness::on_pty_tick, this);
   }
 
+  // --- mcu faults (core/mcu_fault.h) ---------------------------------------------------
+
+  // wakes the run loop at the next mcu fault's cycle (a reset is done between
+  // instructions, outside simavr's timer processing)
+  void schedule_mcu_event() {
+    if (!started_ || mcu_events_.empty()) return;
+    const uint64_t at =
+        start_cycle_ + static_cast<uint64_t>(mcu_events_.front().t_us) * kCyclesPerUs;
+    const uint64_t now = avr_->cycle;
+    avr_cycle_timer_register(avr_.get(), at > now ? at - now : 1, &Harness::on_mcu_timer, this);
+  }
+
+  static avr_cycle_count_t on_mcu_timer(avr_t* /*avr*/, avr_cycle_count_t /*when*/, void* param) {
+    static_cast<Harness*>(param)->mcu_due_ = true;
+    return 0;
+  }
+
+  void on_mcu_event() {
+    mcu_due_ = false;
+    if (mcu_events_.empty() || world_.finished()) return;
+    const core::McuEvent e = mcu_events_.front();
+    mcu_events_.pop_front();
+    if (e.kind == core::McuEvent::Kind::kReset) {
+      // a brown-out: the part resets now, and its MCUSR says so
+      reset_fault_ = e.index;
+      avr_reset(avr_.get());
+      avr_->data[kMcusrAddr] = tm::kResetBrownOut;
+      on_reset(true);
+    } else {
+      // a stall: the firmware spins in its fault hook until the hang ends (or the watchdog
+      // resets it, which clears the hook with the rest of its RAM)
+      stall_fault_ = e.index;
+      avr_->data[hang_addr_] = 1;
+      avr_cycle_timer_register(avr_.get(), static_cast<uint64_t>(e.stall_us) * kCyclesPerUs,
+                               &Harness::on_stall_end, this);
+      schedule_mcu_event();
+    }
+  }
+
+  static avr_cycle_count_t on_stall_end(avr_t* avr, avr_cycle_count_t /*when*/, void* param) {
+    Harness& h = *static_cast<Harness*>(param);
+    avr->data[h.hang_addr_] = 0;
+    h.stall_fault_ = kNoFault;
+    return 0;
+  }
+
+  // the part has just reset (every cycle timer is gone): the outputs drop, the models
+  // forget what was under way, and the firmware boots again
+  void on_reset(bool brown_out) {
+    catch_up();
+    if (!brown_out) reset_fault_ = stall_fault_;
+    stall_fault_ = kNoFault;
+    ++stats_.resets;
+    // the pins are inputs now, read low: tell the models, and simavr's IRQs, whose last
+    // values would otherwise hide the firmware's first writes of the same levels
+    rebooting_ = true;
+    servos_.power_on(avr_->cycle);  // a pulse the reset cut short is no pulse
+    for (const avr_irq_t* irq : watched_) avr_raise_irq(const_cast<avr_irq_t*>(irq), 0);
+    motors_ = MotorDriverModel();
+    applied_drive_ = Drive{};
+    world_.command_wheels(applied_drive_.data());
+    if (sonar_.busy()) {
+      avr_raise_irq(echo_irq_[sonar_.echo_sensor()], 0);
+      sonar_.end_echo();
+    }
+    rebooting_ = true;
+    boot_t_us_ = world_.now_us();
+    serial_.start_boot(++boots_);
+    if (reset_fault_ != kNoFault) {
+      const double at_s = scenario_.faults[reset_fault_].at_s;
+      world_.faults().set_window_us(reset_fault_, std::llround(at_s * 1e6),
+                                    std::numeric_limits<int64_t>::max());
+    }
+    avr_cycle_timer_register(avr_.get(), kLockstepCycles, &Harness::on_lockstep, this);
+    if (!up_line_.empty() || !down_line_.empty()) {
+      avr_cycle_timer_register(avr_.get(), 1, &Harness::on_line_tick, this);
+    }
+    schedule_mcu_event();
+  }
+
+  // --- the serial line's faults (core/serial_fault.h) ----------------------------------
+
+  // the run time a start-up byte is judged at: the boot's reset (0 for the first)
+  int64_t serial_t_us() const {
+    if (!started_) return 0;
+    return rebooting_ ? boot_t_us_ : world_us();
+  }
+
+  // a byte on its way through the faulted line: dropped, handed on now, or queued
+  void carry(core::SerialDirection dir, uint8_t byte) {
+    std::optional<int64_t> delay_us = int64_t{0};
+    if (!serial_.empty()) delay_us = serial_.carry(dir, serial_t_us());
+    if (!delay_us) return;
+    if (*delay_us == 0) {
+      deliver(dir, byte);
+      return;
+    }
+    auto& line = dir == core::SerialDirection::kUp ? up_line_ : down_line_;
+    const uint64_t at = avr_->cycle + static_cast<uint64_t>(*delay_us) * kCyclesPerUs;
+    line.push_back({at, byte});
+    avr_cycle_timer_register(avr_.get(), at - avr_->cycle, &Harness::on_line_tick, this);
+  }
+
+  static avr_cycle_count_t on_line_tick(avr_t* avr, avr_cycle_count_t /*when*/, void* param) {
+    Harness& h = *static_cast<Harness*>(param);
+    for (auto* line : {&h.up_line_, &h.down_line_}) {
+      const auto dir =
+          line == &h.up_line_ ? core::SerialDirection::kUp : core::SerialDirection::kDown;
+      while (!line->empty() && line->front().first <= avr->cycle) {
+        const uint8_t byte = line->front().second;
+        line->pop_front();
+        h.deliver(dir, byte);
+      }
+    }
+    uint64_t next = std::numeric_limits<uint64_t>::max();
+    if (!h.up_line_.empty()) next = h.up_line_.front().first;
+    if (!h.down_line_.empty()) next = std::min(next, h.down_line_.front().first);
+    // registering again replaces this timer: one pending wake-up for both lines
+    if (next != std::numeric_limits<uint64_t>::max()) {
+      avr_cycle_timer_register(avr, next > avr->cycle ? next - avr->cycle : 1,
+                               &Harness::on_line_tick, param);
+    }
+    return 0;
+  }
+
+  void deliver(core::SerialDirection dir, uint8_t byte) {
+    if (dir == core::SerialDirection::kDown) {
+      avr_raise_irq(uart_in_, byte);
+      return;
+    }
+    // the host's end: the pty's program, or the harness answering Hello with the Config
+    if (pty_ != nullptr) pty_->send(byte);
+    tm::Frame f;
+    if (host_decoder_.feed(byte, &f) && f.type == tm::Type::kHello &&
+        f.protocol_version == tm::kProtocolVersion && uart_.sends_config()) {
+      send_config();
+    }
+  }
+
   // --- UART0 on a pty (pty_link.h) ----------------------------------------------------
 
   // bytes both ways once per lockstep period; real time until the run LED lights
   static avr_cycle_count_t on_pty_tick(avr_t* avr, avr_cycle_count_t when, void* param) {
     Harness& h = *static_cast<Harness*>(param);
     const double avr_s = static_cast<double>(avr->cycle) / static_cast<double>(kAvrHz);
-    for (const uint8_t byte : h.pty_->exchange(avr_s, !h.started_)) avr_raise_irq(h.uart_in_, byte);
+    for (const uint8_t byte : h.pty_->exchange(avr_s, !h.started_)) {
+      h.carry(core::SerialDirection::kDown, byte);
+    }
     return when + kLockstepCycles;
   }
 
@@ -193,6 +367,7 @@ class Harness {
 
   static void on_run_led(avr_irq_t* /*irq*/, uint32_t value, void* param) {
     Harness& h = *static_cast<PinRef*>(param)->harness;
+    if (value != 0 && h.rebooting_) h.on_restart();
     if (value == 0 || h.started_) return;
     h.started_ = true;
     h.start_cycle_ = h.avr_->cycle;
@@ -200,9 +375,24 @@ class Harness {
     h.stats_.boot_s = static_cast<double>(h.start_cycle_) / static_cast<double>(kAvrHz);
     h.end_cycle_ = h.start_cycle_ + static_cast<uint64_t>(h.world_.end_us()) * kCyclesPerUs;
     avr_cycle_timer_register(h.avr_.get(), kLockstepCycles, &Harness::on_lockstep, &h);
+    h.schedule_mcu_event();
     // whatever the pins already say is the command at t = 0
     h.apply_wheels();
     h.apply_arm();
+  }
+
+  // the run LED again after a reset: the algorithm starts again, the servo frames with it
+  void on_restart() {
+    catch_up();
+    rebooting_ = false;
+    led_world_us_ = world_.now_us();
+    servos_.power_on(avr_->cycle);
+    if (reset_fault_ != kNoFault) {
+      const double at_s = scenario_.faults[reset_fault_].at_s;
+      world_.faults().set_window_us(reset_fault_, std::llround(at_s * 1e6), led_world_us_);
+    }
+    reset_fault_ = kNoFault;
+    apply_wheels();
   }
 
   // --- HC-SR04 ------------------------------------------------------------------------
@@ -217,7 +407,7 @@ class Harness {
       sonar_.trigger_rose(k, avr_->cycle);
       return;
     }
-    if (!started_ || world_.finished()) return;
+    if (!started_ || world_.finished() || rebooting_) return;
     if (!sonar_.fires(k, avr_->cycle)) {
       ++stats_.bad_triggers;
       return;
@@ -299,24 +489,30 @@ class Harness {
 
   // --- UART0 --------------------------------------------------------------------------
 
+  // every byte the firmware sends: the bench's own tap on the TX pin (before the line's
+  // faults: the metrics see every frame) and, through the faulted line, the host
   static void on_uart_byte(avr_irq_t* /*irq*/, uint32_t value, void* param) {
     Harness& h = *static_cast<Harness*>(param);
-    if (h.pty_ != nullptr) h.pty_->send(static_cast<uint8_t>(value & 0xFF));
+    const uint8_t byte = static_cast<uint8_t>(value & 0xFF);
     tm::Frame f;
-    if (h.uart_.receive(static_cast<uint8_t>(value & 0xFF), &f)) h.on_frame(f);
+    if (h.uart_.receive(byte, &f)) h.on_frame(f);
+    h.carry(core::SerialDirection::kUp, byte);
   }
 
-  // world time of a firmware timestamp: the Start frame's time is world t = 0
+  // world time of a firmware timestamp: the Start frame's time is the run LED's world time
   int64_t world_us_of(uint32_t t_us) const {
-    return std::min<int64_t>(static_cast<int64_t>(static_cast<uint32_t>(t_us - fw_start_us_)),
-                             world_.now_us());
+    return std::min<int64_t>(
+        fw_world_start_us_ + static_cast<int64_t>(static_cast<uint32_t>(t_us - fw_start_us_)),
+        world_.now_us());
   }
 
   void send_config() {
     tm::Config config;
     config.algorithm = scenario_.robot.algorithm;
     config.params = scenario_.params();
-    for (const uint8_t byte : uart_.config_frame(config)) avr_raise_irq(uart_in_, byte);
+    for (const uint8_t byte : uart_.config_frame(config)) {
+      carry(core::SerialDirection::kDown, byte);
+    }
   }
 
   void on_frame(const tm::Frame& f) {
@@ -325,18 +521,21 @@ class Harness {
         if (f.protocol_version != tm::kProtocolVersion) {
           fail("firmware speaks telemetry protocol " + std::to_string(f.protocol_version) +
                ", the host " + std::to_string(tm::kProtocolVersion));
-        } else if (uart_.sends_config()) {
-          send_config();
         }
+        stats_.reset_causes.push_back(f.reset_cause);
         break;
       case tm::Type::kConfigAck:
         stats_.config_from_host = f.config_from_host;
         stats_.config = f.config;
         stats_.config_acked = pty_ != nullptr ? pty_->acknowledges(f) : uart_.acknowledges(f);
-        if (!stats_.config_acked) fail("firmware did not acknowledge the configuration sent");
+        // over a faulted line the Config may never arrive: the defaults are then expected
+        if (!stats_.config_acked && serial_.empty()) {
+          fail("firmware did not acknowledge the configuration sent");
+        }
         break;
       case tm::Type::kStart:
         fw_start_us_ = f.t_us;
+        fw_world_start_us_ = led_world_us_;
         last_loop_us_ = f.t_us;
         break;
       case tm::Type::kLoop:
@@ -382,6 +581,7 @@ class Harness {
   std::string error_;
   const sim::WorldModel model_;
   core::WorldDriver world_;
+  core::SerialLink serial_;  // right after the world: its one draw comes first, as natively
   FilStats stats_;
 
   // the peripherals at the firmware's pins
@@ -397,13 +597,30 @@ class Harness {
     avr_irq_notify_t fn;
     void* param;
   };
-  std::vector<Hook> hooks_;  // every notify hook registered, taken off by ~Harness
+  std::vector<Hook> hooks_;          // every notify hook registered, taken off by ~Harness
+  std::vector<avr_irq_t*> watched_;  // the output pins the models watch
   avr_irq_t* uart_in_ = nullptr;
   std::array<avr_irq_t*, ctl::kNumSensors> echo_irq_{};
 
   bool started_ = false;
   uint64_t start_cycle_ = 0, end_cycle_ = 0;
   uint32_t fw_start_us_ = 0, last_loop_us_ = 0;
+  int64_t fw_world_start_us_ = 0;  // world time of the last Start frame's run LED
+
+  // mcu faults: the events to come, the reboot under way, the fault hook's address
+  static constexpr size_t kNoFault = std::numeric_limits<size_t>::max();
+  std::deque<core::McuEvent> mcu_events_;
+  bool mcu_due_ = false;
+  bool rebooting_ = false;
+  int boots_ = 0;
+  int64_t boot_t_us_ = 0;     // world time of the last reset
+  int64_t led_world_us_ = 0;  // world time of the last run LED
+  size_t reset_fault_ = kNoFault, stall_fault_ = kNoFault;
+  uint16_t hang_addr_ = 0;
+
+  // the serial line's faults: the host's decoder behind it, bytes under way (cycle, byte)
+  tm::Decoder host_decoder_;
+  std::deque<std::pair<uint64_t, uint8_t>> up_line_, down_line_;
 
   sim::Ping ping_;  // of the echo under way
   Drive applied_drive_{};

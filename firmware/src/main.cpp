@@ -1,12 +1,16 @@
 // The robot's firmware: start-up handshake, then the chosen algorithm forever.
 //
-// At reset the firmware sends a Hello frame and waits up to kConfigTimeoutMs for a Config
+// At any reset (power-on, the RESET pin, a brown-out, the watchdog) the first code to run,
+// early_start() in .init3, brakes the wheels, keeps the reset cause (MCUSR) and turns off
+// the watchdog a watchdog reset leaves running. start() then enables the watchdog
+// (kWatchdogMs) and sends a Hello frame and waits up to kConfigTimeoutMs for a Config
 // frame on UART0 (docs/fil.md, "Telemetry"). A valid one picks the algorithm and its parameters;
 // otherwise the defaults of controller::telemetry::Config apply (arm-first, 50 cm, arm hold
 // 200 ms, base hold 500 ms, geometric mapping). It then acknowledges the configuration,
 // lights the run LED, reports Start and runs the algorithm. Opening the serial port resets
 // an Arduino, so a host that wants another configuration reopens the port.
 #include <Arduino.h>
+#include <avr/wdt.h>
 
 #include "hribench/controller/algorithms.h"
 #include "hribench/controller/telemetry.h"
@@ -17,6 +21,10 @@ namespace firmware {
 namespace {
 
 namespace tm = controller::telemetry;
+
+// MCUSR as it was at reset, read before anything else runs. In .noinit: the C runtime's
+// clearing of .bss comes after early_start() and would erase it.
+uint8_t g_reset_cause __attribute__((section(".noinit")));
 
 TelemetryLink g_link;
 MegaBoard g_board(g_link);
@@ -35,12 +43,14 @@ bool receive_config(tm::Config* config) {
         return true;
       }
     }
+    feed_watchdog();
     idle();  // the UART receive interrupt or the 1 ms Timer0 tick wakes us
   }
   return false;
 }
 
 void start() {
+  watchdog_begin();
   Serial.begin(tm::kBaud);
   g_board.begin();
 
@@ -49,6 +59,7 @@ void start() {
   hello.protocol_version = tm::kProtocolVersion;
   hello.num_algorithms = controller::kNumAlgorithms;
   hello.config_timeout_ms = tm::kConfigTimeoutMs;
+  hello.reset_cause = g_reset_cause;
   g_link.send(hello);
 
   tm::Config config;
@@ -72,6 +83,7 @@ void start() {
 }
 
 void step() {
+  feed_watchdog();
   g_algorithm->loop(g_board);
   tm::Frame f;
   f.type = tm::Type::kLoop;
@@ -80,6 +92,21 @@ void step() {
 }
 
 }  // namespace
+
+// The first code after any reset, before the C runtime sets up .data and .bss and runs the
+// constructors (it has a stack and a zero register, nothing else): stop the wheels, so
+// that a base driving when the part reset does not drive on through the start-up; keep
+// the reset cause and clear it, which a watchdog reset requires before the watchdog can
+// be turned off; then turn the watchdog off, as after a watchdog reset it stays on at its
+// shortest period (16 ms) and would reset the part again during the config window.
+extern "C" void hribench_early_start() __attribute__((naked, used, section(".init3")));
+extern "C" void hribench_early_start() {
+  stop_motors();
+  g_reset_cause = MCUSR;
+  MCUSR = 0;
+  wdt_disable();
+}
+
 }  // namespace firmware
 }  // namespace hribench
 

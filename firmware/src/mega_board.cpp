@@ -4,6 +4,7 @@
 #include <avr/interrupt.h>
 #include <avr/io.h>
 #include <avr/sleep.h>
+#include <avr/wdt.h>
 
 #include "hribench/controller/actuation.h"
 #include "hribench/firmware/pins.h"
@@ -99,6 +100,7 @@ namespace {
 void wait_echo(uint32_t start_us) {
   cli();
   for (;;) {
+    feed_watchdog();
     const uint8_t state = g_echo_state;
     if (state == kDone) break;
     const uint32_t waited_us = clock_us() - start_us;
@@ -147,7 +149,13 @@ void set_enable(uint8_t motor, uint8_t duty) {
 
 }  // namespace
 
+// zero-initialised (.bss) at every reset, so a reset always ends a stall
+extern "C" volatile uint8_t hribench_fil_hang = 0;
+
 uint32_t clock_us() {
+  // an mcu stall in firmware-in-the-loop: spin here, feeding nothing (see the declaration)
+  while (hribench_fil_hang != 0) {
+  }
   const RawClock c = read_clock();
   // ticks / 2, wrapping at 2^32 us
   return (c.hi << 15) | (c.lo >> 1);
@@ -162,6 +170,22 @@ void clock_begin() {
   TIFR5 = 0xFF;
   TIMSK5 = _BV(TOIE5);
   TCCR5B = _BV(CS51);
+}
+
+void watchdog_begin() {
+  static_assert(kWatchdogMs == 250, "kWatchdogMs must match the WDTO_ constant below");
+  wdt_enable(WDTO_250MS);
+}
+
+void feed_watchdog() {
+  wdt_reset();
+}
+
+void stop_motors() {
+  PORTC = static_cast<uint8_t>(PORTC & ~0x3F);
+  DDRC |= 0x3F;
+  PORTH |= _BV(3) | _BV(4) | _BV(5);
+  DDRH |= _BV(3) | _BV(4) | _BV(5);
 }
 
 void idle() {
@@ -211,10 +235,7 @@ void MegaBoard::begin() {
   EICRB = _BV(ISC40) | _BV(ISC50);
 
   // motors: direction inputs low, enables high (braked); Timer4 fast PWM 8 bit, clk/64
-  PORTC = static_cast<uint8_t>(PORTC & ~0x3F);
-  DDRC |= 0x3F;
-  PORTH |= _BV(3) | _BV(4) | _BV(5);
-  DDRH |= _BV(3) | _BV(4) | _BV(5);
+  stop_motors();
   TCCR4B = 0;
   TCCR4A = _BV(WGM40);
   TCCR4B = _BV(WGM42) | _BV(CS41) | _BV(CS40);
@@ -337,7 +358,10 @@ void MegaBoard::wait_ms(uint16_t ms) {
   const uint32_t total_us = static_cast<uint32_t>(ms) * 1000UL;
   // sleep while the 1 ms Timer0 tick can still wake us in time, then spin to the microsecond
   constexpr uint32_t kSpinUs = 1100;
-  while (total_us > kSpinUs && clock_us() - start_us < total_us - kSpinUs) idle();
+  while (total_us > kSpinUs && clock_us() - start_us < total_us - kSpinUs) {
+    feed_watchdog();
+    idle();
+  }
   while (clock_us() - start_us < total_us) {
   }
 }

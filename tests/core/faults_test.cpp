@@ -103,9 +103,15 @@ TEST(FaultsYaml, BadSpecsAreErrorsAtTheirLineAndColumn) {
   EXPECT_THAT(error_of("  - {target: \"sonar[1]\", type: off, from_s: 12}\n"),
               HasSubstr("f.yaml:9:45: faults[0] (sonar[1].off) starts at from_s = 12 s, not "
                         "before the run ends"));
-  // read, but not modelled yet: refused rather than run as a healthy robot
-  EXPECT_THAT(error_of("  - {target: mcu, type: reset, at_s: 2}\n"),
-              HasSubstr("f.yaml:9:14: faults[0] (mcu.reset): mcu faults are not modelled yet"));
+  EXPECT_THAT(error_of("  - {target: mcu, type: reset, at_s: 12}\n"),
+              HasSubstr("f.yaml:9:37: faults[0] (mcu.reset) starts at at_s = 12 s, not before "
+                        "the run ends"));
+  EXPECT_THAT(error_of("  - {target: mcu, type: stall, at_s: 2}\n"),
+              HasSubstr("f.yaml:9:5: missing required key 'for_ms' in a mcu stall fault"));
+  EXPECT_THAT(error_of("  - {target: serial, type: loss, prob: 1.5}\n"),
+              HasSubstr("f.yaml:9:40: prob must be <= 1, got 1.5"));
+  EXPECT_THAT(error_of("  - {target: serial, type: delay, delay_ms: -1}\n"),
+              HasSubstr("f.yaml:9:45: delay_ms must be >= 0, got -1"));
   EXPECT_THAT(error_of("  - sonar[1]\n"), HasSubstr("f.yaml:9:5: faults[0] must be a map"));
   EXPECT_THAT(error_of("  - {type: off}\n"),
               HasSubstr("f.yaml:9:5: missing required key 'target' in faults[0]"));

@@ -154,7 +154,7 @@ const char* fault_type_name(FaultType type) {
 }
 
 FaultState::FaultState(std::vector<FaultSpec> specs)
-    : specs_(std::move(specs)), active_us_(specs_.size(), 0) {
+    : specs_(std::move(specs)), active_us_(specs_.size(), 0), window_us_(specs_.size(), {1, 0}) {
   last_trigger_us_.fill(std::numeric_limits<int64_t>::min());
   last_echo_us_.fill(-1);
   for (const FaultSpec& f : specs_) {
@@ -264,9 +264,19 @@ void FaultState::apply_actuators(sim::WorldState& state) const {
   state.faults = a;
 }
 
+void FaultState::set_window_us(size_t i, int64_t from_us, int64_t until_us) {
+  window_us_[i] = {from_us, until_us};
+}
+
+bool FaultState::in_force(size_t i, int64_t t_us) const {
+  const auto& [from_us, until_us] = window_us_[i];
+  if (from_us <= until_us) return t_us >= from_us && t_us < until_us;
+  return specs_[i].active_at(t_us);
+}
+
 void FaultState::on_step(int64_t t_us, int64_t dt_us) {
   for (size_t i = 0; i < specs_.size(); ++i) {
-    if (specs_[i].active_at(t_us)) active_us_[i] += dt_us;
+    if (in_force(i, t_us)) active_us_[i] += dt_us;
   }
 }
 
@@ -278,10 +288,10 @@ std::vector<double> FaultState::active_s() const {
 
 std::string FaultState::active_names(int64_t t_us) const {
   std::string out;
-  for (const FaultSpec& f : specs_) {
-    if (!f.active_at(t_us)) continue;
+  for (size_t i = 0; i < specs_.size(); ++i) {
+    if (!in_force(i, t_us)) continue;
     if (!out.empty()) out += '+';
-    out += f.name();
+    out += specs_[i].name();
   }
   return out;
 }

@@ -243,13 +243,6 @@ void check_faults(const StrictReader& reader, const YAML::Node& faults_node,
                   const std::vector<FaultSpec>& faults, double duration_s) {
   for (size_t i = 0; i < faults.size(); ++i) {
     const FaultSpec& f = faults[i];
-    if (f.target == T::kMcu || f.target == T::kSerial) {
-      // read and checked, but no run models them yet: refuse rather than run a healthy robot
-      const YAML::Node item = faults_node.IsSequence() ? faults_node[i] : faults_node;
-      reader.fail(child(item, "target").value_or(item),
-                  fmt::format("faults[{}] ({}): {} faults are not modelled yet (docs/faults.md)", i,
-                              f.name(), fault_target_name(f.target)));
-    }
     const bool mcu = f.target == T::kMcu;
     const double start_s = mcu ? f.at_s : f.from_s;
     if (start_s < duration_s) continue;

@@ -13,28 +13,34 @@ uint32_t NativeBoard::ping_echo_us(uint8_t sensor) {
   // echo when the echo line falls, after the burst and the round trip
   const int64_t trigger_us = std::llround(world_.model().sonar.trigger_s * 1e6);
   advance(costs_.ping_setup_us + trigger_us);
+  if (down_) return 0;  // the part reset before the trigger fell: no ping
   const sim::Ping p = world_.ping(sensor);
   advance(p.duration_us - trigger_us);
+  if (down_) return 0;
   world_.set_reading(sensor, p.range_m);
   advance(p.range_m ? costs_.ping_finish_echo_us : costs_.ping_finish_us);
-  return static_cast<uint32_t>(p.echo_us);
+  return down_ ? 0 : static_cast<uint32_t>(p.echo_us);
 }
 
 void NativeBoard::set_wheels(const int8_t drive[controller::kNumWheels]) {
   advance(costs_.wheels_setup_us);
+  if (down_) return;
   world_.command_wheels(drive);
   advance(costs_.wheels_us);
 }
 
 void NativeBoard::set_arm(controller::ArmPose pose) {
   advance(costs_.arm_setup_us);
+  if (down_) return;
   const int64_t t_us = world_.now_us();
   // the firmware writes new pulse widths once per frame, servo_latch_us into it; the
   // next frame carries them and the servos know the pose when that pulse ends. A pose
   // set before an earlier one was written replaces it, as in the firmware
   const int64_t frame_us = costs_.servo_frame_us;
   const int64_t write_us = costs_.servo_latch_us;
-  const int64_t latch_us = ((t_us + frame_us - write_us) / frame_us + 1) * frame_us;
+  const int64_t latch_us =
+      ((t_us - frame_origin_us_ + frame_us - write_us) / frame_us + 1) * frame_us +
+      frame_origin_us_;
   while (!pending_.empty() && pending_.back().latch_us >= latch_us) pending_.pop_back();
   const controller::ArmPose last = pending_.empty() ? latched_ : pending_.back().pose;
   if (pose == last && pending_.empty()) {
@@ -54,7 +60,61 @@ void NativeBoard::report_state(controller::Phase /*phase*/, uint8_t /*sensor*/) 
 }
 
 void NativeBoard::advance(int64_t dt_us) {
-  const int64_t end_us = world_.now_us() + dt_us;
+  if (down_) return;  // the dead firmware's calls take no time
+  int64_t end_us = world_.now_us() + dt_us;
+  if (mcu_ != nullptr) {
+    while (const std::optional<McuEvent> e = mcu_->take_event(world_.now_us(), end_us)) {
+      advance_plain(e->t_us);
+      if (world_.finished()) return;
+      if (e->kind == McuEvent::Kind::kReset) {
+        reset_now(e->index);
+        return;
+      }
+      // a stall: the loop hangs with the outputs as they are. The firmware last fed the
+      // watchdog at the stall's start (it feeds at every wake-up of its waits), so the
+      // watchdog resets the part kWatchdogTimeoutUs later unless the hang ends first
+      if (e->stall_us >= kWatchdogTimeoutUs) {
+        advance_plain(e->t_us + kWatchdogTimeoutUs);
+        if (!world_.finished()) reset_now(e->index);
+        return;
+      }
+      advance_plain(e->t_us + e->stall_us);
+      // the call's own time ran on the clock meanwhile: a wait ends when it would have
+      end_us = std::max(end_us, world_.now_us());
+    }
+  }
+  advance_plain(end_us);
+}
+
+void NativeBoard::reset_now(size_t fault_index) {
+  // brown-out or watchdog: the pins go to inputs and the firmware's first act brakes the
+  // wheels; Timer1 stops, so a pose not yet on a pulse is lost and the arm holds
+  constexpr int8_t kStop[controller::kNumWheels] = {0, 0, 0};
+  world_.command_wheels(kStop);
+  pending_.clear();
+  down_ = true;
+  reset_us_ = world_.now_us();
+  reset_fault_ = fault_index;
+}
+
+Boot NativeBoard::reboot() {
+  const Boot b = mcu_->boot(++boots_, reset_us_);
+  const int64_t run_us = reset_us_ + b.to_run_us;
+  const size_t i = reset_fault_;
+  world_.faults().set_window_us(i, std::llround(world_.faults().specs()[i].at_s * 1e6), run_us);
+  advance_plain(run_us);
+  down_ = false;
+  // Timer1 starts with the run LED, its first frame carrying the upright pose that
+  // MegaBoard::begin wrote
+  frame_origin_us_ = run_us;
+  if (latched_ != controller::kArmUpright) {
+    const int64_t pulse_us = controller::servo_pulse_ticks(controller::kServoUprightDeg) / 2;
+    pending_.push_back({run_us, run_us + pulse_us, controller::kArmUpright});
+  }
+  return b;
+}
+
+void NativeBoard::advance_plain(int64_t end_us) {
   // a pulse that would end with the run is not seen, as in firmware-in-the-loop
   while (!pending_.empty() && pending_.front().apply_us <= end_us &&
          pending_.front().apply_us < world_.end_us()) {

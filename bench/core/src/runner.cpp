@@ -1,6 +1,9 @@
 #include "hribench/core/runner.h"
 
+#include <memory>
+
 #include "hribench/controller/algorithms.h"
+#include "hribench/core/mcu_fault.h"
 #include "hribench/core/native_board.h"
 
 namespace hribench::core {
@@ -9,16 +12,37 @@ RunOutput run_native(const Scenario& scenario, bool trace) {
   const sim::WorldModel model = scenario.world_model();
   WorldDriver world(scenario, model, trace);
   NativeBoard board(world);
-  controller::AlgorithmSet algorithms;
-  controller::Algorithm& algorithm = algorithms.get(scenario.robot.algorithm);
-  algorithm.begin(board, scenario.params());
+  McuFaults mcu(scenario, world);
+  // the firmware's globals: a reset makes them anew
+  auto algorithms = std::make_unique<controller::AlgorithmSet>();
+  controller::Algorithm* algorithm = nullptr;
+  auto start = [&](const controller::telemetry::Config& config) {
+    algorithm = &algorithms->get(config.algorithm);
+    algorithm->begin(board, config.params);
+  };
+  if (mcu.empty()) {
+    start({scenario.robot.algorithm, scenario.params()});
+  } else {
+    board.attach(mcu);
+    start(mcu.boot(0, 0).config);
+  }
   while (!world.finished()) {
     const int64_t start_us = world.now_us();
-    algorithm.loop(board);
+    algorithm->loop(board);
+    if (board.down()) {
+      // the part reset during the pass (mcu_fault.h): it never ends, and the firmware
+      // starts again from its start-up
+      const Boot b = board.reboot();
+      if (world.finished()) break;
+      algorithms = std::make_unique<controller::AlgorithmSet>();
+      start(b.config);
+      continue;
+    }
     board.advance(kFirmwareCosts.loop_us);
     // the loop's own cost keeps even a pass that neither pings nor waits from taking no
     // simulated time, so the run always ends
     static_assert(kFirmwareCosts.loop_us > 0);
+    if (board.down()) continue;
     if (!world.finished()) world.metrics().on_loop(world.now_us() - start_us);
   }
   return world.finish(scenario);

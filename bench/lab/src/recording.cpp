@@ -113,6 +113,7 @@ RecordedRun decode_recording(const std::string& bytes, const RecordingSettings& 
     if (f.type == tm::Type::kHello) {
       hello = true;
       out.stats.protocol_version = f.protocol_version;
+      out.stats.reset_causes.push_back(f.reset_cause);
       if (f.protocol_version != tm::kProtocolVersion) {
         throw RecordingError(fmt::format(
             "the robot speaks telemetry protocol {}, this hribench {}: flash this build's "
@@ -146,6 +147,7 @@ RecordedRun decode_recording(const std::string& bytes, const RecordingSettings& 
     const tm::Frame& f = frames[i];
     if (f.type == tm::Type::kHello) {
       out.stop = StopReason::kRobotReset;
+      out.stats.reset_causes.push_back(f.reset_cause);
       break;
     }
     if (!has_time(f.type)) continue;
@@ -267,6 +269,11 @@ nlohmann::ordered_json recorded_summary_json(const RecordedRun& run) {
   j["dropped_frames"] = c.dropped_frames;
   j["time_gaps"] = c.time_gaps;
   j["config_from_host"] = run.stats.config_from_host;
+  // why the robot started (and, when a reset ended the recording, why it reset)
+  j["reset_causes"] = nlohmann::json::array();
+  for (const uint8_t cause : run.stats.reset_causes) {
+    j["reset_causes"].push_back(tm::reset_cause_name(cause));
+  }
   return j;
 }
 

@@ -20,7 +20,7 @@ namespace controller {
 namespace telemetry {
 
 /// Protocol version carried in the Hello frame; bump on any incompatible change.
-constexpr uint8_t kProtocolVersion = 1;
+constexpr uint8_t kProtocolVersion = 2;  // 2: Hello carries the reset cause
 /// First byte of every frame.
 constexpr uint8_t kSync = 0xA5;
 /// Largest payload of any frame type, bytes.
@@ -33,13 +33,27 @@ constexpr uint8_t kMaxFrame = kMaxPayload + kOverhead;
 constexpr uint32_t kBaud = 115200;
 /// How long the firmware waits at start-up for a Config frame before using the defaults, ms.
 constexpr uint16_t kConfigTimeoutMs = 1000;
+/// Reset cause bits of the Hello frame: the ATmega2560's MCUSR flags, as the firmware read
+/// them before clearing them. Several can be set (a power-on reset leaves its flag until
+/// cleared, and the firmware clears them at every start).
+constexpr uint8_t kResetPowerOn = 1u << 0;   ///< PORF: power came up.
+constexpr uint8_t kResetExternal = 1u << 1;  ///< EXTRF: the RESET pin (a host opening the port).
+constexpr uint8_t kResetBrownOut = 1u << 2;  ///< BORF: the supply dipped below the BOD level.
+constexpr uint8_t kResetWatchdog = 1u << 3;  ///< WDRF: the watchdog timed out (a hung loop).
+constexpr uint8_t kResetJtag = 1u << 4;      ///< JTRF: a JTAG reset.
+
+/// The name of the reset a Hello's reset_cause reports: "watchdog", "brown-out",
+/// "external", "power-on", "jtag" (in that order of precedence, as a later cause is the
+/// one that reset the part), or "none" when no flag is set.
+const char* reset_cause_name(uint8_t reset_cause);
+
 /// Echo value in a Ping frame meaning "no echo" (the line never rose, or it stayed high
 /// for at least kNoEchoThresholdUs).
 constexpr uint16_t kEchoNone = 0xFFFF;
 
 /// Frame types. Robot-to-host types are below 0x80, host-to-robot ones above.
 enum class Type : uint8_t {
-  kHello = 0x01,      ///< Boot: protocol version, algorithm count, config timeout.
+  kHello = 0x01,      ///< Boot: protocol version, algorithm count, config timeout, reset cause.
   kConfigAck = 0x02,  ///< The configuration in force and where it came from.
   kStart = 0x03,      ///< The algorithm's begin() is called now.
   kPing = 0x04,       ///< One ping: sensor and echo time.
@@ -74,6 +88,7 @@ struct Frame {
   uint8_t protocol_version = 0;
   uint8_t num_algorithms = 0;
   uint16_t config_timeout_ms = 0;
+  uint8_t reset_cause = 0;  ///< kHello: the AVR's MCUSR at reset (kResetPowerOn, ...).
   // kConfig, kConfigAck
   Config config;
   bool config_from_host = false;  ///< kConfigAck: true when a Config frame was applied.

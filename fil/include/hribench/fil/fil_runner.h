@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "hribench/controller/telemetry.h"
 #include "hribench/core/input_error.h"
@@ -41,6 +42,14 @@ struct FilStats {
   uint32_t ping_mismatches = 0;   ///< Firmware-measured echoes more than 20 us off the model.
   uint32_t bad_triggers = 0;      ///< Trigger pulses shorter than 10 us, or while busy.
   uint32_t bad_servo_pulses = 0;  ///< Servo pulses outside 400..2600 us (ignored).
+  /// Each boot's reset cause (the Hello's MCUSR bits, controller::telemetry::kReset*), the
+  /// first the power-on.
+  std::vector<uint8_t> reset_causes;
+  uint32_t resets = 0;  ///< Resets during the run (brown-out, watchdog).
+  /// Frames the host decoded behind the faulted serial line (`serial` faults; without them
+  /// the same as frames).
+  uint32_t host_frames = 0;
+  uint32_t host_rejected_frames = 0;  ///< Frames the host lost to the line's faults.
 };
 
 /// A finished firmware-in-the-loop run.

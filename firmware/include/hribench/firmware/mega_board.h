@@ -22,6 +22,31 @@ void clock_begin();
 /// Sleeps (idle mode) until the next interrupt. Call with interrupts enabled.
 void idle();
 
+/// The watchdog period, ms: 250 (WDTO_250MS). The longest the firmware goes between two
+/// feeds when healthy is one ping without an echo, kEchoRiseTimeoutUs + kEchoFallTimeoutUs
+/// = 65 ms (waits and the config window feed it at every 1 ms Timer0 wake-up), so 250 ms
+/// leaves a factor of almost four for the watchdog oscillator's spread over supply and
+/// temperature, while a hung loop leaves the base driving for at most a quarter second
+/// (docs/faults.md). The host bench models the same period (core/mcu_fault.h).
+constexpr uint16_t kWatchdogMs = 250;
+
+/// Starts the watchdog at kWatchdogMs; from then on a loop that stops feeding it resets
+/// the part.
+void watchdog_begin();
+
+/// Feeds the watchdog. Called by every blocking Board call and each loop pass, never from
+/// an interrupt, so only a firmware that still makes progress keeps it fed.
+void feed_watchdog();
+
+/// Firmware-in-the-loop's fault hook: while the harness holds this non-zero the firmware
+/// spins in clock_us() (an `mcu stall`: a hung loop that no longer feeds the watchdog).
+/// Nothing on a real board writes it, so there it is always 0.
+extern "C" volatile uint8_t hribench_fil_hang;
+
+/// Stops the wheels at once (direction inputs low, enables high: braked), whatever state
+/// the pins were in. The first thing the firmware does after any reset.
+void stop_motors();
+
 /// Sends telemetry frames on UART0 without ever blocking: a frame that does not fit the
 /// transmit buffer is dropped and counted, and a kDropped frame reports the count later.
 class TelemetryLink {

@@ -12,6 +12,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hribench/controller/platform.h"
@@ -112,6 +113,12 @@ class FaultState {
 
   /// Adds dt_us to the active time of every fault in force at t_us (the step's start).
   void on_step(int64_t t_us, int64_t dt_us);
+  /// Sets when listed fault i (an mcu fault) is in force, [from_us, until_us), replacing
+  /// its spec's window: the time the firmware is not running its algorithm because of it,
+  /// which only the run knows (the reset's reboot ends at the run LED; a stall that the
+  /// watchdog ends lasts until the reboot after it). until_us may be open (int64 max).
+  void set_window_us(size_t i, int64_t from_us, int64_t until_us);
+
   /// Each listed fault's time in force so far, s, in list order.
   std::vector<double> active_s() const;
   /// The names of the faults in force at t_us, joined by '+' ("" with none): the trace's
@@ -121,7 +128,12 @@ class FaultState {
  private:
   std::vector<FaultSpec> specs_;
   bool has_actuator_ = false;
+  /// Whether listed fault i is in force at t_us (its spec's window, or set_window_us's).
+  bool in_force(size_t i, int64_t t_us) const;
+
   std::vector<int64_t> active_us_;
+  /// Windows set by set_window_us, us, per listed fault (from > until: none set).
+  std::vector<std::pair<int64_t, int64_t>> window_us_;
   /// The last reading each sensor gave (nullopt: no echo), for stuck.
   std::array<std::optional<double>, controller::kNumSensors> last_range_m_{};
   std::array<int64_t, controller::kNumSensors> last_echo_us_{};

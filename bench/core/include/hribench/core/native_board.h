@@ -10,6 +10,7 @@
 
 #include "hribench/controller/actuation.h"
 #include "hribench/controller/board.h"
+#include "hribench/core/mcu_fault.h"
 #include "hribench/core/world_driver.h"
 
 namespace hribench::core {
@@ -63,12 +64,28 @@ class NativeBoard final : public controller::Board {
   void set_arm(controller::ArmPose pose) override;
   void wait_ms(uint16_t ms) override { advance(int64_t{ms} * 1000); }
   void report_state(controller::Phase phase, uint8_t sensor) override;
-  bool running() override { return !world_.finished(); }
+  bool running() override { return !world_.finished() && !down_; }
 
-  /// Advances the world by dt_us, handing the servos each pose when its pulse ends.
+  /// Advances the world by dt_us, handing the servos each pose when its pulse ends. With
+  /// mcu faults attached, a reset or stall that falls in the interval acts at its time.
   void advance(int64_t dt_us);
 
+  /// Lets the run's mcu faults act on this board (`mcu` must outlive it).
+  void attach(McuFaults& mcu) { mcu_ = &mcu; }
+  /// Whether the part has reset (a brown-out, or the watchdog after a stall) and the
+  /// algorithm's pass must end: every call returns at once, without time, until reboot().
+  bool down() const { return down_; }
+  /// The firmware's start-up after the reset (mcu_fault.h): the world runs with the outputs
+  /// off until the run LED, the servo frames start again there (with the upright pose
+  /// begin() writes) and the mcu fault's window closes. Returns the boot's configuration.
+  Boot reboot();
+
  private:
+  /// Advances to end_us without asking the mcu faults.
+  void advance_plain(int64_t end_us);
+  /// The part resets now: the outputs drop, pending servo poses are lost.
+  void reset_now(size_t fault_index);
+
   struct PendingPose {
     int64_t latch_us;  ///< Frame start that latches the pose.
     int64_t apply_us;  ///< End of that frame's pulse: the servos act on it.
@@ -79,6 +96,12 @@ class NativeBoard final : public controller::Board {
   const FirmwareCosts& costs_;
   std::deque<PendingPose> pending_;
   controller::ArmPose latched_ = controller::kArmUpright;
+  McuFaults* mcu_ = nullptr;
+  bool down_ = false;
+  int boots_ = 0;                // boots after the first
+  int64_t reset_us_ = 0;         // of the last reset
+  size_t reset_fault_ = 0;       // the mcu fault that caused it
+  int64_t frame_origin_us_ = 0;  // where the servo frames start: the last run LED
 };
 
 }  // namespace hribench::core

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -56,8 +57,11 @@ struct RecordingSettings {
 
 /// What the link carried besides the run.
 struct RecordingStats {
-  StreamCounts counts;                   ///< Frames, bad frames, dropped frames, time gaps.
-  uint8_t protocol_version = 0;          ///< Of the Hello frame.
+  StreamCounts counts;           ///< Frames, bad frames, dropped frames, time gaps.
+  uint8_t protocol_version = 0;  ///< Of the Hello frame.
+  /// The reset cause (MCUSR bits, controller::telemetry::kReset*) of every Hello frame seen:
+  /// the start's, and the one of a reset that ended the recording.
+  std::vector<uint8_t> reset_causes;
   bool config_acked = false;             ///< A ConfigAck frame came before Start.
   bool config_from_host = false;         ///< It said the host's configuration is in force.
   controller::telemetry::Config config;  ///< The configuration it reported.

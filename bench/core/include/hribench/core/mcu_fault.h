@@ -1,0 +1,99 @@
+// The native model of the microcontroller's faults (`mcu` `reset` and `stall`) and of the
+// firmware's start-up (docs/faults.md): when the part resets, what its outputs do, how
+// long it takes to run the algorithm again and with which configuration. The timing is
+// the firmware's, measured on the ELF in firmware-in-the-loop (docs/timing.md), as
+// FirmwareCosts is for the loop.
+#ifndef HRIBENCH_CORE_MCU_FAULT_H_
+#define HRIBENCH_CORE_MCU_FAULT_H_
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "hribench/controller/telemetry.h"
+#include "hribench/core/scenario.h"
+#include "hribench/core/serial_fault.h"
+#include "hribench/core/world_driver.h"
+
+namespace hribench::core {
+
+/// The firmware's start-up from a reset to its run LED, us (measured in firmware-in-the-
+/// loop: docs/timing.md).
+struct BootTiming {
+  /// From the reset to the opening of the config window (Hello queued): the C runtime,
+  /// Serial.begin, MegaBoard::begin.
+  int64_t to_window_us = 197;
+  /// From the window's opening to a Config decoded, when the host answers the Hello at
+  /// once: the Hello's 9 bytes out and the Config's bytes in at 115200 baud.
+  int64_t config_us = 2429;
+  /// The config window, us: controller::telemetry::kConfigTimeoutMs.
+  int64_t window_us = int64_t{controller::telemetry::kConfigTimeoutMs} * 1000;
+  /// Past the window's end when no Config came: the firmware sees the time up at its next
+  /// wake-up (the 1 ms Timer0 tick), on average half a tick late.
+  int64_t window_late_us = 512;
+  /// From the configuration decided to the run LED: the ConfigAck queued.
+  int64_t to_run_us = 129;
+};
+
+/// The shipped firmware's start-up, as measured.
+constexpr BootTiming kBootTiming{};
+
+/// The watchdog's timeout, us: WDTO_250MS is 32768 cycles of the 128 kHz watchdog
+/// oscillator, 256 ms (firmware::kWatchdogMs; simavr times it the same way).
+constexpr int64_t kWatchdogTimeoutUs = 256'000;
+
+/// How one boot of the firmware turns out.
+struct Boot {
+  controller::telemetry::Config config;  ///< What it runs.
+  bool config_from_host = false;         ///< From the host's Config, else its defaults.
+  int64_t to_run_us = 0;                 ///< From the reset to the run LED, us.
+};
+
+/// An mcu fault that acts now.
+struct McuEvent {
+  enum class Kind : uint8_t {
+    kReset,  ///< A brown-out reset: the outputs drop and the firmware reboots.
+    kStall,  ///< The loop hangs for stall_us, or until the watchdog resets the part.
+  };
+  Kind kind = Kind::kReset;
+  int64_t t_us = 0;      ///< When, run time.
+  size_t index = 0;      ///< The fault's place in the scenario's faults list.
+  int64_t stall_us = 0;  ///< kStall: for_ms, us.
+};
+
+/// One run's mcu and serial faults, natively: the events in time order and each boot's
+/// outcome. Native board and runner (native_board.h, runner.h) consult it.
+class McuFaults {
+ public:
+  /// The scenario's mcu and serial faults; draws from world.state().rng only when the run
+  /// has serial faults (SerialLink).
+  McuFaults(const Scenario& scenario, WorldDriver& world, const BootTiming& timing = kBootTiming);
+
+  /// Whether the run has no mcu and no serial fault (then nothing here changes a run).
+  bool empty() const { return events_.empty() && serial_.empty(); }
+
+  /// The first event at or after from_us and before until_us, taken off the list.
+  std::optional<McuEvent> take_event(int64_t from_us, int64_t until_us);
+
+  /// Boot number `boot` (0 at power-on, before run time 0) after a reset at run time
+  /// reset_us: the start-up exchange over the faulted line decides the configuration and
+  /// the time to the run LED.
+  Boot boot(int boot, int64_t reset_us);
+
+  const BootTiming& timing() const { return timing_; }
+
+ private:
+  controller::telemetry::Config wanted_;
+  BootTiming timing_;
+  SerialLink serial_;
+  std::vector<McuEvent> events_;  // in time order
+};
+
+/// Bytes on the wire of a Hello frame and of the Config frame carrying `config`.
+int hello_frame_bytes();
+/// See hello_frame_bytes.
+int config_frame_bytes(const controller::telemetry::Config& config);
+
+}  // namespace hribench::core
+
+#endif  // HRIBENCH_CORE_MCU_FAULT_H_
