@@ -104,7 +104,7 @@ TEST(FaultsYaml, BadSpecsAreErrorsAtTheirLineAndColumn) {
               HasSubstr("f.yaml:9:45: faults[0] (sonar[1].off) starts at from_s = 12 s, not "
                         "before the run ends"));
   EXPECT_THAT(error_of("  - {target: mcu, type: reset, at_s: 12}\n"),
-              HasSubstr("f.yaml:9:37: faults[0] (mcu.reset) starts at at_s = 12 s, not before "
+              HasSubstr("f.yaml:9:38: faults[0] (mcu.reset) starts at at_s = 12 s, not before "
                         "the run ends"));
   EXPECT_THAT(error_of("  - {target: mcu, type: stall, at_s: 2}\n"),
               HasSubstr("f.yaml:9:5: missing required key 'for_ms' in a mcu stall fault"));
