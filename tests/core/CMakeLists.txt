@@ -18,3 +18,4 @@ hribench_test(robot_params_test robot_params_test.cpp)
 hribench_test(step_fidelity_test step_fidelity_test.cpp SLOW_CASES
   "StepFidelity.TwoHundredRandomScriptedScenarios")
 hribench_test(scenario_fit_test scenario_fit_test.cpp)
+hribench_test(mcu_fault_test mcu_fault_test.cpp)
