@@ -150,7 +150,9 @@ void set_enable(uint8_t motor, uint8_t duty) {
 }  // namespace
 
 // zero-initialised (.bss) at every reset, so a reset always ends a stall
-extern "C" volatile uint8_t hribench_fil_hang = 0;
+extern "C" {
+volatile uint8_t hribench_fil_hang = 0;
+}
 
 uint32_t clock_us() {
   // an mcu stall in firmware-in-the-loop: spin here, feeding nothing (see the declaration)

@@ -104,7 +104,9 @@ TEST(McuStall, AShortHangDelaysTheLoopWithoutAReset) {
   const RunOutput out = run_native(s, false);
   for (const ActuatorEvent& e : out.events) {
     // no reset: the base is never stopped in the hang's aftermath by a reboot
-    if (e.t_us >= 2'500'000 && e.t_us < 2'600'000) EXPECT_FALSE(stopped(e));
+    if (e.t_us >= 2'500'000 && e.t_us < 2'600'000) {
+      EXPECT_FALSE(stopped(e));
+    }
   }
   EXPECT_NEAR(out.fault_active_s[0], 0.1, 1e-6);
 }
@@ -157,7 +159,7 @@ TEST(SerialFaults, TheStartUpExchangeDecidesTheConfigAndTheRebootTime) {
   delay.delay_ms = 600;
   b = boot_with({delay});
   EXPECT_FALSE(b.config_from_host);
-  EXPECT_EQ(b.config, controller::telemetry::Config());
+  EXPECT_EQ(b.config, controller::telemetry::default_config());
   EXPECT_EQ(b.to_run_us, kBootNoConfigUs);
   // a loss window that ended before the reset changes nothing
   FaultSpec loss;

@@ -69,7 +69,8 @@ TEST(FilMcuReset, ARealResetMidApproachStopsTheBaseAndTheAlgorithmRestarts) {
     EXPECT_EQ(fil.stats.reset_causes[0], tm::kResetPowerOn);
     EXPECT_EQ(fil.stats.reset_causes[1], tm::kResetBrownOut);
     // the base's command is zero within 1 ms of the reset, and the reboot took the
-    // start-up's time (about 2.8 ms)
+    // start-up's time (about 4.5 ms: protocol 2's Config and ConfigAck carry four parameter
+    // pairs each)
     bool stopped = false;
     for (const core::ActuatorEvent& e : fil.run.events) {
       if (e.t_us >= 2'500'000 && e.kind == core::ActuatorEvent::Kind::kBase) {
@@ -80,7 +81,7 @@ TEST(FilMcuReset, ARealResetMidApproachStopsTheBaseAndTheAlgorithmRestarts) {
       }
     }
     EXPECT_TRUE(stopped);
-    EXPECT_NEAR(fil.run.fault_active_s[0], 2.8e-3, 0.5e-3);
+    EXPECT_NEAR(fil.run.fault_active_s[0], 4.54e-3, 0.5e-3);
     EXPECT_TRUE(fil.stats.config_from_host);
   }
 }
@@ -114,7 +115,7 @@ TEST(FilSerialFaults, ALostConfigLeavesTheFirmwareOnItsDefaults) {
       approach("[{target: serial, type: loss, prob: 1}]", controller::AlgorithmId::kBaseFirst);
   const FilOutput fil = run_fil(s, HRIBENCH_FIRMWARE_ELF, {.trace = false});
   EXPECT_FALSE(fil.stats.config_from_host);
-  EXPECT_EQ(fil.stats.config, tm::Config());
+  EXPECT_EQ(fil.stats.config, tm::default_config());
   EXPECT_EQ(fil.stats.host_frames, 0u);
   // the bench's own tap still saw every frame
   EXPECT_GT(fil.stats.frames, 100u);

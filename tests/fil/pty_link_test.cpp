@@ -2,6 +2,8 @@
 // sends, the program closing the port. The test plays the program (hribench record).
 #include "hribench/fil/pty_link.h"
 
+#include "hribench/controller/algorithms.h"
+
 #include <chrono>
 #include <thread>
 
@@ -40,6 +42,7 @@ TEST(PtyLink, WaitsForTheOpenThenCarriesBytesBothWays) {
   tm::Frame config;
   config.type = tm::Type::kConfig;
   config.config.algorithm = controller::AlgorithmId::kBaseFirst;
+  config.config.params = controller::algorithm_defaults(controller::AlgorithmId::kBaseFirst);
   uint8_t wire[tm::kMaxFrame];
   const uint8_t n = tm::encode(config, wire);
   ASSERT_EQ(::write(fd, wire, n), n);

@@ -79,7 +79,7 @@ Boot McuFaults::boot(int boot, int64_t reset_us) {
   const int64_t decoded_us = timing_.config_us + up_us + down_us;
   Boot out;
   out.config_from_host = arrived && decoded_us < timing_.window_us;
-  out.config = out.config_from_host ? wanted_ : tm::Config();
+  out.config = out.config_from_host ? wanted_ : tm::default_config();
   out.to_run_us = timing_.to_window_us +
                   (out.config_from_host ? decoded_us : timing_.window_us + timing_.window_late_us) +
                   timing_.to_run_us;

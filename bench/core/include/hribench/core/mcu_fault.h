@@ -24,15 +24,17 @@ struct BootTiming {
   /// Serial.begin, MegaBoard::begin.
   int64_t to_window_us = 197;
   /// From the window's opening to a Config decoded, when the host answers the Hello at
-  /// once: the Hello's 9 bytes out and the Config's bytes in at 115200 baud.
-  int64_t config_us = 2429;
+  /// once: the Hello's 9 bytes out and the Config's 26 bytes (four parameter pairs, protocol
+  /// 2) in at 115200 baud, 3038 us, plus 606 us of decoding measured with protocol 1.
+  int64_t config_us = 3644;
   /// The config window, us: controller::telemetry::kConfigTimeoutMs.
   int64_t window_us = int64_t{controller::telemetry::kConfigTimeoutMs} * 1000;
   /// Past the window's end when no Config came: the firmware sees the time up at its next
   /// wake-up (the 1 ms Timer0 tick), on average half a tick late.
   int64_t window_late_us = 512;
-  /// From the configuration decided to the run LED: the ConfigAck queued.
-  int64_t to_run_us = 129;
+  /// From the configuration decided to the run LED: the ConfigAck (27 bytes) queued; the
+  /// rest of the 4539 us measured in firmware-in-the-loop with protocol 2.
+  int64_t to_run_us = 698;
 };
 
 /// The shipped firmware's start-up, as measured.
