@@ -8,11 +8,13 @@
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include "hribench/sweep/expansion.h"
 #include "hribench/sweep/merge.h"
 #include "hribench/sweep/results.h"
 #include "hribench/sweep/runner.h"
+#include "hribench/sweep/spec.h"
 #include "test_support.h"
 
 namespace fs = std::filesystem;
@@ -165,6 +167,41 @@ TEST_F(SweepRun, ADirectoryOfAnotherSweepOrShardIsRefused) {
   run("x", 1, Shard{1, 2});
   EXPECT_THROW(run("x", 1, Shard{2, 2}), ResultsError);
   EXPECT_THROW(run("x", 1), ResultsError);
+}
+
+// A grid of lists (here faults) is a categorical axis: each group gets one tick, at its
+// centre, named by the list's values, not by the flow YAML results.csv holds (whose
+// quotes ended gnuplot's label string) and not once per algorithm.
+TEST(SweepFigures, AGridOfListsIsLabelledOnceByItsValues) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("hribench-sweep-figures-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const Sweep sweep = parse_sweep(YAML::Load("name: labels\n"
+                                             "algorithms: [arm-first, base-first]\n"
+                                             "scenario:\n"
+                                             "  name: labels\n"
+                                             "  duration_s: 1\n"
+                                             "  robot: {start: [0, 0], algorithm: arm-first}\n"
+                                             "  humans: [{start: [2, 0]}]\n"
+                                             "vary:\n"
+                                             "  faults:\n"
+                                             "    grid:\n"
+                                             "      - []\n"
+                                             "      - [{target: \"sonar[1]\", type: off}]\n"
+                                             "      - [{target: \"servo[1]\", type: jam},\n"
+                                             "         {target: \"servo[2]\", type: jam}]\n"),
+                                  "labels.yaml", ".");
+  SweepOptions o;
+  o.out_dir = dir;
+  o.jobs = 1;
+  run_sweep(sweep, expand_sweep(sweep), o);
+  const std::string gp = read(dir / "figures/min_clearance_m-vs-faults.gp");
+  EXPECT_NE(gp.find("set xtics (\"none\" 0, \"sonar[1] off\" 1, "
+                    "\"servo[1] jam + servo[2] jam\" 2) rotate by -20"),
+            std::string::npos)
+      << gp;
+  EXPECT_EQ(gp.find("xtic("), std::string::npos) << gp;
+  fs::remove_all(dir);
 }
 
 }  // namespace

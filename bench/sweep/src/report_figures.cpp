@@ -71,6 +71,28 @@ std::string unit_of(const std::string& path) {
   return "";
 }
 
+/// A short tick label for a grid value that is not a scalar (a list of faults, a person):
+/// the leaf values in order, a map's joined by spaces and a list's items by " + ", and
+/// "none" for an empty one, e.g. [{target: "sonar[1]", type: off}] -> "sonar[1] off". The
+/// flow YAML that results.csv holds is unreadable under a tick, and its quotes would end
+/// gnuplot's label string.
+std::string tick_label(const YAML::Node& node) {
+  if (node.IsScalar()) {
+    std::string out = node.Scalar();
+    out.erase(std::remove(out.begin(), out.end(), '"'), out.end());
+    return out;
+  }
+  std::string out;
+  const char* sep = node.IsSequence() ? " + " : " ";
+  for (const auto& item : node) {
+    const std::string part = tick_label(node.IsMap() ? item.second : item);
+    if (part.empty() || part == "none") continue;
+    if (!out.empty()) out += sep;
+    out += part;
+  }
+  return out.empty() ? "none" : out;
+}
+
 /// The x positions and labels a figure groups runs by, for vary entry j.
 struct Axis {
   bool usable = false;
@@ -91,7 +113,7 @@ Axis axis_for(const Sweep& sweep, size_t j) {
       const auto d = v.grid[g].IsScalar() ? parse_double(label) : std::nullopt;
       if (!d) a.numeric = false;
       a.x.push_back(d ? *d : static_cast<double>(g));
-      a.labels.push_back(label);
+      a.labels.push_back(v.grid[g].IsScalar() ? label : tick_label(v.grid[g]));
     }
     if (!a.numeric) {
       for (size_t g = 0; g < a.x.size(); ++g) a.x[g] = static_cast<double>(g);
@@ -180,16 +202,26 @@ std::string draw_metric_figure(const std::filesystem::path& dir, const Sweep& sw
   body += fmt::format("set xrange [{}:{}]\n", shortest_cell(std::min(lo, hi) - pad),
                       shortest_cell(std::max(lo, hi) + pad));
   body += "set offsets 0, 0, graph 0.05, graph 0.05\n";
-  if (!axis.numeric) body += "set xtics rotate by -20\n";
+  if (!axis.numeric) {
+    // the ticks once, at the groups' centres: one xtic() per series drew every label once
+    // per algorithm, each at its series' offset
+    body += "set xtics (";
+    for (size_t g = 0; g < groups; ++g) {
+      std::string label = axis.labels[g];
+      label.erase(std::remove(label.begin(), label.end(), '"'), label.end());
+      body += fmt::format("{}\"{}\" {}", g ? ", " : "", label, shortest_cell(axis.x[g]));
+    }
+    body += ") rotate by -20\n";
+  }
   body += "plot ";
   for (size_t a = 0; a < algs; ++a) {
     const size_t c = 3 + 4 * a;
     const double off = (static_cast<double>(a) - 0.5 * static_cast<double>(algs - 1)) * dx;
     body += fmt::format(
-        "{}'{}.dat' using ($1{:+}):{}:{}:{}{} with yerrorlines lw 2 pt {} ps 1.2 "
+        "{}'{}.dat' using ($1{:+}):{}:{}:{} with yerrorlines lw 2 pt {} ps 1.2 "
         "title '{}'",
-        a ? ", \\\n     " : "", stem, off, c, c + 1, c + 2, axis.numeric ? "" : ":xtic(2)",
-        7 + 2 * static_cast<int>(a), controller::algorithm_name(sweep.algorithms[a]));
+        a ? ", \\\n     " : "", stem, off, c, c + 1, c + 2, 7 + 2 * static_cast<int>(a),
+        controller::algorithm_name(sweep.algorithms[a]));
   }
   body += "\n";
   plot::draw_figure(fig_dir / stem, body);
