@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 #include <string_view>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -14,6 +15,7 @@
 #include "hribench/core/version.h"
 #include "hribench/search/space.h"
 #include "hribench/sweep/results.h"
+#include "hribench/sweep/study_header.h"
 
 namespace hribench::search {
 namespace {
@@ -169,59 +171,13 @@ Search parse_search(const YAML::Node& root, const std::string& source,
   if (!root.IsMap()) r.fail(root, fmt::format("a search must be a map, got {}", describe(root)));
   const YamlEntries e = r.entries({root, root, kSearchWhat}, kSearchWhat, kSearchKeys);
 
-  const YamlEntry* name = e.find("name");
-  if (name == nullptr) r.fail_missing(e, "name", kSearchWhat);
-  s.name = r.scalar(name->value, "a string");
-  r.check_name(name->value.where(), s.name);
-
-  const YamlEntry* base = e.find("base");
-  const YamlEntry* inline_scenario = e.find("scenario");
-  if ((base != nullptr) == (inline_scenario != nullptr)) {
-    r.fail(base != nullptr ? base->value.where() : root,
-           "give the base scenario as exactly one of `base: FILE` or `scenario: {...}`");
-  }
-  if (base != nullptr) {
-    s.base = r.scalar(base->value, "a scenario file name");
-    const std::filesystem::path file = base_dir / s.base;
-    if (!std::filesystem::is_regular_file(file)) {
-      r.fail(base->value.where(),
-             fmt::format("base scenario '{}' not found (looked for {})", s.base, file.string()));
-    }
-    s.scenario = core::load_scenario_file(file.string());
-  } else {
-    const YamlValue& v = inline_scenario->value;
-    if (!v.node.IsMap()) {
-      r.fail(v.where(), fmt::format("scenario must be a map, got {}", describe(v.node)));
-    }
-    s.scenario = core::parse_scenario(v.node, source);
-    if (const YamlEntry* expanded = e.find("expanded"); expanded != nullptr) {
-      const YAML::Node& x = expanded->value.node;
-      if (x.IsMap() && x["base"].IsDefined() && x["base"].IsScalar()) s.base = x["base"].Scalar();
-    }
-  }
-  s.scenario_node = core::scenario_to_yaml(s.scenario);
-
-  if (const YamlEntry* a = e.find("algorithms"); a != nullptr) {
-    const YAML::Node& list = a->value.node;
-    if (!list.IsSequence() || list.size() == 0) {
-      r.fail(a->value.where(),
-             fmt::format("algorithms must be a non-empty list of algorithm names, got {}",
-                         describe(list)));
-    }
-    for (size_t i = 0; i < list.size(); ++i) {
-      const YAML::Node item = list[i];
-      const controller::AlgorithmId id =
-          r.algorithm({item, item, fmt::format("algorithms[{}]", i)});
-      if (std::find(s.algorithms.begin(), s.algorithms.end(), id) != s.algorithms.end()) {
-        r.fail(item, fmt::format("algorithm '{}' is listed twice", item.Scalar()));
-      }
-      s.algorithms.push_back(id);
-    }
-  } else {
-    s.algorithms.push_back(s.scenario.robot.algorithm);
-  }
-
-  if (const YamlEntry* v = e.find("seed"); v != nullptr) s.seed = r.count(v->value);
+  sweep::StudyHeader head = sweep::read_study_header(r, e, root, source, base_dir, kSearchWhat);
+  s.name = std::move(head.name);
+  s.base = std::move(head.base);
+  s.scenario = std::move(head.scenario);
+  s.scenario_node = std::move(head.scenario_node);
+  s.algorithms = std::move(head.algorithms);
+  s.seed = head.seed;
   if (const YamlEntry* v = e.find("budget"); v != nullptr) {
     s.budget = r.count(v->value, 1, kMaxBudget);
   }

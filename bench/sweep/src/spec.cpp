@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <optional>
 #include <string_view>
+#include <utility>
 
 #include <fmt/format.h>
 
 #include "hribench/core/scenario_yaml.h"
 #include "hribench/core/strict_yaml.h"
 #include "hribench/sweep/scenario_path.h"
+#include "hribench/sweep/study_header.h"
 
 namespace hribench::sweep {
 namespace {
@@ -220,60 +222,13 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
   if (!root.IsMap()) r.fail(root, fmt::format("a sweep must be a map, got {}", describe(root)));
   const YamlEntries e = r.entries({root, root, kSweepWhat}, kSweepWhat, kSweepKeys);
 
-  const YamlEntry* name = e.find("name");
-  if (name == nullptr) r.fail_missing(e, "name", kSweepWhat);
-  sw.name = r.scalar(name->value, "a string");
-  r.check_name(name->value.where(), sw.name);
-
-  // the base scenario: a file, or inline
-  const YamlEntry* base = e.find("base");
-  const YamlEntry* inline_scenario = e.find("scenario");
-  if ((base != nullptr) == (inline_scenario != nullptr)) {
-    r.fail(base != nullptr ? base->value.where() : root,
-           "give the base scenario as exactly one of `base: FILE` or `scenario: {...}`");
-  }
-  if (base != nullptr) {
-    sw.base = r.scalar(base->value, "a scenario file name");
-    const std::filesystem::path file = base_dir / sw.base;
-    if (!std::filesystem::is_regular_file(file)) {
-      r.fail(base->value.where(),
-             fmt::format("base scenario '{}' not found (looked for {})", sw.base, file.string()));
-    }
-    sw.scenario = core::load_scenario_file(file.string());
-  } else {
-    const core::YamlValue& inline_value = inline_scenario->value;
-    if (!inline_value.node.IsMap()) {
-      r.fail(inline_value.where(),
-             fmt::format("scenario must be a map, got {}", describe(inline_value.node)));
-    }
-    sw.scenario = core::parse_scenario(inline_value.node, source);
-    if (const YamlEntry* expanded = e.find("expanded"); expanded != nullptr) {
-      // a missing key gives an invalid node, on which only IsDefined() is safe
-      const YAML::Node& x = expanded->value.node;
-      if (x.IsMap() && x["base"].IsDefined() && x["base"].IsScalar()) sw.base = x["base"].Scalar();
-    }
-  }
-  sw.scenario_node = core::scenario_to_yaml(sw.scenario);
-
-  if (const YamlEntry* a = e.find("algorithms"); a != nullptr) {
-    const YAML::Node& list = a->value.node;
-    if (!list.IsSequence() || list.size() == 0) {
-      r.fail(a->value.where(),
-             fmt::format("algorithms must be a non-empty list of algorithm names, got {}",
-                         describe(list)));
-    }
-    for (size_t i = 0; i < list.size(); ++i) {
-      const YAML::Node item = list[i];
-      const controller::AlgorithmId id =
-          r.algorithm({item, item, fmt::format("algorithms[{}]", i)});
-      if (std::find(sw.algorithms.begin(), sw.algorithms.end(), id) != sw.algorithms.end()) {
-        r.fail(item, fmt::format("algorithm '{}' is listed twice", item.Scalar()));
-      }
-      sw.algorithms.push_back(id);
-    }
-  } else {
-    sw.algorithms.push_back(sw.scenario.robot.algorithm);
-  }
+  StudyHeader head = read_study_header(r, e, root, source, base_dir, kSweepWhat);
+  sw.name = std::move(head.name);
+  sw.base = std::move(head.base);
+  sw.scenario = std::move(head.scenario);
+  sw.scenario_node = std::move(head.scenario_node);
+  sw.algorithms = std::move(head.algorithms);
+  sw.seed = head.seed;
 
   if (const YamlEntry* b = e.find("baseline"); b != nullptr) {
     const controller::AlgorithmId id = r.algorithm(b->value);
@@ -293,7 +248,6 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
   if (const YamlEntry* n = e.find("runs_per_point"); n != nullptr) {
     sw.runs_per_point = static_cast<int>(r.count(n->value, 1, kMaxRunsPerPoint));
   }
-  if (const YamlEntry* s = e.find("seed"); s != nullptr) sw.seed = r.count(s->value);
 
   if (const YamlEntry* vary = e.find("vary"); vary != nullptr && !vary->value.node.IsNull()) {
     const YAML::Node& map = vary->value.node;
