@@ -2,7 +2,6 @@
 #include "hribench/search/runner.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -15,12 +14,11 @@
 #include <mutex>
 #include <thread>
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include "hribench/core/runner.h"
 #include "hribench/core/strict_yaml.h"
+#include "hribench/io/append_file.h"
 #include "hribench/io/files.h"
 #include "hribench/search/cem.h"
 #include "hribench/sweep/results.h"
@@ -422,28 +420,17 @@ SearchOutcome run_search(const Search& search, const SearchOptions& options) {
   }
   if (fresh) io::write_file_atomic(runs, header_line(search), io::Durability::kSynced);
 
-  const int fd = ::open(runs.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  if (fd < 0) {
-    throw std::runtime_error(
-        fmt::format("cannot append to {}: {}", runs.string(), strerror(errno)));
-  }
+  io::AppendFile file(runs);  // synced and closed also when a run throws
   const auto start = Clock::now();
   Engine engine(
       search, out.jobs, options.stop, options.stop_after_runs, known, runs.string(),
       [&](size_t a, int method, size_t index, const Case& c) {
         // one write(2) per complete row: a killed process never leaves half of one
-        io::write_all(fd, row_line(search, a, method, index, c), runs);
+        file.append(row_line(search, a, method, index, c));
       },
-      [&] { ::fdatasync(fd); }, options.progress);
-  try {
-    out.complete = engine.run(out);
-  } catch (...) {
-    ::fdatasync(fd);
-    ::close(fd);
-    throw;
-  }
-  ::fdatasync(fd);
-  ::close(fd);
+      [&] { file.sync(); }, options.progress);
+  out.complete = engine.run(out);
+  file.close();
   out.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   out.ran = engine.ran();
   out.resumed = engine.resumed();

@@ -2,20 +2,17 @@
 #include "hribench/sweep/runner.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
-#include <cstring>
 #include <exception>
 #include <mutex>
 #include <thread>
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include "hribench/core/runner.h"
+#include "hribench/io/append_file.h"
 #include "hribench/io/files.h"
 #include "hribench/sweep/report.h"
 
@@ -196,48 +193,37 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::vector<Replicate>& replica
   }
 
   if (!todo.empty()) {
-    const int fd = ::open(results.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-    if (fd < 0) {
-      throw std::runtime_error(
-          fmt::format("cannot append to {}: {}", results.string(), strerror(errno)));
-    }
+    io::AppendFile out(results);  // synced and closed also when a run throws
     const auto start = Clock::now();
     auto last_sync = start;
     bool printed = false;
     Pool pool(sweep, replicates, todo, options.stop);
-    try {
-      pool.run(
-          outcome.jobs,
-          [&](ResultRow row) {
-            // one write(2) per complete row: a killed process never leaves half of one
-            io::write_all(fd, result_csv_line(sweep, row), results);
-            rows.push_back(std::move(row));
-          },
-          [&](size_t n) {
-            const auto now = Clock::now();
-            if (now - last_sync > std::chrono::seconds(1)) {
-              ::fdatasync(fd);
-              last_sync = now;
-            }
-            if (!options.progress) return;
-            const double t = std::chrono::duration<double>(now - start).count();
-            const double rate = t > 0.0 ? static_cast<double>(n) / t : 0.0;
-            const size_t total_done = outcome.resumed + n;
-            const double eta = rate > 0.0 ? static_cast<double>(todo.size() - n) / rate : -1.0;
-            std::fprintf(stderr, "\r%zu/%zu runs (%.0f%%), %.0f runs/s, ETA %s   ", total_done,
-                         ids.size(),
-                         100.0 * static_cast<double>(total_done) /
-                             static_cast<double>(std::max<size_t>(ids.size(), 1)),
-                         rate, format_eta(eta).c_str());
-            printed = true;
-          });
-    } catch (...) {
-      ::fdatasync(fd);
-      ::close(fd);
-      throw;
-    }
-    ::fdatasync(fd);
-    ::close(fd);
+    pool.run(
+        outcome.jobs,
+        [&](ResultRow row) {
+          // one write(2) per complete row: a killed process never leaves half of one
+          out.append(result_csv_line(sweep, row));
+          rows.push_back(std::move(row));
+        },
+        [&](size_t n) {
+          const auto now = Clock::now();
+          if (now - last_sync > std::chrono::seconds(1)) {
+            out.sync();
+            last_sync = now;
+          }
+          if (!options.progress) return;
+          const double t = std::chrono::duration<double>(now - start).count();
+          const double rate = t > 0.0 ? static_cast<double>(n) / t : 0.0;
+          const size_t total_done = outcome.resumed + n;
+          const double eta = rate > 0.0 ? static_cast<double>(todo.size() - n) / rate : -1.0;
+          std::fprintf(stderr, "\r%zu/%zu runs (%.0f%%), %.0f runs/s, ETA %s   ", total_done,
+                       ids.size(),
+                       100.0 * static_cast<double>(total_done) /
+                           static_cast<double>(std::max<size_t>(ids.size(), 1)),
+                       rate, format_eta(eta).c_str());
+          printed = true;
+        });
+    out.close();
     if (printed) std::fprintf(stderr, "\n");
     outcome.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
     outcome.ran = rows.size() - outcome.resumed;
