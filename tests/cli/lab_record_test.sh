@@ -37,18 +37,27 @@ PY
 
 }
 
-for alg in arm-first base-first; do
-  d=$work/$alg
-  mkdir -p "$d"
-  "$exe" fil "$elf" "$scenario" --algorithm "$alg" --pty --out "$d/fil" >"$d/fil.out" 2>"$d/fil.err" &
+# starts `hribench fil --pty` on the scenario with its run directory under DIR, under the
+# algorithm ALG (the scenario's own when none is given), and waits for the path of its
+# pseudo-terminal, the first line fil prints; sets fil_pid and pty
+start_fil_pty() {
+  local d=$1
+  local alg_args=()
+  if [ $# -ge 2 ]; then alg_args=(--algorithm "$2"); fi
+  "$exe" fil "$elf" "$scenario" "${alg_args[@]}" --pty --out "$d/fil" >"$d/fil.out" 2>"$d/fil.err" &
   fil_pid=$!
-  # the pty's path is the first line fil prints
   for _ in $(seq 100); do
     [ -s "$d/fil.out" ] && break
     sleep 0.1
   done
   pty=$(head -n1 "$d/fil.out")
   [[ $pty == /dev/* ]] || fail "fil --pty printed no pty path: $(cat "$d/fil.out" "$d/fil.err")"
+}
+
+for alg in arm-first base-first; do
+  d=$work/$alg
+  mkdir -p "$d"
+  start_fil_pty "$d" "$alg"
   "$exe" record "$pty" "$scenario" --algorithm "$alg" --out "$d/rec" >"$d/rec.out" 2>&1 ||
     fail "record from $pty: $(cat "$d/rec.out")"
   wait "$fil_pid" || fail "fil --pty: $(cat "$d/fil.err")"
@@ -163,14 +172,7 @@ echo "figures: ok"
 # while it is made has the FIL run's clearance metrics
 d=$work/live-track
 mkdir -p "$d"
-"$exe" fil "$elf" "$scenario" --algorithm arm-first --pty --out "$d/fil" >"$d/fil.out" 2>"$d/fil.err" &
-fil_pid=$!
-for _ in $(seq 100); do
-  [ -s "$d/fil.out" ] && break
-  sleep 0.1
-done
-pty=$(head -n1 "$d/fil.out")
-[[ $pty == /dev/* ]] || fail "fil --pty printed no pty path: $(cat "$d/fil.out" "$d/fil.err")"
+start_fil_pty "$d" arm-first
 "$exe" record "$pty" "$scenario" --algorithm arm-first --track "$work/arm-first/track.csv" \
   --out "$d/rec" >"$d/rec.out" 2>&1 || fail "record --track from $pty: $(cat "$d/rec.out")"
 wait "$fil_pid" || fail "fil --pty: $(cat "$d/fil.err")"
@@ -182,13 +184,7 @@ echo "record --track: ok"
 for ending in interrupted vanished; do
   d=$work/$ending
   mkdir -p "$d"
-  "$exe" fil "$elf" "$scenario" --pty --out "$d/fil" >"$d/fil.out" 2>"$d/fil.err" &
-  fil_pid=$!
-  for _ in $(seq 100); do
-    [ -s "$d/fil.out" ] && break
-    sleep 0.1
-  done
-  pty=$(head -n1 "$d/fil.out")
+  start_fil_pty "$d"
   "$exe" record "$pty" "$scenario" --duration 600 --out "$d/rec" >"$d/rec.out" 2>&1 &
   rec_pid=$!
   for _ in $(seq 100); do
