@@ -27,6 +27,24 @@ bool stopped(const ActuatorEvent& e) {
          e.drive[2] == 0;
 }
 
+/// The serial line losing each byte with probability `prob`, over the whole run.
+FaultSpec serial_loss(double prob) {
+  FaultSpec f;
+  f.target = FaultTarget::kSerial;
+  f.type = FaultType::kLoss;
+  f.prob = prob;
+  return f;
+}
+
+/// The serial line delaying each byte by `delay_ms` each way, over the whole run.
+FaultSpec serial_delay(double delay_ms) {
+  FaultSpec f;
+  f.target = FaultTarget::kSerial;
+  f.type = FaultType::kDelay;
+  f.delay_ms = delay_ms;
+  return f;
+}
+
 // the start-up with a host that answers at once, and without a Config
 constexpr int64_t kBootUs =
     kBootTiming.to_window_us + kBootTiming.config_us + kBootTiming.to_run_us;
@@ -118,11 +136,7 @@ TEST(SerialFaults, ARobotThatNeverGotItsConfigRunsTheDefaults) {
   s.faults.clear();
   s.robot.algorithm = controller::AlgorithmId::kBaseFirst;
   const RunOutput asked = run_native(s, false);
-  FaultSpec loss;
-  loss.target = FaultTarget::kSerial;
-  loss.type = FaultType::kLoss;
-  loss.prob = 1.0;
-  s.faults = {loss};
+  s.faults = {serial_loss(1.0)};
   const RunOutput lost = run_native(s, false);
   Scenario defaults = s;
   defaults.faults.clear();
@@ -140,33 +154,26 @@ TEST(SerialFaults, ARobotThatNeverGotItsConfigRunsTheDefaults) {
 TEST(SerialFaults, TheStartUpExchangeDecidesTheConfigAndTheRebootTime) {
   Scenario s = shipped("reset-during-approach");
   sim::WorldModel model = s.world_model();
-  auto boot_with = [&](std::vector<FaultSpec> serial) {
+  auto boot_with = [&](const FaultSpec& serial) {
     Scenario t = s;
-    for (FaultSpec& f : serial) f.target = FaultTarget::kSerial;
-    t.faults = serial;
+    t.faults = {serial};
     WorldDriver world(t, model, false);
     McuFaults mcu(t, world);
     return mcu.boot(1, 2'500'000);
   };
-  FaultSpec delay;
-  delay.type = FaultType::kDelay;
   // 100 ms each way: the Config comes 200 ms later, inside the window
-  delay.delay_ms = 100;
-  Boot b = boot_with({delay});
+  Boot b = boot_with(serial_delay(100));
   EXPECT_TRUE(b.config_from_host);
   EXPECT_EQ(b.to_run_us, kBootUs + 200'000);
   // 600 ms each way: too late for the 1 s window, the defaults after the whole window
-  delay.delay_ms = 600;
-  b = boot_with({delay});
+  b = boot_with(serial_delay(600));
   EXPECT_FALSE(b.config_from_host);
   EXPECT_EQ(b.config, controller::telemetry::default_config());
   EXPECT_EQ(b.to_run_us, kBootNoConfigUs);
   // a loss window that ended before the reset changes nothing
-  FaultSpec loss;
-  loss.type = FaultType::kLoss;
-  loss.prob = 1.0;
+  FaultSpec loss = serial_loss(1.0);
   loss.until_s = 1.0;
-  b = boot_with({loss});
+  b = boot_with(loss);
   EXPECT_TRUE(b.config_from_host);
   EXPECT_EQ(b.to_run_us, kBootUs);
 }
@@ -176,11 +183,7 @@ TEST(SerialFaults, HealthyRunsDrawNothingMore) {
   Scenario s = shipped("reset-during-approach");
   s.faults.clear();
   const RunOutput healthy = run_native(s, false);
-  FaultSpec delay;
-  delay.target = FaultTarget::kSerial;
-  delay.type = FaultType::kDelay;
-  delay.delay_ms = 0;
-  s.faults = {delay};
+  s.faults = {serial_delay(0)};
   const RunOutput delayed = run_native(s, false);
   ASSERT_EQ(healthy.events.size(), delayed.events.size());
   for (size_t i = 0; i < healthy.events.size(); ++i) {
