@@ -45,11 +45,31 @@ FaultSpec serial_delay(double delay_ms) {
   return f;
 }
 
-// the start-up with a host that answers at once, and without a Config
-constexpr int64_t kBootUs =
-    kBootTiming.to_window_us + kBootTiming.config_us + kBootTiming.to_run_us;
+// the start-up with a host that answers at once (the paper's algorithms: four parameters),
+// and without a Config
+const int64_t kBootUs =
+    kBootTiming.to_window_us +
+    kBootTiming.config_us(hello_frame_bytes(),
+                          config_frame_bytes(controller::telemetry::default_config())) +
+    kBootTiming.to_run_us;
 constexpr int64_t kBootNoConfigUs = kBootTiming.to_window_us + kBootTiming.window_us +
                                     kBootTiming.window_late_us + kBootTiming.to_run_us;
+
+TEST(BootTiming, TheStartUpExchangeTakesTheWireTimeOfItsFrames) {
+  // 10 bits a byte at 115200 baud
+  EXPECT_EQ(kBootTiming.byte_ns, 86805);
+  // the paper's algorithms: a 9-byte Hello and a 26-byte Config (four parameter pairs of 5
+  // bytes), 35 bytes or 3038 us, then 606 us of decoding; 4539 us from reset to run LED,
+  // as measured in firmware-in-the-loop (docs/timing.md)
+  EXPECT_EQ(hello_frame_bytes(), 9);
+  EXPECT_EQ(config_frame_bytes(controller::telemetry::default_config()), 26);
+  EXPECT_EQ(kBootTiming.config_us(9, 26), 3644);
+  EXPECT_EQ(kBootUs, 4539);
+  // an algorithm of two parameters sends a Config of 16 bytes: 10 bytes, 868 us, less
+  EXPECT_EQ(kBootTiming.config_us(9, 16), 3644 - 868);
+  // and one of six a Config of 36 bytes: 868 us more
+  EXPECT_EQ(kBootTiming.config_us(9, 36), 3644 + 868);
+}
 
 TEST(McuReset, MidApproachTheBaseStopsAtTheResetAndTheAlgorithmRestartsAfterTheStartUp) {
   for (const auto algorithm :

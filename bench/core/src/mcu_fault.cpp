@@ -76,7 +76,8 @@ Boot McuFaults::boot(int boot, int64_t reset_us) {
       if (d) down_us = std::max(down_us, *d);
     }
   }
-  const int64_t decoded_us = timing_.config_us + up_us + down_us;
+  const int64_t decoded_us =
+      timing_.config_us(hello_frame_bytes(), config_frame_bytes(wanted_)) + up_us + down_us;
   Boot out;
   out.config_from_host = arrived && decoded_us < timing_.window_us;
   out.config = out.config_from_host ? wanted_ : tm::default_config();

@@ -18,23 +18,37 @@
 namespace hribench::core {
 
 /// The firmware's start-up from a reset to its run LED, us (measured in firmware-in-the-
-/// loop: docs/timing.md).
+/// loop: docs/timing.md). The start-up exchange's wire time follows the frames' lengths, so
+/// an algorithm with another number of parameters (a longer or shorter Config) boots in
+/// its own time; the rest is measured on the shipped firmware.
 struct BootTiming {
   /// From the reset to the opening of the config window (Hello queued): the C runtime,
   /// Serial.begin, MegaBoard::begin.
   int64_t to_window_us = 197;
-  /// From the window's opening to a Config decoded, when the host answers the Hello at
-  /// once: the Hello's 9 bytes out and the Config's 26 bytes (four parameter pairs, protocol
-  /// 2) in at 115200 baud, 3038 us, plus 606 us of decoding measured with protocol 1.
-  int64_t config_us = 3644;
+  /// One byte on the wire, ns: 10 bits (8N1) at controller::telemetry::kBaud (115200),
+  /// 86806 ns (86805 after the integer division).
+  int64_t byte_ns = int64_t{10} * 1'000'000'000 / controller::telemetry::kBaud;
+  /// From the Config's last byte in to its decoding and check: the rest of the 2429 us that
+  /// protocol 1 measured after its 21 bytes (Hello 9, Config 12) of wire time.
+  int64_t decode_us = 606;
   /// The config window, us: controller::telemetry::kConfigTimeoutMs.
   int64_t window_us = int64_t{controller::telemetry::kConfigTimeoutMs} * 1000;
   /// Past the window's end when no Config came: the firmware sees the time up at its next
   /// wake-up (the 1 ms Timer0 tick), on average half a tick late.
   int64_t window_late_us = 512;
-  /// From the configuration decided to the run LED: the ConfigAck (27 bytes) queued; the
-  /// rest of the 4539 us measured in firmware-in-the-loop with protocol 2.
+  /// From the configuration decided to the run LED: the ConfigAck queued (the firmware
+  /// lights the LED once the frame is in the 64-byte transmit buffer, so its wire time is
+  /// not on this path: it goes out during the run's first milliseconds); the rest of the
+  /// 4539 us measured in firmware-in-the-loop with protocol 2 and the paper's algorithms.
   int64_t to_run_us = 698;
+
+  /// From the window's opening to a Config decoded, us, when the host answers the Hello at
+  /// once: the Hello's `hello_bytes` out and the Config's `config_bytes` in, then
+  /// decode_us. For the paper's algorithms (four parameters: Hello 9 bytes, Config 26)
+  /// 3038 + 606 = 3644 us.
+  constexpr int64_t config_us(int hello_bytes, int config_bytes) const {
+    return (hello_bytes + config_bytes) * byte_ns / 1000 + decode_us;
+  }
 };
 
 /// The shipped firmware's start-up, as measured.
