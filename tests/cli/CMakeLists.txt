@@ -54,7 +54,8 @@ if(HRIBENCH_HAVE_FIL)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lab_record_test.sh $<TARGET_FILE:hribench>
             ${HRIBENCH_FIRMWARE_ELF} ${PROJECT_SOURCE_DIR}/scenarios ${HRIBENCH_CHECK_OUTPUTS}
             ${CMAKE_CURRENT_BINARY_DIR}/lab_record_runs)
-  set_tests_properties(lab_record_replay_from_fil_pty PROPERTIES TIMEOUT 180)
+  # slow: three real-time fil --pty sessions, minutes under the sanitizers (docs/testing.md)
+  set_tests_properties(lab_record_replay_from_fil_pty PROPERTIES TIMEOUT 180 LABELS slow)
 endif()
 
 # the golden record: every shipped scenario under both algorithms, byte for byte, against
@@ -82,7 +83,9 @@ add_dependencies(sweep_replays_cli_test hribench)
 # a hostile environment: runs killed at random instants, folders that cannot be written
 # (a file in the way, ulimit -f, a full tmpfs when root may mount one), stdout on
 # /dev/full, two sweeps on one --out
-hribench_test(hostile_env_cli_test hostile_env_cli_test.cpp)
+# (the two that run the 1,500-run sweep whole are slow under the sanitizers: docs/testing.md)
+hribench_test(hostile_env_cli_test hostile_env_cli_test.cpp SLOW_CASES
+  "HostileEnvCli.TwoSweepsOnOneOutTheSecondRefusesNamingTheFirst:HostileEnvCli.TheLockOfAKilledSweepDoesNotBlock")
 target_compile_definitions(hostile_env_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>")
 add_dependencies(hostile_env_cli_test hribench)
 

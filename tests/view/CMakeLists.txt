@@ -9,8 +9,10 @@ if(HRIBENCH_NODE)
   add_test(NAME view_replay_performance
     COMMAND ${HRIBENCH_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/replay_performance.mjs
             $<TARGET_FILE:hribench> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/performance)
+  # slow: a browser against an ASan hribench, and a timing that means nothing there
+  # (docs/testing.md, "Labels"); the native stage runs them
   set_tests_properties(view_replay_in_browser view_replay_performance PROPERTIES
-    SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+    SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS slow)
   # `hribench export --mcap` read back by @mcap/core, an independent reader
   add_test(NAME view_mcap_export_reads_back
     COMMAND ${HRIBENCH_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/mcap_test.mjs $<TARGET_FILE:hribench>
