@@ -15,6 +15,8 @@ if(NOT HRIBENCH_HAVE_AVR OR NOT HRIBENCH_AVR_SIZE OR NOT HRIBENCH_AVR_OBJCOPY
 endif()
 
 include(ExternalProject)
+# the same algorithms as the host build (absolute directories, '|' between them)
+string(REPLACE ";" "|" user_algorithms "${HRIBENCH_USER_ALGORITHM_DIRS}")
 set(fw_binary_dir ${CMAKE_CURRENT_BINARY_DIR}/mega2560)
 ExternalProject_Add(firmware
   SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/mega2560
@@ -22,6 +24,11 @@ ExternalProject_Add(firmware
   CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/avr-toolchain.cmake
              -DCMAKE_BUILD_TYPE=MinSizeRel
              -DARDUINO_AVR_DIR=${HRIBENCH_ARDUINO_AVR_DIR}
+             -DHRIBENCH_USER_ALGORITHMS=${user_algorithms}
+  LIST_SEPARATOR |
+  # the freestanding check first: it says in plain words why an algorithm cannot run on
+  # the Mega, where the firmware's link would only report an undefined symbol
+  DEPENDS controller_avr
   BUILD_ALWAYS ON
   INSTALL_COMMAND ""
   BUILD_BYPRODUCTS ${fw_binary_dir}/hribench-firmware.elf ${fw_binary_dir}/hribench-firmware.hex

@@ -1,5 +1,8 @@
 #include "hribench/controller/algorithms.h"
 
+#include "hribench/controller/algorithm_list.h"  // generated (cmake/algorithm_registry.cmake)
+#include "hribench/controller/algorithm_set.h"
+
 namespace hribench {
 namespace controller {
 namespace {
@@ -9,13 +12,13 @@ struct Entry {
   const char* description;
 };
 
-constexpr Entry kEntries[kNumAlgorithms] = {
-#define HRIBENCH_ALGORITHM_ENTRY(cls, name, doc) {name, doc},
+constexpr Entry kEntries[HRIBENCH_ALGORITHM_COUNT] = {
+#define HRIBENCH_ALGORITHM_ENTRY(index, cls, name, doc) {name, doc},
     HRIBENCH_ALGORITHMS(HRIBENCH_ALGORITHM_ENTRY)
 #undef HRIBENCH_ALGORITHM_ENTRY
 };
 
-bool same(const char* a, const char* b) {
+constexpr bool same(const char* a, const char* b) {
   while (*a != '\0' && *a == *b) {
     ++a;
     ++b;
@@ -23,7 +26,16 @@ bool same(const char* a, const char* b) {
   return *a == *b;
 }
 
+// AlgorithmId names the paper's two; the registry checks their place at configure time,
+// this checks it again where the ids are made
+static_assert(same(kEntries[static_cast<uint8_t>(AlgorithmId::kArmFirst)].name, "arm-first"),
+              "arm-first must be id 0");
+static_assert(same(kEntries[static_cast<uint8_t>(AlgorithmId::kBaseFirst)].name, "base-first"),
+              "base-first must be id 1");
+
 }  // namespace
+
+const uint8_t kNumAlgorithms = HRIBENCH_ALGORITHM_COUNT;
 
 const char* algorithm_name(AlgorithmId id) {
   return kEntries[static_cast<uint8_t>(id)].name;
@@ -34,7 +46,7 @@ const char* algorithm_description(AlgorithmId id) {
 }
 
 bool find_algorithm(const char* name, AlgorithmId* id) {
-  for (uint8_t i = 0; i < kNumAlgorithms; ++i) {
+  for (uint8_t i = 0; i < HRIBENCH_ALGORITHM_COUNT; ++i) {
     if (same(name, kEntries[i].name)) {
       *id = static_cast<AlgorithmId>(i);
       return true;
@@ -44,9 +56,9 @@ bool find_algorithm(const char* name, AlgorithmId* id) {
 }
 
 ParamTable algorithm_params(AlgorithmId id) {
-  switch (id) {
-#define HRIBENCH_ALGORITHM_PARAMS(cls, name, doc) \
-  case AlgorithmId::k##cls:                       \
+  switch (static_cast<uint8_t>(id)) {
+#define HRIBENCH_ALGORITHM_PARAMS(index, cls, name, doc) \
+  case index:                                            \
     return cls::param_table();
     HRIBENCH_ALGORITHMS(HRIBENCH_ALGORITHM_PARAMS)
 #undef HRIBENCH_ALGORITHM_PARAMS
@@ -57,9 +69,9 @@ ParamTable algorithm_params(AlgorithmId id) {
 }
 
 const ParamText* algorithm_param_text(AlgorithmId id) {
-  switch (id) {
-#define HRIBENCH_ALGORITHM_TEXT(cls, name, doc) \
-  case AlgorithmId::k##cls:                     \
+  switch (static_cast<uint8_t>(id)) {
+#define HRIBENCH_ALGORITHM_TEXT(index, cls, name, doc) \
+  case index:                                          \
     return cls::param_text();
     HRIBENCH_ALGORITHMS(HRIBENCH_ALGORITHM_TEXT)
 #undef HRIBENCH_ALGORITHM_TEXT
@@ -70,16 +82,16 @@ const ParamText* algorithm_param_text(AlgorithmId id) {
 }
 
 Algorithm& AlgorithmSet::get(AlgorithmId id) {
-  switch (id) {
-#define HRIBENCH_ALGORITHM_CASE(cls, name, doc) \
-  case AlgorithmId::k##cls:                     \
-    return cls##_;
+  switch (static_cast<uint8_t>(id)) {
+#define HRIBENCH_ALGORITHM_CASE(index, cls, name, doc) \
+  case index:                                          \
+    return a##index##_;
     HRIBENCH_ALGORITHMS(HRIBENCH_ALGORITHM_CASE)
 #undef HRIBENCH_ALGORITHM_CASE
     default:
       break;
   }
-  return ArmFirst_;  // unreachable for a valid id; keeps the function total
+  return a0_;  // unreachable for a valid id; keeps the function total
 }
 
 }  // namespace controller

@@ -11,8 +11,15 @@ set(ARDUINO_CORE_DIR ${ARDUINO_AVR_DIR}/cores/arduino)
 if(NOT EXISTS ${ARDUINO_CORE_DIR}/Arduino.h)
   message(FATAL_ERROR "Arduino AVR core not found in ${ARDUINO_AVR_DIR}: run scripts/install-deps")
 endif()
-# every controller source: the firmware holds every algorithm
+# every controller source and every registered algorithm's, the user's
+# (HRIBENCH_USER_ALGORITHMS, directories) included: the firmware holds every algorithm
+set(HRIBENCH_USER_ALGORITHMS "" CACHE STRING "Directories of out-of-tree algorithms")
+include(${HRIBENCH_ROOT}/cmake/algorithm_registry.cmake)
+set(generated_include ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
+hribench_collect_algorithms(${HRIBENCH_ROOT} "${HRIBENCH_USER_ALGORITHMS}" ${generated_include})
 file(GLOB HRIBENCH_CONTROLLER_SOURCES CONFIGURE_DEPENDS ${HRIBENCH_ROOT}/controller/src/*.cpp)
+list(APPEND HRIBENCH_CONTROLLER_SOURCES ${HRIBENCH_ALGORITHM_SOURCES})
+list(REMOVE_DUPLICATES HRIBENCH_CONTROLLER_SOURCES)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_CXX_STANDARD 14)
@@ -45,7 +52,7 @@ add_executable(hribench-firmware.elf
   ${HRIBENCH_ROOT}/firmware/src/mega_board.cpp
   ${HRIBENCH_CONTROLLER_SOURCES})
 target_include_directories(hribench-firmware.elf PRIVATE ${HRIBENCH_ROOT}/firmware/include
-  ${HRIBENCH_ROOT}/controller/include)
+  ${HRIBENCH_ROOT}/controller/include ${generated_include})
 target_compile_options(hribench-firmware.elf PRIVATE ${common_flags} ${cxx_flags}
   -Wall -Wextra -Wpedantic)
 target_link_libraries(hribench-firmware.elf PRIVATE arduino_core)

@@ -13,7 +13,7 @@
 #include <Arduino.h>
 #include <avr/wdt.h>
 
-#include "hribench/controller/algorithms.h"
+#include "hribench/controller/algorithm_set.h"
 #include "hribench/controller/telemetry.h"
 #include "hribench/firmware/mega_board.h"
 

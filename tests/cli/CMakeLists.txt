@@ -99,3 +99,16 @@ hribench_test(params_cli_test params_cli_test.cpp)
 target_compile_definitions(params_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>"
                                                    HRIBENCH_CHECKER="${HRIBENCH_CHECK_OUTPUTS}")
 add_dependencies(params_cli_test hribench)
+
+# an algorithm from outside the tree (examples/my-algorithm) in a second build configured
+# with HRIBENCH_USER_ALGORITHMS: listed, run natively, in FIL and in a sweep. It builds a
+# second tree (from the compiler cache when there is one): label slow.
+if(HRIBENCH_HAVE_FIL)
+  set(user_algorithm_firmware firmware)
+endif()
+add_test(NAME user_algorithm_native_fil_sweep
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/user_algorithm_test.sh ${PROJECT_SOURCE_DIR}
+          ${HRIBENCH_CHECK_OUTPUTS} ${CMAKE_CURRENT_BINARY_DIR}/user_algorithm
+          "${CMAKE_CXX_COMPILER_LAUNCHER}" ${CMAKE_BUILD_TYPE} ${user_algorithm_firmware})
+set_tests_properties(user_algorithm_native_fil_sweep PROPERTIES TIMEOUT 1500 LABELS slow
+                     RUN_SERIAL TRUE)

@@ -6,7 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "hribench/controller/algorithms.h"
+#include "hribench/controller/algorithm_set.h"
 
 namespace hribench::controller {
 namespace {

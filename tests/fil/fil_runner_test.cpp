@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hribench/controller/paper_algorithms.h"
 #include "hribench/core/world_driver.h"
 #include "hribench/fil/fil_runner.h"
 

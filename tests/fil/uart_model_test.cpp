@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "hribench/controller/paper_algorithms.h"
+
 namespace hribench::fil {
 namespace {
 

@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "hribench/controller/algorithms.h"
+#include "hribench/core/algorithm_instances.h"
 #include "hribench/core/mcu_fault.h"
 #include "hribench/core/native_board.h"
 
@@ -14,7 +14,7 @@ RunOutput run_native(const Scenario& scenario, bool trace) {
   NativeBoard board(world);
   McuFaults mcu(scenario, world);
   // the firmware's globals: a reset makes them anew
-  auto algorithms = std::make_unique<controller::AlgorithmSet>();
+  auto algorithms = std::make_unique<AlgorithmInstances>();
   controller::Algorithm* algorithm = nullptr;
   auto start = [&](const controller::telemetry::Config& config) {
     algorithm = &algorithms->get(config.algorithm);
@@ -34,7 +34,7 @@ RunOutput run_native(const Scenario& scenario, bool trace) {
       // starts again from its start-up
       const Boot b = board.reboot();
       if (world.finished()) break;
-      algorithms = std::make_unique<controller::AlgorithmSet>();
+      algorithms = std::make_unique<AlgorithmInstances>();
       start(b.config);
       continue;
     }

@@ -2,8 +2,9 @@
 //
 // To add an algorithm: derive from Algorithm in controller/ (freestanding C++14: no heap,
 // no STL, no exceptions), declare its parameters next to the class (params.h), and add one
-// line to HRIBENCH_ALGORITHMS in algorithms.h. It then runs in the simulator, in sweeps, in
-// the firmware and in firmware-in-the-loop, and its parameters are scenario keys
+// hribench_algorithm() line to controller/algorithms.cmake (docs/algorithms.md; an
+// algorithm outside the tree: HRIBENCH_USER_ALGORITHMS). It then runs in the simulator, in sweeps,
+// in the firmware and in firmware-in-the-loop, and its parameters are scenario keys
 // (robot.params.NAME), --param NAME=VALUE, sweep paths and Config frame entries.
 #ifndef HRIBENCH_CONTROLLER_ALGORITHM_H_
 #define HRIBENCH_CONTROLLER_ALGORITHM_H_

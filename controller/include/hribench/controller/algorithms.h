@@ -1,30 +1,30 @@
-// The registry of built-in algorithms: one list, used by the simulator, the command line
-// and the firmware, so an algorithm added here is available everywhere.
+// The registry of algorithms: ids, names and parameter tables, looked up at run time. The
+// list itself is not here: it is generated from controller/algorithms.cmake (the
+// built-ins) and the directories of HRIBENCH_USER_ALGORITHMS into the build directory
+// (cmake/algorithm_registry.cmake), and only controller/src/algorithms.cpp and
+// algorithm_set.h include it. So this header, which most of the bench includes, does not
+// change when an algorithm is added or edited, and neither do the files that include it.
 #ifndef HRIBENCH_CONTROLLER_ALGORITHMS_H_
 #define HRIBENCH_CONTROLLER_ALGORITHMS_H_
 
 #include <stdint.h>
 
-#include "hribench/controller/algorithm.h"
-#include "hribench/controller/paper_algorithms.h"
+#include "hribench/controller/params.h"
 
 namespace hribench {
 namespace controller {
 
-/// X(Class, "name", "one-line description"). Add a line to add an algorithm; its class
-/// provides param_table() and param_text() (params.h).
-#define HRIBENCH_ALGORITHMS(X)                                                   \
-  X(ArmFirst, "arm-first", "Algorithm 1: tilt the arm away, then move the base") \
-  X(BaseFirst, "base-first", "Algorithm 2: move the base away, then tilt the arm")
-
-/// Identifies a built-in algorithm; the order of HRIBENCH_ALGORITHMS.
+/// Identifies an algorithm: its place in the registry, 0..kNumAlgorithms-1. The paper's two
+/// are always the first two (the build checks it) and have names here; any other id is a
+/// number, found by name with find_algorithm().
 enum class AlgorithmId : uint8_t {
-#define HRIBENCH_ALGORITHM_ID(cls, name, doc) k##cls,
-  HRIBENCH_ALGORITHMS(HRIBENCH_ALGORITHM_ID)
-#undef HRIBENCH_ALGORITHM_ID
-      kCount
+  kArmFirst = 0,   ///< Algorithm 1 ("arm-first").
+  kBaseFirst = 1,  ///< Algorithm 2 ("base-first").
 };
-constexpr uint8_t kNumAlgorithms = static_cast<uint8_t>(AlgorithmId::kCount);
+
+/// How many algorithms this build holds (built-ins and HRIBENCH_USER_ALGORITHMS). Defined
+/// with the list in algorithms.cpp, hence not a constant expression.
+extern const uint8_t kNumAlgorithms;
 
 /// Name of an algorithm as used in scenario files and on the command line.
 const char* algorithm_name(AlgorithmId id);
@@ -43,18 +43,9 @@ inline ParamValues algorithm_defaults(AlgorithmId id) {
 /// Looks an algorithm up by name; returns false when there is none of that name.
 bool find_algorithm(const char* name, AlgorithmId* id);
 
-/// One instance of every built-in algorithm, without heap: the firmware keeps one, a
-/// simulated run makes its own (the instances hold each run's state).
-class AlgorithmSet {
- public:
-  /// The instance for `id`.
-  Algorithm& get(AlgorithmId id);
-
- private:
-#define HRIBENCH_ALGORITHM_MEMBER(cls, name, doc) cls cls##_;
-  HRIBENCH_ALGORITHMS(HRIBENCH_ALGORITHM_MEMBER)
-#undef HRIBENCH_ALGORITHM_MEMBER
-};
+/// One instance of every algorithm: defined in algorithm_set.h, which only the code that
+/// makes instances includes.
+class AlgorithmSet;
 
 }  // namespace controller
 }  // namespace hribench

@@ -1,0 +1,69 @@
+#!/bin/sh
+# An algorithm from outside the tree (examples/my-algorithm, `back-off`), built the way a
+# user builds it: a second build configured with -DHRIBENCH_USER_ALGORITHMS. It must be
+# listed by `hribench algorithms` with its parameters, run natively (with --param), run in
+# firmware-in-the-loop on the firmware ELF of that build (when that build has one), and run
+# in a small sweep; every run directory keeps the output contract (check-outputs).
+# The second build reuses the compiler cache of the first (LAUNCHER), so it mostly links.
+# usage: user_algorithm_test.sh SOURCE_DIR CHECK_OUTPUTS WORK_DIR LAUNCHER BUILD_TYPE [firmware]
+set -u
+src=$1 checker=$2 work=$3 launcher=$4 build_type=$5 firmware=${6:-}
+mkdir -p "$work"
+status=0
+fail() { echo "FAIL: $*"; status=1; }
+build=$work/build
+scenario=$src/scenarios/paper-s1.yaml
+
+cmake -S "$src" -B "$build" -DHRIBENCH_USER_ALGORITHMS=examples/my-algorithm \
+  -DHRIBENCH_BUILD_TESTS=OFF -DHRIBENCH_BUILD_BENCHMARKS=OFF \
+  -DCMAKE_BUILD_TYPE="$build_type" -DCMAKE_CXX_COMPILER_LAUNCHER="$launcher" \
+  >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
+cmake --build "$build" -j2 --target hribench $firmware >"$work/build.log" 2>&1 ||
+  { tail -40 "$work/build.log"; exit 1; }
+hribench=$build/hribench
+elf=$build/firmware/mega2560/hribench-firmware.elf
+
+"$hribench" algorithms >"$work/algorithms.txt" 2>&1 || fail "hribench algorithms failed"
+for word in back-off stop_distance_mm hold_ms arm-first; do
+  grep -q "$word" "$work/algorithms.txt" || fail "hribench algorithms does not list $word"
+done
+
+check() {  # run directory
+  [ -x "$checker" ] || return 0
+  out=$("$checker" "$1" "$scenario") || fail "contract of $1: $out"
+}
+
+rm -rf "$work/native"
+"$hribench" run --param stop_distance_mm=900 "$scenario" --algorithm back-off \
+  --out "$work/native" >"$work/native.log" 2>&1 || fail "native run: $(cat "$work/native.log")"
+grep -q '"algorithm": "back-off"' "$work/native/summary.json" || fail "native: not back-off"
+check "$work/native"
+
+if [ -n "$firmware" ]; then
+  rm -rf "$work/fil"
+  "$hribench" fil "$elf" "$scenario" --algorithm back-off --out "$work/fil" \
+    >"$work/fil.log" 2>&1 || fail "fil run: $(cat "$work/fil.log")"
+  grep -q '"runner": "fil"' "$work/fil/summary.json" || fail "fil: the firmware did not run"
+  check "$work/fil"
+else
+  echo "no firmware in this build (no avr-gcc): FIL part skipped"
+fi
+
+cat >"$work/sweep.yaml" <<YAML
+name: back-off-hold
+base: $scenario
+algorithms: [back-off]
+runs_per_point: 2
+seed: 1
+vary:
+  robot.params.hold_ms: {grid: [200, 600]}
+YAML
+rm -rf "$work/sweep"
+"$hribench" sweep "$work/sweep.yaml" --replays --out "$work/sweep" >"$work/sweep.log" 2>&1 ||
+  fail "sweep: $(cat "$work/sweep.log")"
+rows=$(grep -c ',back-off,' "$work/sweep/results.csv")
+[ "$rows" = 4 ] || fail "sweep: $rows back-off rows in results.csv, want 4"
+for d in "$work"/sweep/worst/back-off-p*; do check "$d"; done
+
+[ $status -eq 0 ] && echo "back-off from examples/my-algorithm: listed, native, fil, sweep"
+exit $status
