@@ -78,6 +78,21 @@ TEST_F(ParamsCli, ParamChangesTheRunAndKeepsTheOutputContract) {
   }
 }
 
+TEST_F(ParamsCli, ParamWorksBeforeAndAfterTheScenario) {
+  // before the positional: CLI11 must not take the scenario as a second value of --param
+  const Result before =
+      run("run --param safe_distance_mm=800 --param arm_hold_ms=100 '" + scenario() + "' --out b");
+  ASSERT_EQ(before.status, 0) << before.err;
+  const Result after =
+      run("run '" + scenario() + "' --param safe_distance_mm=800 --param arm_hold_ms=100 --out a");
+  ASSERT_EQ(after.status, 0) << after.err;
+  EXPECT_EQ(test_support::read(dir_ / "b" / "events.csv"),
+            test_support::read(dir_ / "a" / "events.csv"));
+  ASSERT_EQ(run("run '" + scenario() + "' --out base").status, 0);
+  EXPECT_NE(test_support::read(dir_ / "b" / "events.csv"),
+            test_support::read(dir_ / "base" / "events.csv"));
+}
+
 TEST_F(ParamsCli, ABadParamIsExitStatusTwoWithTheValidNames) {
   const Result r = run("run '" + scenario() + "' --param safe_distance=800 --out x");
   EXPECT_EQ(r.status, 2);
