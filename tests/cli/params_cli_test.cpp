@@ -72,6 +72,10 @@ TEST_F(ParamsCli, ParamChangesTheRunAndKeepsTheOutputContract) {
   // scored on the scenario's 0.5 m either way
   const auto summary = nlohmann::json::parse(test_support::read(dir_ / "far" / "summary.json"));
   EXPECT_EQ(summary["safe_distance_m"], 0.5);
+  // and it says which values the algorithm ran with, the defaults filled in
+  EXPECT_EQ(summary["params"]["safe_distance_mm"], 800);
+  EXPECT_EQ(summary["params"]["arm_hold_ms"], 200);
+  EXPECT_EQ(summary["params"]["arm_mapping"], 0);
   if (fs::exists(HRIBENCH_CHECKER)) {
     const Result c = test_support::run_in(dir_, "'" HRIBENCH_CHECKER "' far '" + scenario() + "'");
     EXPECT_EQ(c.status, 0) << c.out << c.err;

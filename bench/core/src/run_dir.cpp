@@ -57,6 +57,9 @@ nlohmann::ordered_json summary_json(const RunOutput& run) {
   // beyond the contract
   j["runner"] = run.runner;
   j["safe_distance_m"] = run.safe_distance_m;
+  // the algorithm's parameters as used, by name (docs/metrics.md)
+  j["params"] = nlohmann::ordered_json::object();
+  for (const auto& [name, value] : run.params) j["params"][name] = value;
   j["intrusions"] = s.intrusions;
   j["time_unsafe_at_rest_s"] = s.time_unsafe_at_rest_s;
   j["loops"] = s.loops;

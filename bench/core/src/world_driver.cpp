@@ -196,6 +196,9 @@ RunOutput WorldDriver::finish(const Scenario& scenario) {
   out.algorithm = controller::algorithm_name(scenario.robot.algorithm);
   out.seed = scenario.seed;
   out.safe_distance_m = scenario.metrics.safe_distance_m;
+  const controller::ParamValues values = scenario.params();
+  const controller::ParamText* text = controller::algorithm_param_text(scenario.robot.algorithm);
+  for (uint8_t i = 0; i < values.count; ++i) out.params.emplace_back(text[i].name, values.value[i]);
   out.summary = metrics_.finish(state_);
   out.trace = std::move(rows_);
   out.num_humans = model_.humans.size();

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hribench/core/faults.h"
@@ -24,6 +25,10 @@ struct RunOutput {
   std::string algorithm;  ///< Algorithm name.
   uint64_t seed = 1;
   double safe_distance_m = 0.5;
+  /// The algorithm's parameters as the run used them (the scenario's robot.params with
+  /// --param applied, defaults filled in), by name in the order of its table, each in the
+  /// unit its name ends with.
+  std::vector<std::pair<std::string, int32_t>> params;
   Summary summary;
   std::vector<TraceRow> trace;  ///< One row per log period; empty when not traced.
   size_t num_humans = 0;        ///< People in the scenario: trace.csv's h columns.
