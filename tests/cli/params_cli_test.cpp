@@ -72,10 +72,29 @@ TEST_F(ParamsCli, ParamChangesTheRunAndKeepsTheOutputContract) {
   // scored on the scenario's 0.5 m either way
   const auto summary = nlohmann::json::parse(test_support::read(dir_ / "far" / "summary.json"));
   EXPECT_EQ(summary["safe_distance_m"], 0.5);
+  // and it says which values the algorithm ran with, the defaults filled in
+  EXPECT_EQ(summary["params"]["safe_distance_mm"], 800);
+  EXPECT_EQ(summary["params"]["arm_hold_ms"], 200);
+  EXPECT_EQ(summary["params"]["arm_mapping"], 0);
   if (fs::exists(HRIBENCH_CHECKER)) {
     const Result c = test_support::run_in(dir_, "'" HRIBENCH_CHECKER "' far '" + scenario() + "'");
     EXPECT_EQ(c.status, 0) << c.out << c.err;
   }
+}
+
+TEST_F(ParamsCli, ParamWorksBeforeAndAfterTheScenario) {
+  // before the positional: CLI11 must not take the scenario as a second value of --param
+  const Result before =
+      run("run --param safe_distance_mm=800 --param arm_hold_ms=100 '" + scenario() + "' --out b");
+  ASSERT_EQ(before.status, 0) << before.err;
+  const Result after =
+      run("run '" + scenario() + "' --param safe_distance_mm=800 --param arm_hold_ms=100 --out a");
+  ASSERT_EQ(after.status, 0) << after.err;
+  EXPECT_EQ(test_support::read(dir_ / "b" / "events.csv"),
+            test_support::read(dir_ / "a" / "events.csv"));
+  ASSERT_EQ(run("run '" + scenario() + "' --out base").status, 0);
+  EXPECT_NE(test_support::read(dir_ / "b" / "events.csv"),
+            test_support::read(dir_ / "base" / "events.csv"));
 }
 
 TEST_F(ParamsCli, ABadParamIsExitStatusTwoWithTheValidNames) {
