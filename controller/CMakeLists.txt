@@ -2,7 +2,10 @@
 # It is built for the host here and, when avr-g++ is found, for the ATmega2560 as well.
 set(HRIBENCH_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/algorithms.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/nearest_first.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/paper_algorithms.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/ssm_controller.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sweep.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/params.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/telemetry.cpp
   CACHE INTERNAL "controller sources")

@@ -1,3 +1,5 @@
 hribench_test(algorithm_test algorithm_test.cpp)
 hribench_test(telemetry_test telemetry_test.cpp)
 hribench_test(actuation_test actuation_test.cpp)
+hribench_test(nearest_first_test nearest_first_test.cpp)
+hribench_test(ssm_controller_test ssm_controller_test.cpp)

@@ -6,16 +6,21 @@
 #include <stdint.h>
 
 #include "hribench/controller/algorithm.h"
+#include "hribench/controller/nearest_first.h"
 #include "hribench/controller/paper_algorithms.h"
+#include "hribench/controller/ssm_controller.h"
 
 namespace hribench {
 namespace controller {
 
 /// X(Class, "name", "one-line description"). Add a line to add an algorithm; its class
 /// provides param_table() and param_text() (params.h).
-#define HRIBENCH_ALGORITHMS(X)                                                   \
-  X(ArmFirst, "arm-first", "Algorithm 1: tilt the arm away, then move the base") \
-  X(BaseFirst, "base-first", "Algorithm 2: move the base away, then tilt the arm")
+#define HRIBENCH_ALGORITHMS(X)                                                     \
+  X(ArmFirst, "arm-first", "Algorithm 1: tilt the arm away, then move the base")   \
+  X(BaseFirst, "base-first", "Algorithm 2: move the base away, then tilt the arm") \
+  X(NearestFirst, "nearest-first", "sweep all six, answer the nearest intrusion")  \
+  X(SpeedSeparation, "ssm",                                                        \
+    "ISO/TS 15066 speed and separation: flee at a speed scaled to the margin")
 
 /// Identifies a built-in algorithm; the order of HRIBENCH_ALGORITHMS.
 enum class AlgorithmId : uint8_t {
