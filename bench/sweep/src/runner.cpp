@@ -120,6 +120,14 @@ core::RunOutput run_one(const Sweep& sweep, const std::vector<Replicate>& replic
                         bool trace) {
   core::Scenario s = replicates[run_replicate(sweep, run_id)].scenario;
   s.robot.algorithm = sweep.algorithms[run_algorithm(sweep, run_id)];
+  // a parameter applies to the algorithms that declare it: the expanded base spells out
+  // every parameter of its own algorithm (arm_hold_ms, ...), which another algorithm of the
+  // sweep (ssm) may not have
+  const controller::ParamTable table = controller::algorithm_params(s.robot.algorithm);
+  const controller::ParamText* text = controller::algorithm_param_text(s.robot.algorithm);
+  std::erase_if(s.robot.params, [&](const auto& p) {
+    return controller::find_param(text, table.count, p.first.c_str()) < 0;
+  });
   return core::run_native(s, trace);
 }
 
