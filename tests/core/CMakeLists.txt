@@ -11,6 +11,7 @@ hribench_test(hostile_input_test hostile_input_test.cpp)
 hribench_test(people_run_test people_run_test.cpp)
 hribench_test(social_metrics_test social_metrics_test.cpp)
 hribench_test(ssm_test ssm_test.cpp)
+hribench_test(new_algorithms_test new_algorithms_test.cpp)
 hribench_test(faults_test faults_test.cpp)
 hribench_test(robot_params_test robot_params_test.cpp)
 # adaptive against reference step; the 200 random scenarios take seconds natively, minutes
