@@ -99,3 +99,9 @@ hribench_test(params_cli_test params_cli_test.cpp)
 target_compile_definitions(params_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:hribench>"
                                                    HRIBENCH_CHECKER="${HRIBENCH_CHECK_OUTPUTS}")
 add_dependencies(params_cli_test hribench)
+
+# scripts/league on a tiny variant of sweeps/league.yaml: every algorithm of the sweep is
+# in the page's ranked table, its paired differences and the per-scenario table
+add_test(NAME league_script_lists_every_algorithm
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/league_test.sh $<TARGET_FILE:hribench>
+          ${PROJECT_SOURCE_DIR} ${HRIBENCH_CHECK_OUTPUTS} ${CMAKE_CURRENT_BINARY_DIR}/league)
