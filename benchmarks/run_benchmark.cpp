@@ -1,5 +1,6 @@
 // Real-time factor of a native run: simulated seconds per wall second. Arguments:
-// algorithm, traced (1) or not, reference step (1) or adaptive (0).
+// algorithm (its index in HRIBENCH_ALGORITHMS: every one is run), traced (1) or not, reference step
+// (1) or adaptive (0).
 #include <benchmark/benchmark.h>
 
 #include "hribench/core/runner.h"
@@ -44,7 +45,12 @@ void BM_Run60s(benchmark::State& state) {
                  (trace ? " traced" : "") +
                  (s.step_mode == StepMode::kReference ? " reference-step" : " adaptive"));
 }
-BENCHMARK(BM_Run60s)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
+// every registered algorithm (the first argument ranges over HRIBENCH_ALGORITHMS)
+BENCHMARK(BM_Run60s)
+    ->ArgsProduct({benchmark::CreateDenseRange(0, controller::kNumAlgorithms - 1, 1),
+                   {0, 1},
+                   {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hribench::core
