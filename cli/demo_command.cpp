@@ -57,10 +57,11 @@ void demo(const DemoArgs& args) {
   for (const char* file : kPaperScenarios) {
     scenarios.push_back(load_scenario((dir / file).string(), {}));
   }
-  std::vector<controller::AlgorithmId> algorithms;
-  for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
-    algorithms.push_back(static_cast<controller::AlgorithmId>(i));
-  }
+  // the paper's two: the demo reproduces the paper's runs and figures (the paper scenarios
+  // set the paper algorithms' robot.safe_distance_m, which e.g. ssm does not declare); the
+  // league (docs/league.md) compares every algorithm
+  const std::vector<controller::AlgorithmId> algorithms = {controller::AlgorithmId::kArmFirst,
+                                                           controller::AlgorithmId::kBaseFirst};
   const bool gnuplot = plot::gnuplot_available();
   const repro::DemoResult result = repro::run_demo(scenarios, algorithms, args.out);
   // the replay pages: one per run, and one per scenario playing its algorithms side by side
