@@ -78,6 +78,13 @@ TEST(StepFidelity, EveryShippedScenarioUnderEveryAlgorithm) {
     Scenario s = load_scenario_file(file.string());
     for (uint8_t a = 0; a < controller::kNumAlgorithms; ++a) {
       s.robot.algorithm = static_cast<controller::AlgorithmId>(a);
+      // keep only the parameters this algorithm declares (paper scenarios set the paper's
+      // robot.safe_distance_m, which ssm does not have)
+      const controller::ParamTable table = controller::algorithm_params(s.robot.algorithm);
+      const controller::ParamText* text = controller::algorithm_param_text(s.robot.algorithm);
+      std::erase_if(s.robot.params, [&](const auto& p) {
+        return controller::find_param(text, table.count, p.first.c_str()) < 0;
+      });
       expect_faithful(
           run_as(s, StepMode::kReference), run_as(s, StepMode::kAdaptive),
           file.filename().string() + " " + controller::algorithm_name(s.robot.algorithm));

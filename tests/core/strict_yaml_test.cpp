@@ -166,7 +166,8 @@ TEST(StrictYaml, NamesFromAListSuggestTheClosest) {
               HasSubstr("unknown mapping 'papr' (expected: geometric, paper); did you mean "
                         "'paper'?"));
   EXPECT_THAT(error_of([&] { r.algorithm(value_of(root, "c")); }),
-              HasSubstr("unknown algorithm 'arm-frist' (expected: arm-first, base-first); did "
+              HasSubstr("unknown algorithm 'arm-frist' (expected: arm-first, base-first, "
+                        "nearest-first, ssm); did "
                         "you mean 'arm-first'?"));
   EXPECT_EQ(r.algorithm(value_of(root, "d")), controller::AlgorithmId::kBaseFirst);
 }
