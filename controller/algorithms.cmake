@@ -8,3 +8,9 @@ hribench_algorithm(CLASS ArmFirst NAME arm-first
 hribench_algorithm(CLASS BaseFirst NAME base-first
   HEADER include/hribench/controller/paper_algorithms.h SOURCES src/paper_algorithms.cpp
   DOC "Algorithm 2: move the base away, then tilt the arm")
+hribench_algorithm(CLASS NearestFirst NAME nearest-first
+  HEADER include/hribench/controller/nearest_first.h SOURCES src/nearest_first.cpp
+  DOC "sweep all six, answer the nearest intrusion")
+hribench_algorithm(CLASS SpeedSeparation NAME ssm
+  HEADER include/hribench/controller/ssm_controller.h SOURCES src/ssm_controller.cpp
+  DOC "ISO/TS 15066 speed and separation: flee at a speed scaled to the margin")

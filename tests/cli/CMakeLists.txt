@@ -115,3 +115,8 @@ add_test(NAME user_algorithm_native_fil_sweep
           "${CMAKE_CXX_COMPILER_LAUNCHER}" ${CMAKE_BUILD_TYPE} ${user_algorithm_firmware})
 set_tests_properties(user_algorithm_native_fil_sweep PROPERTIES TIMEOUT 1500 LABELS slow
                      RUN_SERIAL TRUE)
+# scripts/league on a tiny variant of sweeps/league.yaml: every algorithm of the sweep is
+# in the page's ranked table, its paired differences and the per-scenario table
+add_test(NAME league_script_lists_every_algorithm
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/league_test.sh $<TARGET_FILE:hribench>
+          ${PROJECT_SOURCE_DIR} ${HRIBENCH_CHECK_OUTPUTS} ${CMAKE_CURRENT_BINARY_DIR}/league)

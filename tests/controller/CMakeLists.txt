@@ -9,3 +9,5 @@ if(HRIBENCH_HAVE_AVR)
             ${PROJECT_SOURCE_DIR} ${AVR_GXX} ${CMAKE_BINARY_DIR}/controller/freestanding-stl
             ${CMAKE_CURRENT_BINARY_DIR}/freestanding_check)
 endif()
+hribench_test(nearest_first_test nearest_first_test.cpp)
+hribench_test(ssm_controller_test ssm_controller_test.cpp)
