@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "hribench/sim/motor_model.h"
+
 namespace hribench::sim {
 namespace {
 
@@ -63,7 +65,7 @@ void step(const WorldModel& model, WorldState& s, int64_t dt_us) {
   const double full_mps = wheel_speed_for_top_speed(p.top_speed_mps);
   WheelSpeeds mean_mps = s.wheel_mps;
   for (int i = 0; i < controller::kNumWheels; ++i) {
-    double target = full_mps * s.drive[i] / controller::kFullDrive;
+    double target = wheel_target_mps(s.drive[i], full_mps, p.motor_deadband_pct);
     if (s.faults.any) {
       target *= s.faults.drive_gain[i];
       // a locked wheel stands; a free one is set from the base's motion below

@@ -121,7 +121,7 @@ Scenario rich_scenario() {
   s.humans = {walker, stander};
   s.obstacles = {{{-3.0, 2.9}, {3.0, 3.0}}, {{5.0, -1.0}, {5.1, 1.0}}};
   s.sensors = {0.26, 25.0, 0.03, 3.5, 0.001, -5.5, 0.01, 0.05, 0.04, 12e-6, 2.5e-4};
-  s.platform = {0.3, 0.22, 0.25, 0.09, 0.01, 0.3, 0.2, 250.0};
+  s.platform = {0.3, 0.22, 0.25, 0.09, 0.01, 15.0, 0.3, 0.2, 250.0};
   s.ssm = {1.25, 1.75, 0.4, 0.05, 0.02, 0.85, 0.01};
   return s;
 }
@@ -636,9 +636,9 @@ TEST(ScenarioYaml, WritesEveryKeyInSchemaOrder) {
   EXPECT_EQ(keys(y["sensors"]), (V{"ring_radius_m", "cone_deg", "min_range_m", "max_range_m",
                                    "resolution_m", "temperature_c", "noise_sd_m", "dropout_prob",
                                    "no_echo_s", "trigger_s", "burst_s"}));
-  EXPECT_EQ(keys(y["platform"]),
-            (V{"base_radius_m", "wheel_radius_m", "top_speed_mps", "spin_up_tau_s",
-               "spin_down_tau_s", "arm_length_m", "footprint_radius_m", "servo_speed_dps"}));
+  EXPECT_EQ(keys(y["platform"]), (V{"base_radius_m", "wheel_radius_m", "top_speed_mps",
+                                    "spin_up_tau_s", "spin_down_tau_s", "motor_deadband_pct",
+                                    "arm_length_m", "footprint_radius_m", "servo_speed_dps"}));
   EXPECT_EQ(keys(y["ssm"]), (V{"human_speed_mps", "human_speed_near_mps", "near_distance_m",
                                "added_reaction_time_s", "added_stopping_time_s",
                                "intrusion_distance_m", "position_uncertainty_m"}));

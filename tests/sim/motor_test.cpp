@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "hribench/controller/platform.h"
+#include "hribench/sim/motor_model.h"
 #include "hribench/sim/world.h"
 
 namespace hribench::sim {
@@ -53,6 +54,45 @@ TEST(Motor, PurePrimitivesDoNotRotateAndHoldTheirHeading) {
     const double heading = std::atan2(s.position.y(), s.position.x()) * 180.0 / std::numbers::pi;
     EXPECT_NEAR(std::remainder(heading - controller::kPrimitives[i].heading_deg, 360.0), 0.0, 1e-9);
   }
+}
+
+TEST(MotorModel, DeadbandThenLinearToFullSpeed) {
+  // 20 % deadband, 1 m/s at full drive: (|d| - 20) / 80 of it above the band
+  EXPECT_EQ(wheel_target_mps(0, 1.0, 20.0), 0.0);
+  EXPECT_EQ(wheel_target_mps(20, 1.0, 20.0), 0.0);
+  EXPECT_EQ(wheel_target_mps(-15, 1.0, 20.0), 0.0);
+  EXPECT_DOUBLE_EQ(wheel_target_mps(60, 1.0, 20.0), 0.5);
+  EXPECT_DOUBLE_EQ(wheel_target_mps(-40, 1.0, 20.0), -0.25);
+  EXPECT_DOUBLE_EQ(wheel_target_mps(21, 1.0, 20.0), 1.0 / 80.0);
+  EXPECT_EQ(wheel_target_mps(100, 1.0, 20.0), 1.0);
+  EXPECT_EQ(wheel_target_mps(-100, 1.0, 20.0), -1.0);
+}
+
+TEST(MotorModel, FullDriveGivesTheBitsOfTheModelWithoutDeadband) {
+  // the paper's runs only command 0 and +-100: whatever the deadband, the target must be
+  // the bits full * d / 100 gave before the model had one
+  const double full = wheel_speed_for_top_speed(0.2045);
+  for (const double deadband : {0.0, 7.0, 13.5, 20.0, 33.3, 55.0, 90.0}) {
+    EXPECT_EQ(wheel_target_mps(100, full, deadband), full * 100 / controller::kFullDrive);
+    EXPECT_EQ(wheel_target_mps(-100, full, deadband), full * -100 / controller::kFullDrive);
+  }
+  // and with no deadband every whole drive keeps them
+  for (int d = -100; d <= 100; ++d) {
+    EXPECT_EQ(wheel_target_mps(d, full, 0.0), full * d / controller::kFullDrive) << d;
+  }
+}
+
+TEST(MotorModel, DriveInsideTheDeadbandLeavesTheBaseStanding) {
+  WorldModel model;
+  model.platform.motor_deadband_pct = 25.0;
+  WorldState s = make_state(model, 1);
+  s.drive = {0, 25, -25};  // +N at a quarter: inside the band
+  advance(model, s, 1'000'000);
+  EXPECT_EQ(s.position.norm(), 0.0);
+  s.drive = {0, 50, -50};  // at half: a third of the top speed past a 25 % band
+  advance(model, s, 2'000'000);
+  const double v = model.platform.top_speed_mps / 3.0, tau = model.platform.spin_up_tau_s;
+  EXPECT_NEAR(s.position.norm(), v * (2.0 - tau * (1.0 - std::exp(-2.0 / tau))), 1e-6);
 }
 
 TEST(Motor, OneWheelAloneTurnsTheBase) {

@@ -97,10 +97,12 @@ TEST(World, WheelsFromRestFollowTheFirstOrderLag) {
   EXPECT_NEAR(s.wheel_mps[1], -full_mps * (1.0 - std::exp(-1.0)), 1e-12);
   advance(model, s, 1'921'000);  // two seconds: 25 time constants, at full speed
   EXPECT_NEAR(s.wheel_mps[0], full_mps, 1e-9);
-  // half drive aims at half the speed; the brake (no spin-down lag) gets there in one step
+  // half drive aims at (50 - 20) / (100 - 20) of full speed past the 20 % deadband; the
+  // brake (no spin-down lag) gets there in one step
   s.drive = {50, -50, 0};
   step(model, s, 1000);
-  EXPECT_DOUBLE_EQ(s.wheel_mps[0], 0.5 * full_mps);
+  EXPECT_DOUBLE_EQ(s.wheel_mps[0], 0.375 * full_mps);
+  EXPECT_DOUBLE_EQ(s.wheel_mps[1], -0.375 * full_mps);
   s.drive = {0, 0, 0};
   step(model, s, 1000);
   EXPECT_EQ(s.wheel_mps[0], 0.0);
@@ -177,7 +179,7 @@ NoisyRun noisy_run(uint64_t seed) {
   model.sonar.dropout_prob = 0.3;
   model.humans.emplace_back(walker({std::cos(30 * kDeg), std::sin(30 * kDeg)}, {}));
   NoisyRun out{{}, make_state(model, seed)};
-  out.state.drive = {20, 20, 20};  // a slow spin in place
+  out.state.drive = {30, 30, 30};  // a slow spin in place, past the 20 % deadband
   for (int i = 0; i < 50; ++i) {
     out.readings.push_back(ping(model, out.state, 0).range_m);
     advance(model, out.state, 10'000);

@@ -237,6 +237,8 @@ const Field<sim::PlatformSpec> kPlatformFields[] = {
     field<&sim::PlatformSpec::top_speed_mps>("top_speed_mps", plausible::kTopSpeedMps),
     field<&sim::PlatformSpec::spin_up_tau_s>("spin_up_tau_s", plausible::kMotorTauS),
     field<&sim::PlatformSpec::spin_down_tau_s>("spin_down_tau_s", plausible::kMotorTauS),
+    field<&sim::PlatformSpec::motor_deadband_pct>("motor_deadband_pct",
+                                                  plausible::kMotorDeadbandPct),
     field<&sim::PlatformSpec::arm_length_m>("arm_length_m", plausible::kArmLengthM),
     field<&sim::PlatformSpec::footprint_radius_m>("footprint_radius_m", plausible::kArmLengthM),
     field<&sim::PlatformSpec::servo_speed_dps>("servo_speed_dps", plausible::kServoSpeedDps),

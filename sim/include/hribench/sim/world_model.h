@@ -18,8 +18,11 @@ struct PlatformSpec {
       0.2045;                    ///< Base speed on a Table I primitive, least squares on Table III.
   double spin_up_tau_s = 0.079;  ///< First-order motor lag when speeding up (Table III intercept).
   double spin_down_tau_s =
-      0.0;                     ///< Lag when slowing down or stopping; 0: the L293D brakes at once.
-  double arm_length_m = 0.21;  ///< Servo 2 to arm tip.
+      0.0;  ///< Lag when slowing down or stopping; 0: the L293D brakes at once.
+  /// Drive magnitude, percent of full drive, up to which a wheel stands (motor_model.h).
+  /// An assumption until calibrated (docs/platform.md): [0, 90].
+  double motor_deadband_pct = 20.0;
+  double arm_length_m = 0.21;        ///< Servo 2 to arm tip.
   double footprint_radius_m = 0.15;  ///< The tip must stay over this radius (30 cm diameter).
   double servo_speed_dps = 300.0;    ///< MG995 at 4.8 V: 0.20 s per 60 deg.
 

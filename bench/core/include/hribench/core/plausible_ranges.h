@@ -80,6 +80,11 @@ inline constexpr Range kTopSpeedMps =
 /// First-order motor lag, s; 0 is an instant response.
 inline constexpr Range kMotorTauS =
     because(closed(0.0, 60.0), "s", "the paper's motors lag 0.08 s, a lag of a minute is no motor");
+/// Motor deadband: the drive, percent, up to which a wheel stands (sim/motor_model.h).
+inline constexpr Range kMotorDeadbandPct =
+    because(closed(0.0, 90.0), "%",
+            "0 for an ideal motor; above 90% the whole speed range would sit in the last "
+            "tenth of the duty");
 /// Servo 2 to the arm tip, or the footprint the tip stays over, m.
 inline constexpr Range kArmLengthM = because(closed(0.01, 5.0), "m", "1 cm to 5 m");
 /// Servo slew rate, deg/s.
