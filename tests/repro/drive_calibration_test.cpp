@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <numeric>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "hribench/core/csv.h"
@@ -11,6 +12,7 @@
 #include "hribench/io/files.h"
 #include "hribench/repro/calibration.h"
 #include "hribench/repro/drive.h"
+#include "hribench/sim/world.h"
 #include "test_support.h"
 
 namespace hribench::repro {
@@ -130,6 +132,109 @@ TEST(Calibration, PrintedScenarioKeysReproduceTheTable) {
   }
 }
 
+// --- the motor model from runs at several duties (duty_pct column) ---------------------
+
+// A CSV of runs along +M at each duty for each drive time, made by the simulator on a
+// platform with a known deadband, top speed and lag; from rest, stopped, settled.
+std::string simulated_duty_table(const sim::PlatformSpec& platform) {
+  std::string csv = "duty_pct,dt_ms,dd_cm\n";
+  for (const int duty : {10, 20, 35, 50, 65, 80, 100}) {
+    for (const int dt_ms : {1500, 3000, 4500}) {
+      sim::WorldModel model;
+      model.platform = platform;
+      sim::WorldState s = sim::make_state(model, 1);
+      s.drive = {static_cast<int8_t>(-duty), static_cast<int8_t>(duty), 0};  // +M
+      sim::advance(model, s, int64_t{dt_ms} * 1000);
+      s.drive = {0, 0, 0};
+      sim::advance(model, s, 500'000);
+      csv += fmt::format("{},{},{:.2f}\n", duty, dt_ms, s.position.norm() * 100.0);
+    }
+  }
+  return csv;
+}
+
+TEST(CalibrationDuty, ExactModelIsRecovered) {
+  // d = k (u - D) (t - t0) with k = 0.00025 cm/ms per %, D = 18 %, t0 = 80 ms, and
+  // stalled runs inside the band
+  std::vector<SpeedSample> s;
+  int line = 2;
+  for (const double u : {10.0, 15.0, 30.0, 55.0, 100.0}) {
+    for (const double t : {1000.0, 2500.0, 4000.0}) {
+      const double d = u <= 18.0 ? 0.0 : 0.00025 * (u - 18.0) * (t - 80.0);
+      s.push_back({t, d, line++, u});
+    }
+  }
+  const DutyFit f = fit_duty(s, "exact.csv");
+  EXPECT_EQ(f.n, 9);
+  EXPECT_EQ(f.stalled, 6);
+  EXPECT_EQ(f.max_stalled_duty_pct, 15.0);
+  EXPECT_NEAR(f.deadband_pct, 18.0, 1e-6);
+  EXPECT_NEAR(f.slope_cm_per_ms_per_pct, 0.00025, 1e-12);
+  EXPECT_NEAR(f.lag_ms, 80.0, 1e-6);
+  EXPECT_NEAR(f.rms_residual_cm, 0.0, 1e-9);
+  EXPECT_NEAR(f.top_speed_mps(), 0.00025 * 82.0 * 10.0, 1e-9);
+  EXPECT_EQ(implausible_duty_fit(f), "");
+}
+
+TEST(CalibrationDuty, SimulatedRobotIsFittedBackWithinStatedTolerance) {
+  // the simulator at a 25 % deadband, 0.25 m/s, 60 ms lag; distances rounded to 0.1 mm.
+  // The fitted model is d = v (t - t0) per duty, the lag's exact distance
+  // v (t - tau (1 - e^(-t/tau))) differs from it by v tau e^(-t/tau), under 1e-9 cm here,
+  // so what is left is the rounding: deadband within 0.05 %, top speed within 0.1 %, lag
+  // within 1 ms
+  sim::PlatformSpec p;
+  p.motor_deadband_pct = 25.0;
+  p.top_speed_mps = 0.25;
+  p.spin_up_tau_s = 0.060;
+  const std::filesystem::path dir = test_support::fresh_dir("duty-calibration");
+  const std::filesystem::path file = dir / "duty.csv";
+  io::write_file_atomic(file, simulated_duty_table(p));
+  const std::vector<SpeedSample> samples = read_speed_table(file.string());
+  ASSERT_TRUE(samples.front().duty_pct.has_value());
+  const DutyFit f = fit_duty(samples, file.string());
+  EXPECT_EQ(f.stalled, 6);  // 10 % and 20 % at three drive times each
+  EXPECT_NEAR(f.deadband_pct, 25.0, 0.05);
+  EXPECT_NEAR(f.top_speed_mps(), 0.25, 0.25e-3);
+  EXPECT_NEAR(f.lag_ms, 60.0, 1.0);
+  // the printed keys give that platform back when pasted into a scenario
+  const std::string yaml =
+      test_support::read(test_support::source_dir() / "scenarios" / "paper-s1.yaml") +
+      platform_yaml(f);
+  const core::Scenario s = core::parse_scenario_text(yaml, "calibrated.yaml");
+  EXPECT_NEAR(s.platform.motor_deadband_pct, 25.0, 0.1);
+  EXPECT_NEAR(s.platform.top_speed_mps, 0.25, 0.3e-3);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CalibrationDuty, WithoutTheColumnEveryRunIsAtFullDrive) {
+  const std::vector<SpeedSample> s = read_speed_table(paper_table3().string());
+  for (const SpeedSample& x : s) EXPECT_FALSE(x.duty_pct.has_value());
+}
+
+TEST(CalibrationDuty, OneDutyCannotSeparateDeadbandFromSlope) {
+  const std::vector<SpeedSample> s = {
+      {1000, 20, 2, 50.0}, {2000, 40, 3, 50.0}, {3000, 60, 4, 50.0}, {4000, 80, 5, 50.0}};
+  try {
+    fit_duty(s, "one.csv");
+    FAIL() << "no error";
+  } catch (const core::CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find("one.csv: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("two or more duty_pct"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CalibrationDuty, ImplausibleDeadbandIsRefused) {
+  DutyFit f;
+  f.n = 4;
+  f.slope_cm_per_ms_per_pct = 0.002;
+  f.deadband_pct = 95.0;
+  f.lag_ms = 50.0;
+  EXPECT_NE(implausible_duty_fit(f).find("motor_deadband_pct"), std::string::npos)
+      << implausible_duty_fit(f);
+  f.deadband_pct = 10.0;
+  EXPECT_EQ(implausible_duty_fit(f), "");
+}
+
 // Bad tables: one message naming file, line and column; nothing else.
 struct BadTable {
   const char* name;
@@ -172,7 +277,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadTable{"ZeroTime", "dt_ms,dd_cm\n0,38\n2000,40\n", ":2:1:", "dt_ms must be > 0"},
         BadTable{"Quoted", "dt_ms,dd_cm\n\"2000\",38\n", ":2:1:", "quoted"},
         BadTable{"OneRow", "dt_ms,dd_cm\n2000,38\n", ": ", "at least two rows"},
-        BadTable{"OneDriveTime", "dt_ms,dd_cm\n2000,38\n2000,39\n", ": ", "two different"}),
+        BadTable{"OneDriveTime", "dt_ms,dd_cm\n2000,38\n2000,39\n", ": ", "two different"},
+        BadTable{"DutyZero", "dt_ms,dd_cm,duty_pct\n2000,38,100\n2500,0,0\n",
+                 ":3:8:", "duty_pct must be in (0, 100]"},
+        BadTable{"DutyAboveFull", "duty_pct,dt_ms,dd_cm\n100,2000,38\n 150,2500,50\n",
+                 ":3:2:", "got 150"},
+        BadTable{"DutyNotANumber", "duty_pct,dt_ms,dd_cm\nhalf,2000,38\n",
+                 ":2:1:", "'half' is not"},
+        BadTable{"DutyEmpty", "dt_ms,dd_cm,duty_pct\n2000,38,\n", ":2:9:", "is empty"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

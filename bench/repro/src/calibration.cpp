@@ -18,9 +18,20 @@ std::vector<SpeedSample> read_speed_table(const std::string& path) {
   const std::string why = "needed to fit the speed (columns dt_ms, dd_cm; others are ignored)";
   const size_t dt_col = table.require("dt_ms", why);
   const size_t dd_col = table.require("dd_cm", why);
+  // optional: the drive of each run, to fit the motor deadband (fit_duty)
+  const std::optional<size_t> duty_col = table.find("duty_pct");
   std::vector<SpeedSample> out;
   for (size_t i = 0; i < table.rows.size(); ++i) {
     SpeedSample s{table.number(i, dt_col), table.number(i, dd_col), table.lines[i]};
+    if (duty_col) {
+      s.duty_pct = table.number(i, *duty_col);
+      if (!(*s.duty_pct > 0.0 && *s.duty_pct <= 100.0)) {
+        throw core::CsvError(
+            path, s.line, table.columns[i][*duty_col],
+            fmt::format("duty_pct must be in (0, 100] (percent of full drive), got {}",
+                        *s.duty_pct));
+      }
+    }
     if (s.dt_ms <= 0.0) {
       throw core::CsvError(path, s.line, table.columns[i][dt_col],
                            fmt::format("dt_ms must be > 0, got {}", s.dt_ms));
@@ -111,6 +122,159 @@ std::string implausible_fit(const SpeedFit& fit) {
                          core::plausible::kMotorTauS);
   if (!lag.empty()) return fmt::format("the fit is no robot's: {}{}", lag, units);
   return {};
+}
+
+double DutyFit::distance_cm(double duty_pct, double dt_ms) const {
+  if (duty_pct <= deadband_pct) return 0.0;
+  return slope_cm_per_ms_per_pct * (duty_pct - deadband_pct) * (dt_ms - lag_ms);
+}
+
+DutyFit fit_duty(const std::vector<SpeedSample>& samples, const std::string& path) {
+  DutyFit f;
+  std::vector<const SpeedSample*> moved;
+  for (const SpeedSample& s : samples) {
+    if (s.dd_cm > 0.0) {
+      moved.push_back(&s);
+    } else {
+      ++f.stalled;
+      f.max_stalled_duty_pct = std::max(f.max_stalled_duty_pct, s.duty_pct.value_or(100.0));
+    }
+  }
+  f.n = static_cast<int>(moved.size());
+  // d = a u t + b u + c t + e over the runs that moved
+  Eigen::MatrixXd a(f.n, 4);
+  Eigen::VectorXd b(f.n);
+  for (int i = 0; i < f.n; ++i) {
+    const double u = moved[i]->duty_pct.value_or(100.0), t = moved[i]->dt_ms;
+    a.row(i) << u * t, u, t, 1.0;
+    b(i) = moved[i]->dd_cm;
+  }
+  const auto qr = a.colPivHouseholderQr();
+  if (f.n < 4 || qr.rank() < 4) {
+    throw core::CsvError(
+        path, 0, 0,
+        fmt::format("the {} run(s) that moved (dd_cm > 0) cannot separate deadband, slope and "
+                    "lag: drive at two or more duty_pct values, each for two or more drive "
+                    "times (dt_ms)",
+                    f.n));
+  }
+  const Eigen::Vector4d x = qr.solve(b);
+  f.slope_cm_per_ms_per_pct = x(0);
+  f.lag_ms = x(0) != 0.0 ? -x(1) / x(0) : 0.0;
+  f.deadband_pct = x(0) != 0.0 ? -x(2) / x(0) : 0.0;
+
+  // residuals against the model itself, d = k (u - D) (t - t0), and goodness of fit
+  Eigen::VectorXd r(f.n);
+  for (int i = 0; i < f.n; ++i) {
+    r(i) = b(i) - f.distance_cm(moved[i]->duty_pct.value_or(100.0), moved[i]->dt_ms);
+  }
+  f.residuals_cm.assign(r.data(), r.data() + r.size());
+  f.rms_residual_cm = std::sqrt(r.squaredNorm() / f.n);
+  f.max_abs_residual_cm = r.cwiseAbs().maxCoeff();
+  const double ss_tot = (b.array() - b.mean()).square().sum();
+  f.r_squared = ss_tot > 0.0 ? 1.0 - r.squaredNorm() / ss_tot : 1.0;
+  return f;
+}
+
+std::string implausible_duty_fit(const DutyFit& fit) {
+  const std::pair<const char*, double> numbers[] = {
+      {"slope", fit.slope_cm_per_ms_per_pct}, {"deadband", fit.deadband_pct}, {"lag", fit.lag_ms},
+      {"rms residual", fit.rms_residual_cm},  {"R^2", fit.r_squared},
+  };
+  for (const auto& [name, v] : numbers) {
+    if (!std::isfinite(v)) {
+      return fmt::format("the fitted {} is {}: the table's numbers cannot be fitted", name, v);
+    }
+  }
+  if (!(fit.slope_cm_per_ms_per_pct > 0.0)) {
+    return fmt::format(
+        "the fitted slope is {:.6g} cm/ms per %: distance must grow with duty_pct and with "
+        "drive time",
+        fit.slope_cm_per_ms_per_pct);
+  }
+  const std::string units =
+      "; check the units (duty_pct in percent of full drive, dt_ms in milliseconds, dd_cm in "
+      "centimetres)";
+  const std::string deadband = core::out_of_range("motor_deadband_pct", fit.motor_deadband_pct(),
+                                                  fmt::format("{:.6g}", fit.deadband_pct),
+                                                  core::plausible::kMotorDeadbandPct);
+  if (!deadband.empty()) return fmt::format("the fit is no robot's: {}{}", deadband, units);
+  const std::string top =
+      core::out_of_range("top_speed_mps", fit.top_speed_mps(),
+                         fmt::format("{:.6g}", fit.top_speed_mps()), core::plausible::kTopSpeedMps);
+  if (!top.empty()) return fmt::format("the fit is no robot's: {}{}", top, units);
+  const double lag_s = std::abs(fit.lag_ms) / 1000.0;
+  const std::string lag =
+      core::out_of_range("spin_up_tau_s (the fitted lag |t0|)", lag_s, fmt::format("{:.6g}", lag_s),
+                         core::plausible::kMotorTauS);
+  if (!lag.empty()) return fmt::format("the fit is no robot's: {}{}", lag, units);
+  return {};
+}
+
+nlohmann::ordered_json duty_fit_json(const DutyFit& fit) {
+  nlohmann::ordered_json j;
+  j["n"] = fit.n;
+  j["stalled"] = fit.stalled;
+  j["max_stalled_duty_pct"] = fit.max_stalled_duty_pct;
+  j["slope_cm_per_ms_per_pct"] = fit.slope_cm_per_ms_per_pct;
+  j["deadband_pct"] = fit.deadband_pct;
+  j["lag_ms"] = fit.lag_ms;
+  j["full_speed_cm_per_ms"] = fit.full_speed_cm_per_ms();
+  j["rms_residual_cm"] = fit.rms_residual_cm;
+  j["max_abs_residual_cm"] = fit.max_abs_residual_cm;
+  j["r_squared"] = fit.r_squared;
+  j["residuals_cm"] = fit.residuals_cm;
+  j["platform"] = {{"top_speed_mps", fit.top_speed_mps()},
+                   {"spin_up_tau_s", fit.spin_up_tau_s()},
+                   {"motor_deadband_pct", fit.motor_deadband_pct()}};
+  return j;
+}
+
+std::string platform_yaml(const DutyFit& fit) {
+  return fmt::format(
+      "platform:\n"
+      "  top_speed_mps: {:.4f}   # k (100 - D), {:.5f} cm/ms at full drive\n"
+      "  spin_up_tau_s: {:.4f}   # the common lag t0, {:.1f} ms{}\n"
+      "  motor_deadband_pct: {:.1f}   # D = -c / a{}\n",
+      fit.top_speed_mps(), fit.full_speed_cm_per_ms(), fit.spin_up_tau_s(), fit.lag_ms,
+      fit.lag_ms < 0.0 ? " (negative: clamped to 0)" : "", fit.motor_deadband_pct(),
+      fit.deadband_pct < 0.0 ? " (negative: clamped to 0)" : "");
+}
+
+plot::FigureFiles draw_duty_figure(const std::filesystem::path& stem,
+                                   const std::vector<SpeedSample>& samples, const DutyFit& fit) {
+  const std::string name = stem.filename().string();
+  std::string data = "duty_pct,dt_ms,dd_cm,speed_cm_per_ms\n";
+  double speed_max = fit.full_speed_cm_per_ms();
+  for (const SpeedSample& s : samples) {
+    // each run's own speed, its distance over the time it drove past the common lag
+    const double driven_ms = s.dt_ms - fit.lag_ms;
+    const double speed = driven_ms > 0.0 ? s.dd_cm / driven_ms : 0.0;
+    data += fmt::format("{},{},{},{:.6f}\n", s.duty_pct.value_or(100.0), s.dt_ms, s.dd_cm, speed);
+    speed_max = std::max(speed_max, speed);
+  }
+  std::filesystem::create_directories(stem.parent_path().empty() ? "." : stem.parent_path());
+  io::write_file_atomic(stem.string() + "-data.csv", data);
+  const std::string body = fmt::format(
+      R"(set datafile separator ','
+k = {k}; D = {d}
+set xrange [0:100]
+set yrange [0:{ymax}]
+set xlabel 'drive (duty, % of full)'
+set ylabel 'base speed (cm/ms)'
+set grid
+set key top left box opaque font ',10'
+set title sprintf('Motor model from {n} runs: deadband %.1f %%, %.6f cm/ms per %%', D, k)
+set samples 501
+plot (x <= D ? 0 : k*(x - D)) with lines lw 2 lc rgb '{blue}' title 'fit: 0, then k (duty − D)', \
+     '{name}-data.csv' using 'duty_pct':'speed_cm_per_ms' with points pt 7 ps 1 lc rgb '{red}' \
+       title 'runs: dd / (dt − t0)'
+)",
+      fmt::arg("k", fit.slope_cm_per_ms_per_pct), fmt::arg("d", fit.deadband_pct),
+      fmt::arg("ymax", speed_max * 1.15), fmt::arg("n", fit.n + fit.stalled),
+      fmt::arg("name", name), fmt::arg("blue", plot::style::kBlue),
+      fmt::arg("red", plot::style::kRed));
+  return plot::draw_figure(stem, body, plot::FigureSize{640, 480, 11});
 }
 
 nlohmann::ordered_json speed_fit_json(const SpeedFit& fit) {
