@@ -2,6 +2,7 @@
 # It is built for the host here and, when avr-g++ is found, for the ATmega2560 as well.
 set(HRIBENCH_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/algorithms.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/inverse_kinematics.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/paper_algorithms.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/params.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/telemetry.cpp

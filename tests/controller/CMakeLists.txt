@@ -1,3 +1,4 @@
 hribench_test(algorithm_test algorithm_test.cpp)
 hribench_test(telemetry_test telemetry_test.cpp)
 hribench_test(actuation_test actuation_test.cpp)
+hribench_test(inverse_kinematics_test inverse_kinematics_test.cpp)

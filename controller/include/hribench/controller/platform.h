@@ -23,6 +23,15 @@ constexpr int8_t kFullDrive = 100;
 /// is a single primitive (kAwayFromSensor).
 constexpr int16_t kSensorBearingDeg[kNumSensors] = {30, 90, 150, 210, 270, 330};
 
+/// Wheel drive directions d_i in the robot frame as Q14 fixed point (16384 = 1), the
+/// columns of the paper's eq. (1): d1 = (-1/2, sqrt3/2), d2 = (-1/2, -sqrt3/2), d3 = (1, 0).
+/// sqrt3/2 = 14189 / 16384 within 2e-5. Integers, so the Mega and the host compute the same
+/// drives bit for bit (inverse_kinematics.h).
+constexpr int16_t kWheelDirXQ14[kNumWheels] = {-8192, -8192, 16384};
+constexpr int16_t kWheelDirYQ14[kNumWheels] = {14189, -14189, 0};
+/// One in the Q14 fixed point of kWheelDirXQ14 and kWheelDirYQ14.
+constexpr int32_t kQ14One = 16384;
+
 /// Table I motion primitives. Each drives two wheels in opposite senses and leaves one off.
 enum class Primitive : uint8_t { kPlusN, kMinusN, kMinusM, kPlusM, kPlusL, kMinusL, kCount };
 constexpr uint8_t kNumPrimitives = static_cast<uint8_t>(Primitive::kCount);
