@@ -5,6 +5,7 @@ set(HRIBENCH_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/inverse_kinematics.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/paper_algorithms.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/params.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/potential_field.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/telemetry.cpp
   CACHE INTERNAL "controller sources")
 # RTTI stays on for the host build: host classes derived from controller classes need the

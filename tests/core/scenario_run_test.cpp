@@ -215,3 +215,63 @@ TEST(ScenarioRun, TraceHasOneRowPerLogPeriodIncludingBothEnds) {
 
 }  // namespace
 }  // namespace hribench::core
+
+namespace hribench::core {
+namespace {
+
+// --- potential-field ------------------------------------------------------------------
+
+constexpr controller::AlgorithmId kPotentialField = controller::AlgorithmId::kPotentialField;
+
+// A person walking from `from_m` out along sensor 1's axis (30 deg) toward the robot's
+// start and on through it, at `speed_mps`.
+sim::HumanSpec approaching_along_sensor_one(double from_m, double speed_mps) {
+  sim::HumanSpec h;
+  const sim::Vec2 axis = sim::unit(30.0 * kDeg);
+  h.start = from_m * axis;
+  sim::Leg leg;
+  leg.target = -5.0 * axis;
+  leg.speed_mps = speed_mps;
+  h.path.push_back(leg);
+  return h;
+}
+
+TEST(ScenarioRunPotentialField, PersonSlowerThanTheRobotIsKeptAtADistance) {
+  // a walker at 0.15 m/s along sensor 1, the robot's top speed 0.2045 m/s: the field backs
+  // the base away along 210 deg at the speed that holds the push where it matches the
+  // walker's, 0.15 = 2 x push / 0.8 m x 0.2045, i.e. push 0.29 m, a reading of 0.51 m.
+  // So the clearance never falls much below half a metre (0.4 m allows for the lag and the
+  // sweep), the base travels most of the walker's way, and nobody touches
+  Scenario s = base_scenario(kPotentialField, 20.0);
+  s.humans.push_back(approaching_along_sensor_one(1.5, 0.15));
+  const RunOutput r = run_native(s, true);
+  EXPECT_EQ(r.summary.contacts, 0);
+  EXPECT_GT(r.summary.min_clearance_m, 0.40);
+  EXPECT_LT(r.summary.min_clearance_m, 0.60);  // it let the person come in to the field
+  // the walker covers 3 m in 20 s; from 1.5 m out the robot must have backed off about
+  // 3 - 1.5 + 0.5 = 2 m of it, along 210 deg
+  const TraceRow& last = r.trace.back();
+  EXPECT_GT(last.position_m.norm(), 1.5);
+  const double heading_deg = std::atan2(last.position_m.y(), last.position_m.x()) / kDeg;
+  EXPECT_NEAR(std::remainder(heading_deg - 210.0, 360.0), 0.0, 5.0);
+  // and it translated: whole drives leave a trace of turn, under half a degree in 20 s
+  EXPECT_LT(std::abs(last.heading_rad), 0.5 * kDeg);
+}
+
+TEST(ScenarioRunPotentialField, StandingPersonIsLeftAtTheEdgeOfTheInfluence) {
+  // a person standing 0.4 m from sensor 3: the robot backs off (slower as it goes) until the
+  // reading is within a drive step of the 0.8 m influence distance, then stops; the person
+  // is still (just) inside it, so the arm stays tilted away from them
+  Scenario s = base_scenario(kPotentialField, 15.0);
+  s.humans.push_back(standing_in_front_of(2, 0.4));
+  const RunOutput r = run_native(s, true);
+  const TraceRow& last = r.trace.back();
+  EXPECT_GT(last.clearance_m, 0.70);
+  EXPECT_LT(last.clearance_m, 0.85);
+  EXPECT_EQ(last.drive, (std::array<int8_t, 3>{0, 0, 0}));
+  EXPECT_TRUE(last.arm_reacting);
+  EXPECT_GE(r.summary.min_clearance_m, 0.39);  // it never came closer than it began
+}
+
+}  // namespace
+}  // namespace hribench::core

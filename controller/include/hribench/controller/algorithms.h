@@ -7,15 +7,17 @@
 
 #include "hribench/controller/algorithm.h"
 #include "hribench/controller/paper_algorithms.h"
+#include "hribench/controller/potential_field.h"
 
 namespace hribench {
 namespace controller {
 
 /// X(Class, "name", "one-line description"). Add a line to add an algorithm; its class
 /// provides param_table() and param_text() (params.h).
-#define HRIBENCH_ALGORITHMS(X)                                                   \
-  X(ArmFirst, "arm-first", "Algorithm 1: tilt the arm away, then move the base") \
-  X(BaseFirst, "base-first", "Algorithm 2: move the base away, then tilt the arm")
+#define HRIBENCH_ALGORITHMS(X)                                                     \
+  X(ArmFirst, "arm-first", "Algorithm 1: tilt the arm away, then move the base")   \
+  X(BaseFirst, "base-first", "Algorithm 2: move the base away, then tilt the arm") \
+  X(PotentialField, "potential-field", "summed repulsion of all six, any drive")
 
 /// Identifies a built-in algorithm; the order of HRIBENCH_ALGORITHMS.
 enum class AlgorithmId : uint8_t {
