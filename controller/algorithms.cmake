@@ -14,3 +14,6 @@ hribench_algorithm(CLASS NearestFirst NAME nearest-first
 hribench_algorithm(CLASS SpeedSeparation NAME ssm
   HEADER include/hribench/controller/ssm_controller.h SOURCES src/ssm_controller.cpp
   DOC "ISO/TS 15066 speed and separation: flee at a speed scaled to the margin")
+hribench_algorithm(CLASS PotentialField NAME potential-field
+  HEADER include/hribench/controller/potential_field.h SOURCES src/potential_field.cpp
+  DOC "summed repulsion of all six, any drive")
