@@ -79,7 +79,11 @@ void apply_overrides(core::Scenario& scenario, const ScenarioOverrides& override
                          fmt::format("--algorithm: unknown algorithm '{}' {}", overrides.algorithm,
                                      core::expected_list(overrides.algorithm, names)));
     }
-    scenario.robot.algorithm = id;
+    const std::vector<std::string> dropped = core::switch_algorithm(scenario.robot, id);
+    if (!dropped.empty()) {
+      fmt::print(stderr, "note: {} does not declare {} (set in the scenario); not used\n",
+                 overrides.algorithm, fmt::join(dropped, ", "));
+    }
   }
   if (overrides.seed) scenario.seed = *overrides.seed;
   for (const std::string& p : overrides.params) core::apply_param_override(scenario.robot, p);

@@ -9,10 +9,23 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <stdexcept>
+
 #include <sys/wait.h>
 #include <unistd.h>
+#include "hribench/controller/algorithms.h"
 
 namespace hribench::test_support {
+
+/// The id of the registered algorithm called `name`; throws when this build has none (ids
+/// past the paper's two are places in the registry, not names in an enum).
+inline controller::AlgorithmId algorithm_named(const char* name) {
+  controller::AlgorithmId id;
+  if (!controller::find_algorithm(name, &id)) {
+    throw std::runtime_error(fmt::format("no algorithm '{}' in this build", name));
+  }
+  return id;
+}
 
 /// The project's source folder (ctest sets HRIBENCH_SOURCE_DIR), else the working folder.
 inline std::filesystem::path source_dir() {

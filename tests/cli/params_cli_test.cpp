@@ -43,7 +43,7 @@ TEST_F(ParamsCli, AlgorithmsJsonHoldsTheSameTable) {
   const Result r = run("algorithms --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j.size(), 2u);
+  ASSERT_EQ(j.size(), 5u);  // the paper's two first, then nearest-first, ssm, potential-field
   EXPECT_EQ(j[0]["name"], "arm-first");
   EXPECT_EQ(j[1]["name"], "base-first");
   const auto& p = j[0]["params"];

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "hribench/controller/algorithm.h"
+#include "hribench/controller/paper_algorithms.h"
 #include "hribench/controller/telemetry.h"
 
 namespace hribench::controller {

@@ -2,8 +2,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "hribench/controller/algorithms.h"
+#include "hribench/controller/algorithm_set.h"
+#include "hribench/controller/nearest_first.h"
 #include "range_board.h"
+#include "test_support.h"
 
 namespace hribench::controller {
 namespace {
@@ -25,7 +27,7 @@ TEST(NearestFirst, AnswersTheNearestIntrusionNotTheFirstInSweepOrder) {
   // sensor 2 at 40 cm and sensor 5 at 20 cm: the paper's algorithms answer sensor 2 first;
   // nearest-first reads all six, then tilts the arm and moves the base away from sensor 5
   AlgorithmSet set;
-  Algorithm& a = set.get(AlgorithmId::kNearestFirst);
+  Algorithm& a = set.get(test_support::algorithm_named("nearest-first"));
   RangeBoard board;
   a.begin(board, params(0));
   board.log.clear();
@@ -39,7 +41,7 @@ TEST(NearestFirst, AnswersTheNearestIntrusionNotTheFirstInSweepOrder) {
 
 TEST(NearestFirst, BaseFirstOrderMovesTheBaseFirst) {
   AlgorithmSet set;
-  Algorithm& a = set.get(AlgorithmId::kNearestFirst);
+  Algorithm& a = set.get(test_support::algorithm_named("nearest-first"));
   RangeBoard board;
   a.begin(board, params(1));
   board.log.clear();
@@ -52,7 +54,7 @@ TEST(NearestFirst, BaseFirstOrderMovesTheBaseFirst) {
 
 TEST(NearestFirst, NobodyInsideRelaxesOnceThenCommandsNothing) {
   AlgorithmSet set;
-  Algorithm& a = set.get(AlgorithmId::kNearestFirst);
+  Algorithm& a = set.get(test_support::algorithm_named("nearest-first"));
   RangeBoard board;
   a.begin(board, params(0));
   board.set_range(0, 300);
@@ -85,7 +87,7 @@ TEST(NearestFirst, IntrusionGoneOnTheRemeasureMovesOnlyTheArm) {
     void wait_ms(uint16_t ms) override { log.push_back(fmt::format("wait {}", ms)); }
   } board;
   AlgorithmSet set;
-  Algorithm& a = set.get(AlgorithmId::kNearestFirst);
+  Algorithm& a = set.get(test_support::algorithm_named("nearest-first"));
   a.begin(board, params(0));
   board.log.clear();
   a.loop(board);
@@ -95,7 +97,7 @@ TEST(NearestFirst, IntrusionGoneOnTheRemeasureMovesOnlyTheArm) {
 
 TEST(NearestFirst, ReadingExactlyAtTheSafeDistanceIsNotAnIntrusion) {
   AlgorithmSet set;
-  Algorithm& a = set.get(AlgorithmId::kNearestFirst);
+  Algorithm& a = set.get(test_support::algorithm_named("nearest-first"));
   RangeBoard board;
   a.begin(board, params(0));
   board.log.clear();

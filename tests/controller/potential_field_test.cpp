@@ -7,8 +7,9 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "hribench/controller/algorithms.h"
+#include "hribench/controller/algorithm_set.h"
 #include "hribench/controller/potential_field.h"
+#include "test_support.h"
 
 namespace hribench::controller {
 namespace {
@@ -76,7 +77,8 @@ struct Fixture {
   AlgorithmSet set;
   Algorithm& algorithm;
   RangeBoard board;
-  explicit Fixture(const ParamValues& params) : algorithm(set.get(AlgorithmId::kPotentialField)) {
+  explicit Fixture(const ParamValues& params)
+      : algorithm(set.get(test_support::algorithm_named("potential-field"))) {
     algorithm.begin(board, params);
     board.log.clear();
   }
@@ -91,7 +93,7 @@ struct Fixture {
 TEST(PotentialField, IsRegisteredWithItsParameters) {
   AlgorithmId id;
   ASSERT_TRUE(find_algorithm("potential-field", &id));
-  EXPECT_EQ(id, AlgorithmId::kPotentialField);
+  EXPECT_EQ(id, test_support::algorithm_named("potential-field"));
   const ParamTable t = algorithm_params(id);
   ASSERT_EQ(t.count, 3);
   const ParamText* text = algorithm_param_text(id);
@@ -106,7 +108,8 @@ TEST(PotentialField, IsRegisteredWithItsParameters) {
 TEST(PotentialField, BeginStopsTheWheelsAndStandsTheArmUp) {
   AlgorithmSet set;
   RangeBoard board;
-  set.get(AlgorithmId::kPotentialField).begin(board, default_values(kPotentialFieldParams));
+  set.get(test_support::algorithm_named("potential-field"))
+      .begin(board, default_values(kPotentialFieldParams));
   EXPECT_EQ(board.log, (std::vector<std::string>{"wheels 0 0 0", "arm 90 90"}));
 }
 

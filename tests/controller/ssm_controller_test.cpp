@@ -3,8 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "hribench/controller/algorithms.h"
+#include "hribench/controller/algorithm_set.h"
+#include "hribench/controller/ssm_controller.h"
 #include "range_board.h"
+#include "test_support.h"
 
 namespace hribench::controller {
 namespace {
@@ -61,7 +63,7 @@ TEST(SsmFlee, AWallBehindSendsItSideways) {
 
 TEST(Ssm, PersonInsideSPFleesAtFullDriveWithTheArmAway) {
   AlgorithmSet set;
-  Algorithm& a = set.get(AlgorithmId::kSpeedSeparation);
+  Algorithm& a = set.get(test_support::algorithm_named("ssm"));
   RangeBoard board;
   a.begin(board, default_values(kSsmParams));
   board.log.clear();
@@ -75,7 +77,7 @@ TEST(Ssm, PersonInsideSPFleesAtFullDriveWithTheArmAway) {
 
 TEST(Ssm, MarginInsideTheBandScalesTheDrive) {
   AlgorithmSet set;
-  Algorithm& a = set.get(AlgorithmId::kSpeedSeparation);
+  Algorithm& a = set.get(test_support::algorithm_named("ssm"));
   RangeBoard board;
   a.begin(board, default_values(kSsmParams));
   board.log.clear();
@@ -95,7 +97,7 @@ TEST(Ssm, PersonInFrontOfAWallDoesNotPinTheRobot) {
   // person 30 cm at sensor 1, wall 40 cm behind at sensor 4: the robot leaves toward
   // sensor 3 (a side at 120 deg from the person), never stops while inside S_p
   AlgorithmSet set;
-  Algorithm& a = set.get(AlgorithmId::kSpeedSeparation);
+  Algorithm& a = set.get(test_support::algorithm_named("ssm"));
   RangeBoard board;
   a.begin(board, default_values(kSsmParams));
   board.set_range(0, 300);
@@ -115,7 +117,7 @@ TEST(Ssm, DrivingTowardTheNearestReadingCountsInSP) {
   // full speed: v_r = 204 mm/s enters S_p and the robot flees harder than it would from a
   // standing start (58%: margin 600 - 309 - 164 = 127 mm)
   AlgorithmSet set;
-  Algorithm& a = set.get(AlgorithmId::kSpeedSeparation);
+  Algorithm& a = set.get(test_support::algorithm_named("ssm"));
   RangeBoard board;
   a.begin(board, default_values(kSsmParams));
   board.set_range(0, 300);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include "hribench/core/runner.h"
 #include "hribench/core/scenario_yaml.h"
 
@@ -12,8 +14,8 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr controller::AlgorithmId kArmFirst = controller::AlgorithmId::kArmFirst;
-constexpr controller::AlgorithmId kNearestFirst = controller::AlgorithmId::kNearestFirst;
-constexpr controller::AlgorithmId kSsm = controller::AlgorithmId::kSpeedSeparation;
+const controller::AlgorithmId kNearestFirst = test_support::algorithm_named("nearest-first");
+const controller::AlgorithmId kSsm = test_support::algorithm_named("ssm");
 
 // A person standing with `clearance_m` of rim-to-body clearance in front of sensor k.
 sim::HumanSpec standing_in_front_of(int k, double clearance_m) {

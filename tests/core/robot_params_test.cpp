@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "hribench/controller/paper_algorithms.h"
 #include "hribench/core/robot_params.h"
 #include "hribench/core/runner.h"
 #include "hribench/core/scenario_yaml.h"

@@ -81,6 +81,7 @@ TEST(RunDir, SummaryKeysAreTheContractsInItsOrderThenTheExtras) {
                                              "version"};
   const std::vector<std::string> extras = {"runner",
                                            "safe_distance_m",
+                                           "params",
                                            "intrusions",
                                            "time_unsafe_at_rest_s",
                                            "loops",
@@ -98,7 +99,7 @@ TEST(RunDir, SummaryKeysAreTheContractsInItsOrderThenTheExtras) {
                                            "min_ssm_margin_m",
                                            "ssm_violation_time_s",
                                            "ssm_reaction_time_s",
-"faults"};
+                                           "faults"};
   std::vector<std::string> want = contract;
   want.insert(want.end(), extras.begin(), extras.end());
   EXPECT_EQ(keys_of(summary_json(hand_made_run())), want);

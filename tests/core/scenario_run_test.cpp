@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 #include "hribench/core/run_dir.h"
 #include "hribench/core/runner.h"
 
@@ -221,7 +223,7 @@ namespace {
 
 // --- potential-field ------------------------------------------------------------------
 
-constexpr controller::AlgorithmId kPotentialField = controller::AlgorithmId::kPotentialField;
+const controller::AlgorithmId kPotentialField = test_support::algorithm_named("potential-field");
 
 // A person walking from `from_m` out along sensor 1's axis (30 deg) toward the robot's
 // start and on through it, at `speed_mps`.

@@ -167,7 +167,7 @@ TEST(StrictYaml, NamesFromAListSuggestTheClosest) {
                         "'paper'?"));
   EXPECT_THAT(error_of([&] { r.algorithm(value_of(root, "c")); }),
               HasSubstr("unknown algorithm 'arm-frist' (expected: arm-first, base-first, "
-                        "nearest-first, ssm); did "
+                        "nearest-first, ssm, potential-field); did "
                         "you mean 'arm-first'?"));
   EXPECT_EQ(r.algorithm(value_of(root, "d")), controller::AlgorithmId::kBaseFirst);
 }

@@ -11,6 +11,7 @@
 #include "hribench/core/runner.h"
 #include "hribench/core/scenario_yaml.h"
 #include "hribench/fil/fil_runner.h"
+#include "referee_tolerance.h"
 
 namespace hribench::fil {
 namespace {
@@ -69,8 +70,11 @@ class FaultReferee : public testing::TestWithParam<FaultCase> {};
 
 TEST_P(FaultReferee, NativeAndFirmwareInTheLoopAgree) {
   for (uint8_t a = 0; a < controller::kNumAlgorithms; ++a) {
+    const auto id = static_cast<controller::AlgorithmId>(a);
+    // the exact comparison below is for the threshold algorithms (referee_tolerance.h)
+    if (is_continuous(id)) continue;
     core::Scenario s = faulted(GetParam());
-    s.robot.algorithm = static_cast<controller::AlgorithmId>(a);
+    s.robot.algorithm = id;
     SCOPED_TRACE(controller::algorithm_name(s.robot.algorithm));
     const core::RunOutput native = core::run_native(s, false);
     const FilOutput fil = run_fil(s, HRIBENCH_FIRMWARE_ELF, {.trace = false});

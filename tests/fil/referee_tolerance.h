@@ -61,6 +61,12 @@ inline const char* known_disagreement(controller::AlgorithmId id, bool noisy) {
   // ssm's own arithmetic costs the Mega about 0.3 ms per pass, which the native timing
   // model (core::FirmwareCosts) does not charge: its measured T_r, and so its drives, drift
   if (name == "ssm") return "ssm: the native model does not charge its 0.3 ms per pass";
+  // the same for potential-field's sums and inverse kinematics (0.3 - 0.6 ms per pass): its
+  // loop period, ping count and (through the later pings) its clearance drift by more than
+  // the tolerance
+  if (name == "potential-field") {
+    return "potential-field: the native model does not charge its 0.3 - 0.6 ms per pass";
+  }
   // with noise a reading near the 500 mm threshold falls on either side of it (the
   // firmware's 4 us echo step against the exact native echo), and one hold more or less
   // shifts every later event

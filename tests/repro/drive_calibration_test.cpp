@@ -95,7 +95,8 @@ TEST(Calibration, FitOfTheTableMatchesAHandComputation) {
 
 TEST(Calibration, ExactLineIsRecoveredWithZeroResiduals) {
   // d = 0.03 (t - 100): intercept -3 cm, lag 100 ms
-  const std::vector<SpeedSample> s = {{1000, 27, 2}, {2000, 57, 3}, {4000, 117, 4}};
+  const std::vector<SpeedSample> s = {
+      {1000, 27, 2, std::nullopt}, {2000, 57, 3, std::nullopt}, {4000, 117, 4, std::nullopt}};
   const SpeedFit f = fit_speed(s);
   EXPECT_NEAR(f.speed_cm_per_ms, 0.03, 1e-12);
   EXPECT_NEAR(f.intercept_cm, -3.0, 1e-9);

@@ -88,10 +88,14 @@ TEST(InputMessages, AnUnknownKey) {
 TEST(InputMessages, AnUnknownAlgorithm) {
   EXPECT_EQ(scenario_error("name: s\nduration_s: 5\nrobot: {start: [0, 0], algorithm: arm-frist}\n"
                            "humans: [{start: [1, 0]}]\n"),
-            "s.yaml:3:35: unknown algorithm 'arm-frist' (expected: arm-first, base-first); did "
+            "s.yaml:3:35: unknown algorithm 'arm-frist' (expected: arm-first, base-first, "
+            "nearest-first, ssm, "
+            "potential-field); did "
             "you mean 'arm-first'?");
   EXPECT_EQ(sweep_error(std::string(kSweep) + "algorithms: [base-first, arm-frist]\n"),
-            "t.yaml:3:26: unknown algorithm 'arm-frist' (expected: arm-first, base-first); did "
+            "t.yaml:3:26: unknown algorithm 'arm-frist' (expected: arm-first, base-first, "
+            "nearest-first, ssm, "
+            "potential-field); did "
             "you mean 'arm-first'?");
 }
 
@@ -99,7 +103,9 @@ TEST(InputMessages, ABaselineThatIsNotOneOfTheAlgorithms) {
   EXPECT_EQ(sweep_error(std::string(kSweep) + "algorithms: [arm-first]\nbaseline: base-first\n"),
             "t.yaml:4:11: baseline 'base-first' is not one of the sweep's algorithms (arm-first)");
   EXPECT_EQ(sweep_error(std::string(kSweep) + "baseline: arm-frist\n"),
-            "t.yaml:3:11: unknown algorithm 'arm-frist' (expected: arm-first, base-first); did "
+            "t.yaml:3:11: unknown algorithm 'arm-frist' (expected: arm-first, base-first, "
+            "nearest-first, ssm, "
+            "potential-field); did "
             "you mean 'arm-first'?");
 }
 

@@ -105,7 +105,7 @@ TEST(ResultRow, MetricColumnsAreTheMetricsOfSummaryJsonWithItsNumbers) {
   for (const auto& [key, value] : summary.items()) {
     // the run's identity and its faults list (the scenario's, not a measurement)
     if (key == "scenario" || key == "algorithm" || key == "seed" || key == "version" ||
-        key == "runner" || key == "faults")
+        key == "runner" || key == "faults" || key == "params")
       continue;
     keys.push_back(key);
     if (value.is_null()) {

@@ -262,6 +262,18 @@ void apply_param_override(RobotSpec& robot, std::string_view text) {
   robot.params[p->name] = *v;
 }
 
+std::vector<std::string> switch_algorithm(RobotSpec& robot, controller::AlgorithmId algorithm) {
+  robot.algorithm = algorithm;
+  const std::vector<ParamInfo> infos = algorithm_param_info(algorithm);
+  std::vector<std::string> dropped;
+  std::erase_if(robot.params, [&](const auto& p) {
+    if (find_info(infos, p.first) != nullptr) return false;
+    dropped.push_back(p.first);
+    return true;
+  });
+  return dropped;
+}
+
 bool RobotSpec::operator==(const RobotSpec& o) const {
   if (start != o.start || heading_deg != o.heading_deg || algorithm != o.algorithm) return false;
   // resolved: a value set to its default equals one left out

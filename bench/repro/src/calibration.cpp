@@ -22,7 +22,7 @@ std::vector<SpeedSample> read_speed_table(const std::string& path) {
   const std::optional<size_t> duty_col = table.find("duty_pct");
   std::vector<SpeedSample> out;
   for (size_t i = 0; i < table.rows.size(); ++i) {
-    SpeedSample s{table.number(i, dt_col), table.number(i, dd_col), table.lines[i]};
+    SpeedSample s{table.number(i, dt_col), table.number(i, dd_col), table.lines[i], std::nullopt};
     if (duty_col) {
       s.duty_pct = table.number(i, *duty_col);
       if (!(*s.duty_pct > 0.0 && *s.duty_pct <= 100.0)) {

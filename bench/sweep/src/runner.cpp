@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "hribench/core/robot_params.h"
 #include "hribench/core/runner.h"
 #include "hribench/io/append_file.h"
 #include "hribench/io/files.h"
@@ -116,15 +117,10 @@ class Pool {
 core::RunOutput run_one(const Sweep& sweep, const std::vector<Replicate>& replicates, size_t run_id,
                         bool trace) {
   core::Scenario s = replicates[run_replicate(sweep, run_id)].scenario;
-  s.robot.algorithm = sweep.algorithms[run_algorithm(sweep, run_id)];
   // a parameter applies to the algorithms that declare it: the expanded base spells out
   // every parameter of its own algorithm (arm_hold_ms, ...), which another algorithm of the
   // sweep (ssm) may not have
-  const controller::ParamTable table = controller::algorithm_params(s.robot.algorithm);
-  const controller::ParamText* text = controller::algorithm_param_text(s.robot.algorithm);
-  std::erase_if(s.robot.params, [&](const auto& p) {
-    return controller::find_param(text, table.count, p.first.c_str()) < 0;
-  });
+  (void)core::switch_algorithm(s.robot, sweep.algorithms[run_algorithm(sweep, run_id)]);
   return core::run_native(s, trace);
 }
 

@@ -78,6 +78,13 @@ controller::ParamValues resolve_params(const RobotSpec& robot, const std::string
 /// throws InputError whose file is "--param".
 void apply_param_override(RobotSpec& robot, std::string_view text);
 
+/// Puts `algorithm` in robot.algorithm and keeps of robot.params only the names it declares
+/// too (a name means the same thing for every algorithm that declares it, e.g.
+/// safe_distance_mm). A scenario written for the paper's algorithms can so run under any
+/// other (--algorithm, a sweep's `algorithms:`); the names left out are returned, in order,
+/// so that a command can say so.
+std::vector<std::string> switch_algorithm(RobotSpec& robot, controller::AlgorithmId algorithm);
+
 }  // namespace hribench::core
 
 #endif  // HRIBENCH_CORE_ROBOT_PARAMS_H_
