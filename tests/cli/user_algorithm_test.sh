@@ -49,9 +49,13 @@ else
   echo "no firmware in this build (no avr-gcc): FIL part skipped"
 fi
 
+# a sweep's `vary: robot.params.NAME` is checked against its base scenario's algorithm, so
+# the base names back-off (paper-s1 without the paper's safe_distance_m)
+sed -e 's/algorithm: arm-first/algorithm: back-off/' -e '/safe_distance_m:/d' "$scenario" \
+  >"$work/paper-s1-back-off.yaml"
 cat >"$work/sweep.yaml" <<YAML
 name: back-off-hold
-base: $scenario
+base: $work/paper-s1-back-off.yaml
 algorithms: [back-off]
 runs_per_point: 2
 seed: 1
