@@ -21,12 +21,6 @@
 # Used by the host build (controller/CMakeLists.txt) and the firmware's own project.
 include_guard(GLOBAL)
 
-set_property(GLOBAL PROPERTY HRIBENCH_ALGORITHM_ROWS "")
-set_property(GLOBAL PROPERTY HRIBENCH_ALGORITHM_NAMES "")
-set_property(GLOBAL PROPERTY HRIBENCH_ALGORITHM_HEADERS "")
-set_property(GLOBAL PROPERTY HRIBENCH_ALGORITHM_SOURCES "")
-set_property(GLOBAL PROPERTY HRIBENCH_ALGORITHM_DIRS "")
-
 function(hribench_algorithm)
   cmake_parse_arguments(PARSE_ARGV 0 arg "" "CLASS;NAME;HEADER;DOC" "SOURCES")
   set(where ${CMAKE_CURRENT_LIST_FILE})
@@ -78,7 +72,12 @@ endfunction()
 # HRIBENCH_ALGORITHM_SOURCES (every algorithm's .cpp files, each once),
 # HRIBENCH_ALGORITHM_HEADERS (each header once) and HRIBENCH_USER_ALGORITHM_DIRS (the
 # user directories, absolute).
+# It may be called more than once in one configure (the test suite builds a second list
+# with examples/my-algorithm): each call starts from an empty list.
 function(hribench_collect_algorithms root user_dirs out_dir)
+  foreach(p ROWS NAMES HEADERS SOURCES DIRS)
+    set_property(GLOBAL PROPERTY HRIBENCH_ALGORITHM_${p} "")
+  endforeach()
   include(${root}/controller/algorithms.cmake)
   set(abs_dirs)
   foreach(d ${user_dirs})

@@ -15,24 +15,33 @@ if(NOT HRIBENCH_HAVE_AVR OR NOT HRIBENCH_AVR_SIZE OR NOT HRIBENCH_AVR_OBJCOPY
 endif()
 
 include(ExternalProject)
-# the same algorithms as the host build (absolute directories, '|' between them)
-string(REPLACE ";" "|" user_algorithms "${HRIBENCH_USER_ALGORITHM_DIRS}")
+# hribench_firmware(TARGET BINARY_DIR USER_DIRS): the firmware project built into BINARY_DIR
+# with the built-in algorithms and those of USER_DIRS (absolute directories, a list), as
+# the target TARGET. The host build's own firmware is one call below; the test suite makes
+# a second with examples/my-algorithm (tests/cli/CMakeLists.txt).
+function(hribench_firmware target binary_dir user_dirs)
+  # '|' between the directories: ExternalProject's list separator
+  string(REPLACE ";" "|" user_algorithms "${user_dirs}")
+  ExternalProject_Add(${target}
+    SOURCE_DIR ${PROJECT_SOURCE_DIR}/firmware/mega2560
+    BINARY_DIR ${binary_dir}
+    CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/avr-toolchain.cmake
+               -DCMAKE_BUILD_TYPE=MinSizeRel
+               -DARDUINO_AVR_DIR=${HRIBENCH_ARDUINO_AVR_DIR}
+               -DHRIBENCH_USER_ALGORITHMS=${user_algorithms}
+    LIST_SEPARATOR |
+    # the freestanding check first: it says in plain words why an algorithm cannot run on
+    # the Mega, where the firmware's link would only report an undefined symbol
+    DEPENDS controller_avr
+    BUILD_ALWAYS ON
+    INSTALL_COMMAND ""
+    BUILD_BYPRODUCTS ${binary_dir}/hribench-firmware.elf ${binary_dir}/hribench-firmware.hex
+    USES_TERMINAL_BUILD ON)
+endfunction()
+
+# the same algorithms as the host build
 set(fw_binary_dir ${CMAKE_CURRENT_BINARY_DIR}/mega2560)
-ExternalProject_Add(firmware
-  SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/mega2560
-  BINARY_DIR ${fw_binary_dir}
-  CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/avr-toolchain.cmake
-             -DCMAKE_BUILD_TYPE=MinSizeRel
-             -DARDUINO_AVR_DIR=${HRIBENCH_ARDUINO_AVR_DIR}
-             -DHRIBENCH_USER_ALGORITHMS=${user_algorithms}
-  LIST_SEPARATOR |
-  # the freestanding check first: it says in plain words why an algorithm cannot run on
-  # the Mega, where the firmware's link would only report an undefined symbol
-  DEPENDS controller_avr
-  BUILD_ALWAYS ON
-  INSTALL_COMMAND ""
-  BUILD_BYPRODUCTS ${fw_binary_dir}/hribench-firmware.elf ${fw_binary_dir}/hribench-firmware.hex
-  USES_TERMINAL_BUILD ON)
+hribench_firmware(firmware ${fw_binary_dir} "${HRIBENCH_USER_ALGORITHM_DIRS}")
 set(HRIBENCH_FIRMWARE_ELF ${fw_binary_dir}/hribench-firmware.elf CACHE INTERNAL
     "The firmware ELF that firmware-in-the-loop tests run")
 message(STATUS "hribench: firmware for the ATmega2560 is built to ${HRIBENCH_FIRMWARE_ELF}")

@@ -103,18 +103,25 @@ target_compile_definitions(params_cli_test PRIVATE HRIBENCH_EXE="$<TARGET_FILE:h
                                                    HRIBENCH_CHECKER="${HRIBENCH_CHECK_OUTPUTS}")
 add_dependencies(params_cli_test hribench)
 
-# an algorithm from outside the tree (examples/my-algorithm) in a second build configured
-# with HRIBENCH_USER_ALGORITHMS: listed, run natively, in FIL and in a sweep. It builds a
-# second tree (from the compiler cache when there is one): label slow.
+# an algorithm from outside the tree (examples/my-algorithm): listed, run natively, in FIL
+# and in a sweep, by a hribench and a firmware built with it. They are built here, beside
+# the suite, by the same registry a -DHRIBENCH_USER_ALGORITHMS build uses: only the few
+# files that include the algorithm list are compiled again (cli/CMakeLists.txt,
+# hribench_variant), and the firmware is a second firmware project. The test also
+# configures (without building) a tree with -DHRIBENCH_USER_ALGORITHMS, as a user would.
+set(example_dir ${CMAKE_CURRENT_BINARY_DIR}/user_algorithm)
+hribench_variant(hribench_with_example examples/my-algorithm ${example_dir})
+set(example_elf "")
 if(HRIBENCH_HAVE_FIL)
-  set(user_algorithm_firmware firmware)
+  hribench_firmware(firmware_with_example ${example_dir}/firmware
+                    ${PROJECT_SOURCE_DIR}/examples/my-algorithm)
+  set(example_elf ${example_dir}/firmware/hribench-firmware.elf)
 endif()
 add_test(NAME user_algorithm_native_fil_sweep
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/user_algorithm_test.sh ${PROJECT_SOURCE_DIR}
-          ${HRIBENCH_CHECK_OUTPUTS} ${CMAKE_CURRENT_BINARY_DIR}/user_algorithm
-          "${CMAKE_CXX_COMPILER_LAUNCHER}" ${CMAKE_BUILD_TYPE} ${user_algorithm_firmware})
-set_tests_properties(user_algorithm_native_fil_sweep PROPERTIES TIMEOUT 1500 LABELS slow
-                     RUN_SERIAL TRUE)
+          "${HRIBENCH_CHECK_OUTPUTS}" ${example_dir}/work
+          $<TARGET_FILE:hribench_with_example> "${example_elf}")
+set_tests_properties(user_algorithm_native_fil_sweep PROPERTIES TIMEOUT 300)
 # scripts/league on a tiny variant of sweeps/league.yaml: every algorithm of the sweep is
 # in the page's ranked table, its paired differences and the per-scenario table
 add_test(NAME league_script_lists_every_algorithm

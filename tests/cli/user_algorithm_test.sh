@@ -1,27 +1,28 @@
 #!/bin/sh
-# An algorithm from outside the tree (examples/my-algorithm, `back-off`), built the way a
-# user builds it: a second build configured with -DHRIBENCH_USER_ALGORITHMS. It must be
-# listed by `hribench algorithms` with its parameters, run natively (with --param), run in
-# firmware-in-the-loop on the firmware ELF of that build (when that build has one), and run
-# in a small sweep; every run directory keeps the output contract (check-outputs).
-# The second build reuses the compiler cache of the first (LAUNCHER), so it mostly links.
-# usage: user_algorithm_test.sh SOURCE_DIR CHECK_OUTPUTS WORK_DIR LAUNCHER BUILD_TYPE [firmware]
+# An algorithm from outside the tree (examples/my-algorithm, `back-off`). The suite builds a
+# hribench and a firmware with it (tests/cli/CMakeLists.txt: the same registry a
+# -DHRIBENCH_USER_ALGORITHMS build uses). It must be listed by `hribench algorithms` with its
+# parameters, run natively (with --param), run in firmware-in-the-loop on that firmware's
+# ELF (when the build has one), and run in a small sweep; every run directory keeps the
+# output contract (check-outputs). First, a tree configured the way a user configures it
+# (-DHRIBENCH_USER_ALGORITHMS, configure only) must list back-off in its generated list.
+# usage: user_algorithm_test.sh SOURCE_DIR CHECK_OUTPUTS WORK_DIR HRIBENCH [FIRMWARE_ELF]
 set -u
-src=$1 checker=$2 work=$3 launcher=$4 build_type=$5 firmware=${6:-}
+src=$1 checker=$2 work=$3 hribench=$4 elf=${5:-}
 mkdir -p "$work"
 status=0
 fail() { echo "FAIL: $*"; status=1; }
-build=$work/build
 scenario=$src/scenarios/paper-s1.yaml
 
-cmake -S "$src" -B "$build" -DHRIBENCH_USER_ALGORITHMS=examples/my-algorithm \
-  -DHRIBENCH_BUILD_TESTS=OFF -DHRIBENCH_BUILD_BENCHMARKS=OFF \
-  -DCMAKE_BUILD_TYPE="$build_type" -DCMAKE_CXX_COMPILER_LAUNCHER="$launcher" \
-  >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
-cmake --build "$build" -j2 --target hribench $firmware >"$work/build.log" 2>&1 ||
-  { tail -40 "$work/build.log"; exit 1; }
-hribench=$build/hribench
-elf=$build/firmware/mega2560/hribench-firmware.elf
+user_tree=$work/user-tree
+rm -rf "$user_tree"
+cmake -S "$src" -B "$user_tree" -DHRIBENCH_USER_ALGORITHMS=examples/my-algorithm \
+  -DHRIBENCH_BUILD_TESTS=OFF -DHRIBENCH_BUILD_BENCHMARKS=OFF >"$work/configure.log" 2>&1 ||
+  { cat "$work/configure.log"; exit 1; }
+list=$user_tree/controller/generated/include/hribench/controller/algorithm_list.h
+grep -q 'X(5, my_algorithm::BackOff, "back-off"' "$list" ||
+  fail "a -DHRIBENCH_USER_ALGORITHMS tree does not list back-off as id 5: $(cat "$list")"
+rm -rf "$user_tree"
 
 "$hribench" algorithms >"$work/algorithms.txt" 2>&1 || fail "hribench algorithms failed"
 for word in back-off stop_distance_mm hold_ms arm-first; do
@@ -39,7 +40,7 @@ rm -rf "$work/native"
 grep -q '"algorithm": "back-off"' "$work/native/summary.json" || fail "native: not back-off"
 check "$work/native"
 
-if [ -n "$firmware" ]; then
+if [ -n "$elf" ]; then
   rm -rf "$work/fil"
   "$hribench" fil "$elf" "$scenario" --algorithm back-off --out "$work/fil" \
     >"$work/fil.log" 2>&1 || fail "fil run: $(cat "$work/fil.log")"
