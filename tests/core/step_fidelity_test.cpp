@@ -72,12 +72,15 @@ std::vector<fs::path> all_shipped() {
   return out;
 }
 
-// The algorithms the adaptive step is validated for: the paper's two. Under the others it
-// is not faithful yet: with nearest-first on standing-person the SSM violation time differs
-// from the reference by 28 ms, and the continuous ones (ssm, potential-field) move the base
-// slowly, which its budgets do not cover (docs/performance.md).
-std::vector<controller::AlgorithmId> threshold_algorithms() {
-  return {controller::AlgorithmId::kArmFirst, controller::AlgorithmId::kBaseFirst};
+// Every algorithm of this build: the adaptive step is faithful under each (the world's
+// state at every step end is the reference's to the bit, so an algorithm sees the same
+// world; only the metrics' integrals over a long step could differ).
+std::vector<controller::AlgorithmId> every_algorithm() {
+  std::vector<controller::AlgorithmId> out;
+  for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
+    out.push_back(static_cast<controller::AlgorithmId>(i));
+  }
+  return out;
 }
 
 TEST(StepFidelity, EveryShippedScenarioUnderEveryAlgorithm) {
@@ -85,7 +88,7 @@ TEST(StepFidelity, EveryShippedScenarioUnderEveryAlgorithm) {
   ASSERT_GE(files.size(), 15u);
   for (const fs::path& file : files) {
     Scenario s = load_scenario_file(file.string());
-    for (const controller::AlgorithmId id : threshold_algorithms()) {
+    for (const controller::AlgorithmId id : every_algorithm()) {
       // keeps only the parameters this algorithm declares (paper scenarios set the paper's
       // robot.safe_distance_m, which ssm does not have)
       (void)switch_algorithm(s.robot, id);
@@ -105,7 +108,7 @@ Scenario random_scenario(std::mt19937_64& rng, int index) {
   s.name = "random-" + std::to_string(index);
   s.duration_s = 20.0;
   s.seed = rng() % 1000 + 1;
-  const std::vector<controller::AlgorithmId> algorithms = threshold_algorithms();
+  const std::vector<controller::AlgorithmId> algorithms = every_algorithm();
   s.robot.algorithm = algorithms[rng() % algorithms.size()];
   if (u(rng) < 0.5) s.sensors.noise_sd_m = 0.01;
   const int people = 1 + static_cast<int>(rng() % 3);

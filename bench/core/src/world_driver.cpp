@@ -136,7 +136,12 @@ int64_t WorldDriver::quiet_end_us(int64_t stop_us) {
     };
     const double r_m = model_.humans[h].radius_m();
     const double edge_m = (s.humans[h] - s.position).norm() - model_.platform.base_radius_m - r_m;
-    if (!within(metrics_.threshold_gap_m(edge_m, s.t_us), speed_mps)) return 0;
+    // a gap of 0 refuses even a person who stands: until the first loop pass ends, the
+    // reaction time T_r is the time since the start, so the separation margin moves with
+    // the clock itself, at no closing speed (a long step across its sign change would
+    // charge the whole step to the sign at its end)
+    const double gap_m = metrics_.threshold_gap_m(edge_m, s.t_us);
+    if (gap_m <= 0.0 || !within(gap_m, speed_mps)) return 0;
     for (size_t j = h + 1; j < n; ++j) {
       size_t hint_j = s.human_hint[j];
       const double speed_j_mps =
