@@ -66,6 +66,27 @@ void WorldDriver::log_row() {
 
 void WorldDriver::advance_to(int64_t t_us) {
   t_us = std::min(t_us, end_us_);
+  if (t_us <= clock_us_) return;
+  // a deferred advance: the world is quiet to t_us, so the one step sync() takes later
+  // from the world's own time ends in the state the reference's steps reach (the
+  // robot's pose and arm do not move, the people are where their paths say) and charges
+  // the metrics what they would (no threshold is crossed on the way). A traced run keeps
+  // its steps, as its rows fall between
+  if (adaptive_ && !trace_ && t_us <= quiet_until_us()) {
+    clock_us_ = t_us;
+    return;
+  }
+  sync();
+  step_to(t_us);
+  clock_us_ = state_.t_us;
+}
+
+int64_t WorldDriver::quiet_until_us() {
+  if (quiet_until_us_ < 0) quiet_until_us_ = quiet_end_us(end_us_);
+  return quiet_until_us_;
+}
+
+void WorldDriver::step_to(int64_t t_us) {
   while (state_.t_us < t_us) {
     const int64_t grid = (state_.t_us / step_us_ + 1) * step_us_;
     int64_t next = std::min({t_us, grid, next_log_us_});
@@ -175,6 +196,7 @@ void WorldDriver::observe_quiet_step() {
 }
 
 sim::Ping WorldDriver::ping(int k) {
+  sync();
   sim::Ping p = sim::ping(model_, state_, k);
   faults_.on_ping(model_, state_, k, state_.t_us, p);
   metrics_.on_ping(p, k, state_.t_us);
@@ -182,6 +204,7 @@ sim::Ping WorldDriver::ping(int k) {
 }
 
 void WorldDriver::command_wheels(const int8_t drive[controller::kNumWheels]) {
+  sync();
   for (int i = 0; i < controller::kNumWheels; ++i) {
     state_.drive[i] = static_cast<int8_t>(controller::clamp_drive(drive[i]));
   }
@@ -189,6 +212,7 @@ void WorldDriver::command_wheels(const int8_t drive[controller::kNumWheels]) {
 }
 
 void WorldDriver::command_arm(controller::ArmPose pose) {
+  sync();
   state_.servo1_cmd_deg = std::min<uint8_t>(pose.servo1_deg, 180);
   state_.servo2_cmd_deg = std::min<uint8_t>(pose.servo2_deg, 180);
   metrics_.on_arm(pose, state_.t_us);
@@ -196,6 +220,7 @@ void WorldDriver::command_arm(controller::ArmPose pose) {
 
 RunOutput WorldDriver::finish(const Scenario& scenario) {
   advance_to(end_us_);
+  sync();
   RunOutput out;
   out.scenario = scenario.name;
   out.algorithm = controller::algorithm_name(scenario.robot.algorithm);

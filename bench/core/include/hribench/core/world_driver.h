@@ -54,21 +54,36 @@ class WorldDriver {
   /// max_step grid or at t_us, so where a ping or a wait ends never changes the steps in
   /// between, and the trace rows (multiples of the log period) always fall on a step
   /// boundary. In StepMode::kAdaptive a step may skip grid points while the world is quiet
-  /// (quiet_end_us); every step end is still one of the reference's.
+  /// (quiet_end_us); every step end is still one of the reference's. An untraced adaptive
+  /// run also defers a quiet advance: the world is brought to the clock (one long step)
+  /// only when something reads or changes it (sync).
   void advance_to(int64_t t_us);
 
   /// Advances by dt_us.
-  void advance(int64_t dt_us) { advance_to(state_.t_us + dt_us); }
+  void advance(int64_t dt_us) { advance_to(now_us() + dt_us); }
 
-  int64_t now_us() const { return state_.t_us; }
+  /// The run's clock, µs: where the last advance_to went (the world may lag behind it
+  /// while it is quiet; state() brings it there).
+  int64_t now_us() const { return clock_us_; }
   int64_t end_us() const { return end_us_; }
-  bool finished() const { return state_.t_us >= end_us_; }
+  bool finished() const { return clock_us_ >= end_us_; }
 
   const sim::WorldModel& model() const { return model_; }
-  sim::WorldState& state() { return state_; }
-  Metrics& metrics() { return metrics_; }
+  /// The world at now_us().
+  sim::WorldState& state() {
+    sync();
+    return state_;
+  }
+  /// The metrics, up to date at now_us() (a caller may change them, e.g. on_loop).
+  Metrics& metrics() {
+    sync();
+    return metrics_;
+  }
   /// The run's fault state (the scenario's faults; empty for a healthy robot).
-  FaultState& faults() { return faults_; }
+  FaultState& faults() {
+    sync();
+    return faults_;
+  }
 
   /// Sensor k (0-based) pings now: the world is sensed (sim::ping), the sonar faults in
   /// force decide what the module reports, and the metrics are told. Native and FIL runs
@@ -88,6 +103,16 @@ class WorldDriver {
 
  private:
   void log_row();
+  /// Steps the world from its own time to t_us (the stepping advance_to describes).
+  void step_to(int64_t t_us);
+  /// Brings a deferred world to the clock: one quiet step to clock_us_.
+  void sync() {
+    if (state_.t_us < clock_us_) step_to(clock_us_);
+    quiet_until_us_ = -1;
+  }
+  /// The latest time a deferred advance may reach from the world's own time: the quiet
+  /// horizon (quiet_end_us to the end of the run), computed once per world time.
+  int64_t quiet_until_us();
   /// The latest time up to stop_us (a grid point, or stop_us itself) that one step may
   /// reach with nothing able to change an outcome on the way: the robot at rest (wheels
   /// stopped, servos at their command), no faults, only scripted people, each on one
@@ -107,6 +132,8 @@ class WorldDriver {
   int64_t end_us_, step_us_, log_us_, next_log_us_;
   bool adaptive_;                      ///< StepMode::kAdaptive and only scripted people.
   std::vector<sim::Vec2> quiet_from_;  ///< People's positions at the start of a quiet step.
+  int64_t clock_us_ = 0;               ///< now_us(); the world's own time is state_.t_us.
+  int64_t quiet_until_us_ = -1;        ///< quiet_until_us() of the world's time; -1: unknown.
 };
 
 }  // namespace hribench::core
