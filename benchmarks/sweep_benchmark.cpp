@@ -1,5 +1,6 @@
 // Sweep throughput: 10,000 runs of a 60 s scenario through run_sweep (expansion excluded,
-// results.csv appends included), on 1 and on 2 worker threads. Reports runs per second and
+// results.csv appends included), on 1 and on 2 worker threads, with the adaptive and the
+// reference world step. Reports runs per second and
 // the real-time factor (simulated seconds per wall second). The target: all
 // 10,000 in under 30 s on 2 cores. Results are recorded in docs/sweeps.md.
 #include <filesystem>
@@ -44,6 +45,20 @@ scenario:
 struct Fixture {
   Sweep sweep = parse_sweep(YAML::Load(kSweep), "bench-sweep.yaml", ".");
   std::vector<Replicate> replicates = expand_sweep(sweep);
+  /// The same replicates with the other world step (as `hribench sweep --reference-step`
+  /// or `--adaptive-step` sets it).
+  std::vector<Replicate> other_step = [this] {
+    std::vector<Replicate> r = replicates;
+    for (Replicate& x : r) {
+      x.scenario.step_mode = x.scenario.step_mode == core::StepMode::kAdaptive
+                                 ? core::StepMode::kReference
+                                 : core::StepMode::kAdaptive;
+    }
+    return r;
+  }();
+  const std::vector<Replicate>& with(core::StepMode mode) const {
+    return replicates.front().scenario.step_mode == mode ? replicates : other_step;
+  }
 };
 
 const Fixture& fixture() {
@@ -59,6 +74,8 @@ std::filesystem::path scratch_dir() {
 void BM_Sweep10k(benchmark::State& state) {
   const Fixture& f = fixture();
   const int jobs = static_cast<int>(state.range(0));
+  const core::StepMode mode =
+      state.range(1) != 0 ? core::StepMode::kReference : core::StepMode::kAdaptive;
   for (auto _ : state) {
     state.PauseTiming();
     std::filesystem::remove_all(scratch_dir());
@@ -67,7 +84,7 @@ void BM_Sweep10k(benchmark::State& state) {
     o.jobs = jobs;
     o.report = false;
     state.ResumeTiming();
-    const SweepOutcome out = run_sweep(f.sweep, f.replicates, o);
+    const SweepOutcome out = run_sweep(f.sweep, f.with(mode), o);
     benchmark::DoNotOptimize(out.ran);
   }
   std::filesystem::remove_all(scratch_dir());
@@ -76,9 +93,15 @@ void BM_Sweep10k(benchmark::State& state) {
   state.counters["realtime_factor"] =
       benchmark::Counter(runs * f.sweep.scenario.duration_s, benchmark::Counter::kIsRate);
   state.SetLabel(std::to_string(f.sweep.num_runs()) + " runs, " + std::to_string(jobs) +
-                 " thread(s)");
+                 " thread(s), " + (mode == core::StepMode::kReference ? "reference" : "adaptive") +
+                 " step");
 }
-BENCHMARK(BM_Sweep10k)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+// arguments: threads, reference step (1) or adaptive (0)
+BENCHMARK(BM_Sweep10k)
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 // What a sweep costs around the runs: expanding the file into validated scenarios, and
 // the report (statistics of every metric and the figures) for the 10,000 rows.

@@ -15,6 +15,7 @@
 #include "hribench/core/robot_params.h"
 #include "hribench/core/runner.h"
 #include "hribench/core/scenario_yaml.h"
+#include "hribench/core/world_driver.h"
 #include "test_support.h"
 
 namespace hribench::core {
@@ -174,6 +175,34 @@ TEST(StepFidelity, AQuietRunTakesFarFewerSteps) {
   expect_faithful(ref, fast, "still");
   EXPECT_NEAR(ref.summary.min_clearance_m, 3.0 - 0.2 - s.platform.base_radius_m, 1e-9);
   EXPECT_NEAR(fast.summary.min_clearance_m, 3.0 - 0.2 - s.platform.base_radius_m, 1e-9);
+}
+
+TEST(StepFidelity, AQuietAdvanceMovesTheClockAndTheWorldFollowsWhenRead) {
+  // the person walks past 3 m away at 1 m/s: the world is quiet, so an untraced adaptive
+  // run moves only its clock, and the world is there (the person where its path is at
+  // 1.5 s) once read
+  Scenario s;
+  s.name = "deferred";
+  s.duration_s = 10.0;
+  sim::HumanSpec h;
+  h.start = {3.0, 0.0};
+  sim::Leg leg;
+  leg.target = {3.0, 2.0};
+  leg.speed_mps = 1.0;
+  h.path.push_back(leg);
+  s.humans.push_back(h);
+  s.step_mode = StepMode::kAdaptive;
+  const sim::WorldModel model = s.world_model();
+  WorldDriver world(s, model, false);
+  world.metrics().on_loop(20000);  // a pass ended: T_r is known, so long steps may start
+  world.advance_to(1500000);
+  EXPECT_EQ(world.now_us(), 1500000);
+  EXPECT_EQ(world.state().t_us, 1500000);
+  EXPECT_NEAR((world.state().humans[0] - sim::Vec2(3.0, 1.5)).norm(), 0.0, 1e-12);
+  EXPECT_FALSE(world.finished());
+  world.advance_to(20000000);  // clamped to the run's end
+  EXPECT_TRUE(world.finished());
+  EXPECT_EQ(world.finish(s).summary.duration_s, 10.0);
 }
 
 }  // namespace
