@@ -15,6 +15,7 @@
 #include "hribench/core/robot_params.h"
 #include "hribench/core/runner.h"
 #include "hribench/core/scenario_yaml.h"
+#include "hribench/core/world_driver.h"
 #include "test_support.h"
 
 namespace hribench::core {
@@ -72,12 +73,15 @@ std::vector<fs::path> all_shipped() {
   return out;
 }
 
-// The algorithms the adaptive step is validated for: the paper's two. Under the others it
-// is not faithful yet: with nearest-first on standing-person the SSM violation time differs
-// from the reference by 28 ms, and the continuous ones (ssm, potential-field) move the base
-// slowly, which its budgets do not cover (docs/performance.md).
-std::vector<controller::AlgorithmId> threshold_algorithms() {
-  return {controller::AlgorithmId::kArmFirst, controller::AlgorithmId::kBaseFirst};
+// Every algorithm of this build: the adaptive step is faithful under each (the world's
+// state at every step end is the reference's to the bit, so an algorithm sees the same
+// world; only the metrics' integrals over a long step could differ).
+std::vector<controller::AlgorithmId> every_algorithm() {
+  std::vector<controller::AlgorithmId> out;
+  for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
+    out.push_back(static_cast<controller::AlgorithmId>(i));
+  }
+  return out;
 }
 
 TEST(StepFidelity, EveryShippedScenarioUnderEveryAlgorithm) {
@@ -85,7 +89,7 @@ TEST(StepFidelity, EveryShippedScenarioUnderEveryAlgorithm) {
   ASSERT_GE(files.size(), 15u);
   for (const fs::path& file : files) {
     Scenario s = load_scenario_file(file.string());
-    for (const controller::AlgorithmId id : threshold_algorithms()) {
+    for (const controller::AlgorithmId id : every_algorithm()) {
       // keeps only the parameters this algorithm declares (paper scenarios set the paper's
       // robot.safe_distance_m, which ssm does not have)
       (void)switch_algorithm(s.robot, id);
@@ -105,7 +109,7 @@ Scenario random_scenario(std::mt19937_64& rng, int index) {
   s.name = "random-" + std::to_string(index);
   s.duration_s = 20.0;
   s.seed = rng() % 1000 + 1;
-  const std::vector<controller::AlgorithmId> algorithms = threshold_algorithms();
+  const std::vector<controller::AlgorithmId> algorithms = every_algorithm();
   s.robot.algorithm = algorithms[rng() % algorithms.size()];
   if (u(rng) < 0.5) s.sensors.noise_sd_m = 0.01;
   const int people = 1 + static_cast<int>(rng() % 3);
@@ -171,6 +175,34 @@ TEST(StepFidelity, AQuietRunTakesFarFewerSteps) {
   expect_faithful(ref, fast, "still");
   EXPECT_NEAR(ref.summary.min_clearance_m, 3.0 - 0.2 - s.platform.base_radius_m, 1e-9);
   EXPECT_NEAR(fast.summary.min_clearance_m, 3.0 - 0.2 - s.platform.base_radius_m, 1e-9);
+}
+
+TEST(StepFidelity, AQuietAdvanceMovesTheClockAndTheWorldFollowsWhenRead) {
+  // the person walks past 3 m away at 1 m/s: the world is quiet, so an untraced adaptive
+  // run moves only its clock, and the world is there (the person where its path is at
+  // 1.5 s) once read
+  Scenario s;
+  s.name = "deferred";
+  s.duration_s = 10.0;
+  sim::HumanSpec h;
+  h.start = {3.0, 0.0};
+  sim::Leg leg;
+  leg.target = {3.0, 2.0};
+  leg.speed_mps = 1.0;
+  h.path.push_back(leg);
+  s.humans.push_back(h);
+  s.step_mode = StepMode::kAdaptive;
+  const sim::WorldModel model = s.world_model();
+  WorldDriver world(s, model, false);
+  world.metrics().on_loop(20000);  // a pass ended: T_r is known, so long steps may start
+  world.advance_to(1500000);
+  EXPECT_EQ(world.now_us(), 1500000);
+  EXPECT_EQ(world.state().t_us, 1500000);
+  EXPECT_NEAR((world.state().humans[0] - sim::Vec2(3.0, 1.5)).norm(), 0.0, 1e-12);
+  EXPECT_FALSE(world.finished());
+  world.advance_to(20000000);  // clamped to the run's end
+  EXPECT_TRUE(world.finished());
+  EXPECT_EQ(world.finish(s).summary.duration_s, 10.0);
 }
 
 }  // namespace
