@@ -8,6 +8,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(HRIBENCH_BUILD_TESTS "Build the test suite" ON)
 option(HRIBENCH_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# A second build directory of the same tree (the sanitizer stage's build-asan/) can run
+# firmware-in-the-loop on the firmware another one already cross-built: the AVR code does
+# not depend on the host compiler or its flags, so building it again would only cost time.
+# Given, controller_avr, its freestanding check and the firmware are not built here.
+set(HRIBENCH_PREBUILT_FIRMWARE_ELF "" CACHE FILEPATH
+    "A firmware ELF built by another build directory of this tree, for FIL (empty: build it here)")
 
 # the host code is C++20; the controller library sets C++14 on itself
 set(CMAKE_CXX_STANDARD 20)

@@ -13,7 +13,9 @@ foreach(variant static shared)
   target_compile_options(${name} PRIVATE ${HRIBENCH_WARNINGS})
   target_compile_definitions(${name} PRIVATE HRIBENCH_FIRMWARE_ELF="${HRIBENCH_FIRMWARE_ELF}"
                                              HRIBENCH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
-  add_dependencies(${name} firmware)
+  if(TARGET firmware)
+    add_dependencies(${name} firmware)
+  endif()
 endforeach()
 target_link_libraries(bench_fil PRIVATE hribench_fil benchmark::benchmark)
 

@@ -43,7 +43,12 @@ target_compile_options(hribench_controller PRIVATE ${HRIBENCH_WARNINGS} ${HRIBEN
 # the build with "FILE: line N: the Mega build has no heap (new[]): ..."
 # (cmake/avr_freestanding_check.cmake). The firmware proper is built by firmware/.
 find_program(AVR_GXX avr-g++)
-if(AVR_GXX)
+if(HRIBENCH_PREBUILT_FIRMWARE_ELF)
+  # another build directory has built and checked the AVR code (HRIBENCH_PREBUILT_FIRMWARE_ELF)
+  message(STATUS "hribench: the ATmega2560 build of the controller is left to the build "
+                 "directory of ${HRIBENCH_PREBUILT_FIRMWARE_ELF}")
+  set(HRIBENCH_HAVE_AVR OFF CACHE INTERNAL "")
+elseif(AVR_GXX)
   set(stl_dir ${CMAKE_CURRENT_BINARY_DIR}/freestanding-stl)
   foreach(h algorithm any array atomic bitset cassert cctype cmath cstddef cstdint cstdio
             cstdlib cstring deque exception forward_list fstream functional initializer_list

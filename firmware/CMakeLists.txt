@@ -4,6 +4,16 @@
 # rest of the build where the ELF lands (HRIBENCH_FIRMWARE_ELF).
 set(HRIBENCH_ARDUINO_AVR_DIR /usr/share/arduino/hardware/arduino/avr CACHE PATH
     "Debian's Arduino AVR core (arduino-core-avr)")
+# a firmware another build directory made (HRIBENCH_PREBUILT_FIRMWARE_ELF, top CMakeLists.txt)
+if(HRIBENCH_PREBUILT_FIRMWARE_ELF)
+  if(NOT EXISTS ${HRIBENCH_PREBUILT_FIRMWARE_ELF})
+    message(FATAL_ERROR "HRIBENCH_PREBUILT_FIRMWARE_ELF: no such file ${HRIBENCH_PREBUILT_FIRMWARE_ELF}")
+  endif()
+  set(HRIBENCH_FIRMWARE_ELF ${HRIBENCH_PREBUILT_FIRMWARE_ELF} CACHE INTERNAL
+      "The firmware ELF that firmware-in-the-loop tests run")
+  message(STATUS "hribench: firmware-in-the-loop runs the prebuilt ${HRIBENCH_FIRMWARE_ELF}")
+  return()
+endif()
 find_program(HRIBENCH_AVR_SIZE avr-size)
 find_program(HRIBENCH_AVR_OBJCOPY avr-objcopy)
 if(NOT HRIBENCH_HAVE_AVR OR NOT HRIBENCH_AVR_SIZE OR NOT HRIBENCH_AVR_OBJCOPY

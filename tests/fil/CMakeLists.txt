@@ -18,7 +18,10 @@ foreach(t fil_runner_test fil_referee_test fil_faults_test fil_params_test fil_m
   target_link_libraries(${t} PRIVATE hribench_fil)
   target_compile_definitions(${t} PRIVATE HRIBENCH_FIRMWARE_ELF="${HRIBENCH_FIRMWARE_ELF}"
                                           HRIBENCH_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
-  add_dependencies(${t} firmware)
+  # (a prebuilt ELF, HRIBENCH_PREBUILT_FIRMWARE_ELF, has no target here)
+  if(TARGET firmware)
+    add_dependencies(${t} firmware)
+  endif()
 endforeach()
 
 # fil --pty's link, with the test as the program on the other end (no ELF needed)
