@@ -26,14 +26,7 @@ if(HRIBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>)
   add_link_options(-fsanitize=address,undefined)
-  # -O1 by default, whatever the build type: the usual level for ASan (fast enough to run,
-  # and in-lining does not hide the frames of a report), and the sanitizer stage's build
-  # compiles in about 0.6 of the time of -O3 (docs/testing.md, "Stage times"). It comes
-  # after the build type's own -O in every command, so it is the one the compiler uses.
-  set(HRIBENCH_SANITIZE_OPT -O1 CACHE STRING
-      "Optimisation of the sanitizer build (overrides the build type's; empty: the build type's)")
-  if(HRIBENCH_SANITIZE_OPT)
-    add_compile_options(${HRIBENCH_SANITIZE_OPT})
-  endif()
+  # The build type's optimisation stays (-O3 for Release): -O1, ASan's usual advice, was
+  # measured to compile no faster here (docs/testing.md, "Stage times").
   message(STATUS "hribench: host code built with AddressSanitizer and UndefinedBehaviorSanitizer")
 endif()
