@@ -26,5 +26,7 @@ if(HRIBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>)
   add_link_options(-fsanitize=address,undefined)
+  # The build type's optimisation stays (-O3 for Release): -O1, ASan's usual advice, was
+  # measured to compile no faster here (docs/testing.md, "Stage times").
   message(STATUS "hribench: host code built with AddressSanitizer and UndefinedBehaviorSanitizer")
 endif()
