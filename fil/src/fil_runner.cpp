@@ -72,6 +72,7 @@ class Harness {
         serial_(scenario.faults, world_.state()),
         uart_(options.send_config && options.pty == nullptr),
         pty_(options.pty),
+        frames_(options.frames),
         avr_(load_avr_elf(elf_path, &hang_addr_)) {
     for (size_t i = 0; i < scenario.faults.size(); ++i) {
       const core::FaultSpec& f = scenario.faults[i];
@@ -516,6 +517,7 @@ class Harness {
   }
 
   void on_frame(const tm::Frame& f) {
+    if (frames_ != nullptr) frames_->push_back(f);
     switch (f.type) {
       case tm::Type::kHello:
         if (f.protocol_version != tm::kProtocolVersion) {
@@ -590,7 +592,8 @@ class Harness {
   MotorDriverModel motors_;
   ServoModel servos_;
   UartModel uart_;
-  PtyLink* pty_;  // --pty: the host's end of UART0, or null
+  PtyLink* pty_;                    // --pty: the host's end of UART0, or null
+  std::vector<tm::Frame>* frames_;  // FilOptions::frames, or null
 
   std::vector<std::unique_ptr<PinRef>> refs_;
   struct Hook {

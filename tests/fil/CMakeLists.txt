@@ -13,7 +13,8 @@ if(NOT HRIBENCH_HAVE_FIL)
 endif()
 
 # the FIL tests run the firmware ELF this build makes
-foreach(t fil_runner_test fil_referee_test fil_faults_test fil_params_test fil_mcu_faults_test)
+foreach(t fil_runner_test fil_referee_test fil_faults_test fil_params_test fil_mcu_faults_test
+          fil_costs_test)
   hribench_test(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE hribench_fil)
   target_compile_definitions(${t} PRIVATE HRIBENCH_FIRMWARE_ELF="${HRIBENCH_FIRMWARE_ELF}"

@@ -175,7 +175,10 @@ void use_algorithm(core::Scenario& s, controller::AlgorithmId algorithm) {
 }
 
 TEST_P(Referee, NativeAndFirmwareInTheLoopAgree) {
-  if (const char* why = known_disagreement(GetParam().algorithm, false)) GTEST_SKIP() << why;
+  const std::string stem = std::filesystem::path(GetParam().file).stem().string();
+  if (const char* why = known_disagreement(GetParam().algorithm, false, stem)) {
+    GTEST_SKIP() << why;
+  }
   core::Scenario s = core::load_scenario_file(GetParam().file);
   use_algorithm(s, GetParam().algorithm);
   referee(s);
@@ -186,7 +189,7 @@ TEST(RefereeWithImperfectSensors, NoiseAndDropoutDrawTheSameNumbersInBoth) {
   // pings, native and firmware runs see the same noisy and dropped readings
   for (uint8_t a = 0; a < controller::kNumAlgorithms; ++a) {
     const auto id = static_cast<controller::AlgorithmId>(a);
-    if (const char* why = known_disagreement(id, true)) {
+    if (const char* why = known_disagreement(id, true, "paper-s1")) {
       std::printf("skipped %s: %s\n", controller::algorithm_name(id), why);
       continue;
     }

@@ -54,18 +54,20 @@ inline RefereeTolerance referee_tolerance(controller::AlgorithmId id) {
   return {};
 }
 
-/// Why the referee cannot hold `id` yet, or nullptr when it can; `noisy`: a run with sensor
-/// noise and dropout. Each entry is a known disagreement (docs/fil.md), not a tolerance.
-inline const char* known_disagreement(controller::AlgorithmId id, bool noisy) {
+/// Why the referee cannot hold `id` on `scenario` (the file's stem, e.g. "two-people") yet,
+/// or nullptr when it can; `noisy`: a run with sensor noise and dropout. Each entry is a
+/// known disagreement (docs/fil.md), not a tolerance.
+inline const char* known_disagreement(controller::AlgorithmId id, bool noisy,
+                                      std::string_view scenario) {
   const std::string_view name = controller::algorithm_name(id);
-  // ssm's own arithmetic costs the Mega about 0.3 ms per pass, which the native timing
-  // model (core::FirmwareCosts) does not charge: its measured T_r, and so its drives, drift
-  if (name == "ssm") return "ssm: the native model does not charge its 0.3 ms per pass";
-  // the same for potential-field's sums and inverse kinematics (0.3 - 0.6 ms per pass): its
-  // loop period, ping count and (through the later pings) its clearance drift by more than
-  // the tolerance
-  if (name == "potential-field") {
-    return "potential-field: the native model does not charge its 0.3 - 0.6 ms per pass";
+  // the firmware drops two telemetry frames at ssm's start-up: its ConfigAck carries eight
+  // parameters (47 bytes), and with the Start frame it leaves begin()'s Wheels and Arm
+  // frames no room in the 64-byte transmit buffer. Its timing is charged natively now
+  // (core::algorithm_costs), but on against-wall and fast-walker its drives still part
+  if (name == "ssm") return "ssm: the firmware drops two start-up frames (TX buffer full)";
+  // one intrusion answered a pass apart: the reaction latency differs by 0.32 s
+  if (name == "potential-field" && scenario == "two-people") {
+    return "potential-field on two-people: reaction latency 0.61 s native, 0.28 s FIL";
   }
   // with noise a reading near the 500 mm threshold falls on either side of it (the
   // firmware's 4 us echo step against the exact native echo), and one hold more or less

@@ -15,21 +15,70 @@ uint32_t NativeBoard::ping_echo_us(uint8_t sensor) {
   advance(costs_.ping_setup_us + trigger_us);
   if (down_) return 0;  // the part reset before the trigger fell: no ping
   const sim::Ping p = world_.ping(sensor);
+  if (frames_ != nullptr) {
+    controller::telemetry::Frame f;
+    f.type = controller::telemetry::Type::kPing;
+    f.sensor = sensor;
+    f.echo_us = controller::telemetry::echo_field(static_cast<uint32_t>(p.echo_us));
+    record(f);
+  }
   advance(p.duration_us - trigger_us);
   if (down_) return 0;
   world_.set_reading(sensor, p.range_m);
   advance(p.range_m ? costs_.ping_finish_echo_us : costs_.ping_finish_us);
-  return down_ ? 0 : static_cast<uint32_t>(p.echo_us);
+  if (down_) return 0;
+  // a new sweep's decision is still to come; what the algorithm reads decides whether it
+  // computes one (AlgorithmCosts::decide_within_mm)
+  const uint16_t range_mm = controller::echo_to_range_mm(static_cast<uint32_t>(p.echo_us));
+  if (!swept_ || calls_after_sweep_ > 0) {
+    swept_ = true;
+    calls_after_sweep_ = 0;
+  }
+  if (range_mm != 0 && range_mm < algorithm_.decide_within_mm) near_ = true;
+  return static_cast<uint32_t>(p.echo_us);
+}
+
+void NativeBoard::compute_before(controller::telemetry::Type kind) {
+  using controller::telemetry::Type;
+  if (!swept_ || calls_after_sweep_ >= 2) return;
+  const bool computes = algorithm_.decide_within_mm == 0 || near_;
+  int64_t us = 0;
+  if (calls_after_sweep_ == 0) {
+    us = kind == Type::kWheels ? algorithm_.decide_wheels_us
+         : kind == Type::kArm  ? algorithm_.decide_arm_us
+                               : algorithm_.decide_state_us;
+    // a report_state right after the sweep: the decision's charge holds what follows too
+    calls_after_sweep_ = kind == Type::kState ? 2 : 1;
+  } else {
+    us = algorithm_.then_us;
+    calls_after_sweep_ = 2;
+  }
+  if (computes && us > 0) advance(us);
+}
+
+void NativeBoard::begin_pass() {
+  swept_ = false;
+  near_ = false;
+  calls_after_sweep_ = 0;
+  if (algorithm_.pass_start_us > 0) advance(algorithm_.pass_start_us);
 }
 
 void NativeBoard::set_wheels(const int8_t drive[controller::kNumWheels]) {
+  compute_before(controller::telemetry::Type::kWheels);
   advance(costs_.wheels_setup_us);
   if (down_) return;
   world_.command_wheels(drive);
+  if (frames_ != nullptr) {
+    controller::telemetry::Frame f;
+    f.type = controller::telemetry::Type::kWheels;
+    for (int i = 0; i < controller::kNumWheels; ++i) f.drive[i] = drive[i];
+    record(f);
+  }
   advance(costs_.wheels_us);
 }
 
 void NativeBoard::set_arm(controller::ArmPose pose) {
+  compute_before(controller::telemetry::Type::kArm);
   advance(costs_.arm_setup_us);
   if (down_) return;
   const int64_t t_us = world_.now_us();
@@ -52,11 +101,43 @@ void NativeBoard::set_arm(controller::ArmPose pose) {
                              2;
     pending_.push_back({latch_us, latch_us + pulse_us, pose});
   }
+  if (frames_ != nullptr) {
+    controller::telemetry::Frame f;
+    f.type = controller::telemetry::Type::kArm;
+    f.arm = pose;
+    record(f);
+  }
   advance(costs_.arm_us);
 }
 
-void NativeBoard::report_state(controller::Phase /*phase*/, uint8_t /*sensor*/) {
+void NativeBoard::report_state(controller::Phase phase, uint8_t sensor) {
+  compute_before(controller::telemetry::Type::kState);
+  // the frame is stamped state_setup_us in; one advance for the whole call, as the world's
+  // steps end at every advance
+  if (frames_ != nullptr && !down_) {
+    controller::telemetry::Frame f;
+    f.type = controller::telemetry::Type::kState;
+    f.phase = phase;
+    f.sensor = sensor;
+    record(f, costs_.state_setup_us);
+  }
   advance(costs_.state_setup_us + costs_.state_us);
+}
+
+void NativeBoard::end_pass() {
+  // a decision after the sweep that no call followed: charged as one before a State frame
+  if (swept_ && calls_after_sweep_ == 0) compute_before(controller::telemetry::Type::kState);
+  if (frames_ != nullptr && !down_) {
+    controller::telemetry::Frame f;
+    f.type = controller::telemetry::Type::kLoop;
+    record(f, algorithm_.pass_end_us);
+  }
+  advance(algorithm_.pass_end_us + costs_.loop_us);
+}
+
+void NativeBoard::record(controller::telemetry::Frame f, int64_t in_us) {
+  f.t_us = static_cast<uint32_t>(world_.now_us() + in_us);
+  frames_->push_back(f);
 }
 
 void NativeBoard::advance(int64_t dt_us) {

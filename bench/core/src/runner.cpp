@@ -18,6 +18,7 @@ RunOutput run_native(const Scenario& scenario, bool trace) {
   controller::Algorithm* algorithm = nullptr;
   auto start = [&](const controller::telemetry::Config& config) {
     algorithm = &algorithms->get(config.algorithm);
+    board.set_algorithm_costs(algorithm_costs(config.algorithm, config.params));
     algorithm->begin(board, config.params);
   };
   if (mcu.empty()) {
@@ -28,6 +29,7 @@ RunOutput run_native(const Scenario& scenario, bool trace) {
   }
   while (!world.finished()) {
     const int64_t start_us = world.now_us();
+    board.begin_pass();
     algorithm->loop(board);
     if (board.down()) {
       // the part reset during the pass (mcu_fault.h): it never ends, and the firmware
@@ -38,7 +40,7 @@ RunOutput run_native(const Scenario& scenario, bool trace) {
       start(b.config);
       continue;
     }
-    board.advance(kFirmwareCosts.loop_us);
+    board.end_pass();
     // the loop's own cost keeps even a pass that neither pings nor waits from taking no
     // simulated time, so the run always ends
     static_assert(kFirmwareCosts.loop_us > 0);

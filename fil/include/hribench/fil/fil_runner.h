@@ -69,6 +69,10 @@ struct FilOptions {
   /// open it, the program's Config is the one sent (send_config is ignored), and after the
   /// run the firmware runs on until the program closes the port. Null: no pty.
   PtyLink* pty = nullptr;
+  /// Every telemetry frame the firmware sends, in order, with its own timestamp (t_us, the
+  /// firmware's clock), appended here when not null: what the firmware's cost measurements
+  /// (docs/timing.md) read. Null: not kept.
+  std::vector<controller::telemetry::Frame>* frames = nullptr;
 };
 
 /// Runs `scenario` with the firmware at `elf_path`: sends the scenario's algorithm and

@@ -7,9 +7,12 @@
 
 #include <cstdint>
 #include <deque>
+#include <vector>
 
 #include "hribench/controller/actuation.h"
 #include "hribench/controller/board.h"
+#include "hribench/controller/telemetry.h"
+#include "hribench/core/algorithm_costs.h"
 #include "hribench/core/mcu_fault.h"
 #include "hribench/core/world_driver.h"
 
@@ -66,6 +69,23 @@ class NativeBoard final : public controller::Board {
   void report_state(controller::Phase phase, uint8_t sensor) override;
   bool running() override { return !world_.finished() && !down_; }
 
+  /// The running algorithm's arithmetic (algorithm_costs.h), charged from the next pass
+  /// on. Default: none.
+  void set_algorithm_costs(const AlgorithmCosts& costs) { algorithm_ = costs; }
+  /// Starts a loop() pass: its AlgorithmCosts::pass_start_us.
+  void begin_pass();
+  /// Ends a loop() pass: a decision no call followed, AlgorithmCosts::pass_end_us, the
+  /// firmware's Loop frame, then its cost (FirmwareCosts::loop_us).
+  void end_pass();
+
+  /// Keeps in `out` (null: keeps none; it must outlive the board) the telemetry frames the
+  /// firmware would send for the calls made on this board: Ping, Wheels, Arm, State and
+  /// Loop, each stamped in world us where the firmware reads its clock for it (a Ping at
+  /// the trigger's fall, Wheels and Arm after the pin and register writes, State before
+  /// its frame, Loop at the end of the pass). Compared with a FIL run's frames it shows,
+  /// segment by segment, what time the model does not charge (tests/fil, docs/timing.md).
+  void record_frames(std::vector<controller::telemetry::Frame>* out) { frames_ = out; }
+
   /// Advances the world by dt_us, handing the servos each pose when its pulse ends. With
   /// mcu faults attached, a reset or stall that falls in the interval acts at its time.
   void advance(int64_t dt_us);
@@ -81,6 +101,11 @@ class NativeBoard final : public controller::Board {
   Boot reboot();
 
  private:
+  /// Appends `f` stamped `in_us` from now (frames are recorded).
+  void record(controller::telemetry::Frame f, int64_t in_us = 0);
+  /// Charges the algorithm's arithmetic due before a call of `kind` (kWheels, kArm,
+  /// kState) in the pass: its decision after the sweep, or the work after that.
+  void compute_before(controller::telemetry::Type kind);
   /// Advances to end_us without asking the mcu faults.
   void advance_plain(int64_t end_us);
   /// The part resets now: the outputs drop, pending servo poses are lost.
@@ -102,6 +127,12 @@ class NativeBoard final : public controller::Board {
   int64_t reset_us_ = 0;         // of the last reset
   size_t reset_fault_ = 0;       // the mcu fault that caused it
   int64_t frame_origin_us_ = 0;  // where the servo frames start: the last run LED
+  std::vector<controller::telemetry::Frame>* frames_ = nullptr;  // record_frames()
+  AlgorithmCosts algorithm_;                                     // set_algorithm_costs()
+  // the pass so far: a ping made, a reading under decide_within_mm, calls after the sweep
+  bool swept_ = false;
+  bool near_ = false;
+  int calls_after_sweep_ = 0;
 };
 
 }  // namespace hribench::core

@@ -1,0 +1,212 @@
+// The firmware's CPU time, measured: a scenario run natively and with the firmware in the
+// loop, each side's telemetry frames stamped where the firmware reads its clock for them
+// (core::NativeBoard::record_frames; FIL: the firmware's own timestamps). Between two
+// consecutive frames of one loop pass, the FIL gap minus the native gap (each less the echo
+// it waited for) is time the native model does not charge, or charges twice. simavr counts
+// cycles exactly, so this is the firmware's cost to the microsecond (docs/timing.md, "What
+// the firmware itself costs"); the test holds every algorithm's residuals near zero.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "hribench/controller/telemetry.h"
+#include "hribench/core/algorithm_instances.h"
+#include "hribench/core/native_board.h"
+#include "hribench/core/robot_params.h"
+#include "hribench/core/scenario_yaml.h"
+#include "hribench/fil/fil_runner.h"
+#include "test_support.h"
+
+namespace hribench::fil {
+namespace {
+
+namespace tm = controller::telemetry;
+using Frames = std::vector<tm::Frame>;
+
+// the frames of a native run, made as run_native makes the run (no faults)
+Frames native_frames(const core::Scenario& s, const core::AlgorithmCosts& costs) {
+  const sim::WorldModel model = s.world_model();
+  core::WorldDriver world(s, model, false);
+  core::NativeBoard board(world);
+  Frames frames;
+  board.record_frames(&frames);
+  core::AlgorithmInstances algorithms;
+  controller::Algorithm& a = algorithms.get(s.robot.algorithm);
+  board.set_algorithm_costs(costs);
+  a.begin(board, s.params());
+  while (!world.finished()) {
+    board.begin_pass();
+    a.loop(board);
+    board.end_pass();
+  }
+  return frames;
+}
+
+// the frames of the FIL run from its Start frame on, in world us (0 at the run LED)
+Frames fil_frames(const core::Scenario& s) {
+  Frames all;
+  run_fil(s, HRIBENCH_FIRMWARE_ELF, {.trace = false, .frames = &all});
+  Frames out;
+  bool started = false;
+  uint32_t start_us = 0;
+  for (const tm::Frame& f : all) {
+    if (f.type == tm::Type::kStart) {
+      started = true;
+      start_us = f.t_us;
+      continue;
+    }
+    if (!started) continue;
+    if (f.type != tm::Type::kPing && f.type != tm::Type::kWheels && f.type != tm::Type::kArm &&
+        f.type != tm::Type::kState && f.type != tm::Type::kLoop) {
+      continue;
+    }
+    tm::Frame g = f;
+    g.t_us = f.t_us - start_us;
+    out.push_back(g);
+  }
+  return out;
+}
+
+// "Ping", "Wheels", ...: a frame's kind as a segment names it
+const char* kind(const tm::Frame& f) {
+  switch (f.type) {
+    case tm::Type::kPing:
+      return "ping";
+    case tm::Type::kWheels:
+      return "wheels";
+    case tm::Type::kArm:
+      return "arm";
+    case tm::Type::kState:
+      return "state";
+    default:
+      return "loop";
+  }
+}
+
+// the passes of a run: frames up to and including each Loop frame
+std::vector<Frames> passes(const Frames& frames) {
+  std::vector<Frames> out(1);
+  for (const tm::Frame& f : frames) {
+    out.back().push_back(f);
+    if (f.type == tm::Type::kLoop) out.emplace_back();
+  }
+  out.pop_back();  // the last pass the run cut short
+  return out;
+}
+
+bool same_calls(const Frames& a, const Frames& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (a[i].type != b[i].type) return false;
+    if (a[i].type == tm::Type::kPing && a[i].sensor != b[i].sensor) return false;
+    if (a[i].type == tm::Type::kPing &&
+        (a[i].echo_us == tm::kEchoNone) != (b[i].echo_us == tm::kEchoNone)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// the gap from frame i to the next (the next pass's first frame after a Loop frame), less
+// the echo a Ping frame waited for
+int64_t gap_us(const tm::Frame& a, const tm::Frame& b) {
+  int64_t gap = static_cast<int64_t>(b.t_us) - static_cast<int64_t>(a.t_us);
+  if (a.type == tm::Type::kPing && a.echo_us != tm::kEchoNone) gap -= a.echo_us;
+  return gap;
+}
+
+struct Residuals {
+  int passes = 0, matched = 0;
+  // by segment: "ping>state", "loop>ping", ...
+  std::map<std::string, std::vector<int64_t>> by_segment;
+};
+
+// FIL gap minus native gap for every segment of every pass whose calls agree
+Residuals residuals(const core::Scenario& s, const core::AlgorithmCosts& costs, const Frames& fil) {
+  const std::vector<Frames> n = passes(native_frames(s, costs)), f = passes(fil);
+  Residuals r;
+  r.passes = static_cast<int>(std::min(n.size(), f.size()));
+  for (int p = 0; p + 1 < r.passes; ++p) {
+    if (!same_calls(n[p], f[p]) || n[p + 1].empty() || f[p + 1].empty()) continue;
+    ++r.matched;
+    for (size_t i = 0; i < n[p].size(); ++i) {
+      const bool last = i + 1 == n[p].size();
+      const tm::Frame& nb = last ? n[p + 1][0] : n[p][i + 1];
+      const tm::Frame& fb = last ? f[p + 1][0] : f[p][i + 1];
+      if (nb.type != fb.type) continue;
+      const std::string name = std::string(kind(n[p][i])) + ">" + kind(nb);
+      r.by_segment[name].push_back(gap_us(f[p][i], fb) - gap_us(n[p][i], nb));
+    }
+  }
+  return r;
+}
+
+void print(const std::string& title, const Residuals& r) {
+  std::printf("%s: %d of %d passes with the same calls\n", title.c_str(), r.matched, r.passes);
+  for (const auto& [name, v] : r.by_segment) {
+    double sum = 0;
+    for (int64_t x : v) sum += static_cast<double>(x);
+    std::printf("  %-14s n %5zu  mean %8.1f  min %6lld  max %6lld us\n", name.c_str(), v.size(),
+                sum / static_cast<double>(v.size()),
+                static_cast<long long>(*std::min_element(v.begin(), v.end())),
+                static_cast<long long>(*std::max_element(v.begin(), v.end())));
+  }
+}
+
+double mean(const std::vector<int64_t>& v) {
+  double sum = 0;
+  for (int64_t x : v) sum += static_cast<double>(x);
+  return sum / static_cast<double>(v.size());
+}
+
+core::Scenario scenario(const char* file, uint8_t algorithm) {
+  core::Scenario s =
+      core::load_scenario_file(std::string(HRIBENCH_SCENARIO_DIR "/") + file + ".yaml");
+  core::switch_algorithm(s.robot, static_cast<controller::AlgorithmId>(algorithm));
+  return s;
+}
+
+// The largest mean residual of a segment the model may leave, us: the per-call costs are
+// means over the paper's algorithms, whose own segments sit up to 33 us either side
+constexpr double kMaxMeanResidualUs = 50.0;
+
+TEST(FirmwareCosts, EverySegmentOfEveryAlgorithmIsChargedWithinFiftyMicroseconds) {
+  for (const char* file : {"standing-person", "paper-s1"}) {
+    for (uint8_t a = 0; a < controller::kNumAlgorithms; ++a) {
+      const core::Scenario s = scenario(file, a);
+      const std::string title =
+          std::string(file) + " " + controller::algorithm_name(s.robot.algorithm);
+      SCOPED_TRACE(title);
+      const Residuals r =
+          residuals(s, core::algorithm_costs(s.robot.algorithm, s.params()), fil_frames(s));
+      print(title, r);  // the measurement itself, for docs/timing.md
+      EXPECT_GE(r.matched, r.passes * 9 / 10);
+      for (const auto& [name, v] : r.by_segment) {
+        if (v.size() < 10) continue;
+        EXPECT_LE(std::abs(mean(v)), kMaxMeanResidualUs) << name;
+      }
+    }
+  }
+}
+
+TEST(FirmwareCosts, WithoutAlgorithmCostsTheDecisionIsMissingNatively) {
+  // what the measurement found before core::algorithm_costs: ssm's 0.25 ms between its
+  // last ping and its next call, and potential-field's 0.6 ms
+  for (const char* name : {"ssm", "potential-field"}) {
+    const core::Scenario s =
+        scenario("paper-s1", static_cast<uint8_t>(test_support::algorithm_named(name)));
+    const Residuals r = residuals(s, core::AlgorithmCosts{}, fil_frames(s));
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(r.by_segment.count("ping>wheels"));
+    EXPECT_GT(mean(r.by_segment.at("ping>wheels")), 200.0);
+  }
+}
+
+}  // namespace
+}  // namespace hribench::fil
