@@ -18,7 +18,7 @@ scenario:
       path:
         - go: [0.0, 0.0]         # straight at where the robot stood, then stands there
           speed_mps: 0.5
-algorithms: [arm-first, base-first, nearest-first, ssm]
+algorithms: [arm-first, base-first, nearest-first, ssm, potential-field]
 baseline: arm-first
 runs_per_point: 3
 seed: 10
