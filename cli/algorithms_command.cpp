@@ -3,6 +3,7 @@
 // Lists every built-in algorithm with its declared parameters (controller/params.h): name,
 // unit, default, valid range and description, the same table scenario files
 // (robot.params.NAME), --param, sweeps and the firmware's Config frame read.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -27,7 +28,26 @@ std::string range_text(const core::ParamInfo& p) {
   return fmt::format("[{}, {}]{}{}", p.min_value, p.max_value, p.unit.empty() ? "" : " ", p.unit);
 }
 
+/// Widths of the name, default and range columns: the longest of each over every
+/// algorithm, so that the columns line up through the whole listing.
+struct ColumnWidths {
+  size_t name = 0, value = 0, range = 0;
+};
+
+ColumnWidths column_widths() {
+  ColumnWidths w;
+  for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
+    for (const auto& p : core::algorithm_param_info(static_cast<controller::AlgorithmId>(i))) {
+      w.name = std::max(w.name, p.name.size());
+      w.value = std::max(w.value, core::param_value_text(p, p.default_value).size());
+      w.range = std::max(w.range, range_text(p).size());
+    }
+  }
+  return w;
+}
+
 std::string listing_text() {
+  const ColumnWidths w = column_widths();
   std::string out;
   for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
     const auto id = static_cast<controller::AlgorithmId>(i);
@@ -36,8 +56,9 @@ std::string listing_text() {
     const auto params = core::algorithm_param_info(id);
     if (params.empty()) out += "  (no parameters)\n";
     for (const auto& p : params) {
-      out += fmt::format("  {:<18} default {:<9} {:<20} {}\n", p.name,
-                         core::param_value_text(p, p.default_value), range_text(p), p.description);
+      out += fmt::format("  {:<{}}  default {:<{}}  {:<{}}  {}\n", p.name, w.name,
+                         core::param_value_text(p, p.default_value), w.value, range_text(p),
+                         w.range, p.description);
     }
   }
   out +=

@@ -1,7 +1,9 @@
 // Declared parameters from the command line: `hribench algorithms` lists every algorithm
 // with its table, `--param NAME=VALUE` changes a run (and keeps the output contract), and a
 // bad parameter in a file or on the command line is exit status 2 with nothing written.
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -15,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using Result = test_support::CommandResult;
+using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
 
 class ParamsCli : public ::testing::Test {
@@ -35,8 +38,40 @@ TEST_F(ParamsCli, AlgorithmsListsEveryAlgorithmWithItsParameters) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("arm-first: Algorithm 1"));
   EXPECT_THAT(r.out, HasSubstr("base-first: Algorithm 2"));
-  EXPECT_THAT(r.out, HasSubstr("safe_distance_mm   default 500       [20, 4000] mm"));
-  EXPECT_THAT(r.out, HasSubstr("arm_mapping        default geometric geometric | paper"));
+  EXPECT_THAT(r.out, ContainsRegex("safe_distance_mm +default 500 +\\[20, 4000\\] mm"));
+  EXPECT_THAT(r.out, ContainsRegex("arm_mapping +default geometric +geometric \\| paper"));
+}
+
+TEST_F(ParamsCli, AlgorithmsColumnsFitTheLongestName) {
+  // ssm's position_uncertainty_mm (23 characters) once pushed its line's columns out of
+  // line: every parameter line's "default" and its range now start at the same columns,
+  // with at least two spaces after the longest name
+  const Result r = run("algorithms");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line;
+  size_t longest = 0, default_col = std::string::npos, range_col = std::string::npos;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("  ", 0) != 0 || line.find(" default ") == std::string::npos) continue;
+    ++lines;
+    const size_t name_end = line.find(' ', 2);
+    longest = std::max(longest, name_end - 2);
+    const size_t d = line.find(" default ") + 1;
+    // the range starts after the default's column: at '[' or at a choice's first name
+    const size_t value_end = line.find(' ', d + 8);
+    const size_t range = line.find_first_not_of(' ', value_end);
+    if (lines == 1) {
+      default_col = d;
+      range_col = range;
+    }
+    EXPECT_EQ(d, default_col) << line;
+    EXPECT_EQ(range, range_col) << line;
+    EXPECT_GE(d, name_end + 2) << line;
+  }
+  EXPECT_GT(lines, 20);     // five algorithms' parameters
+  EXPECT_GT(longest, 18u);  // the case that used to misalign is in the listing
+  EXPECT_EQ(default_col, 2 + longest + 2);
 }
 
 TEST_F(ParamsCli, AlgorithmsJsonHoldsTheSameTable) {
