@@ -13,6 +13,7 @@
 
 #include "hribench/io/files.h"
 #include "hribench/plot/gnuplot.h"
+#include "hribench/plot/style.h"
 #include "hribench/sweep/stats.h"
 
 namespace hribench::sweep {
@@ -217,10 +218,16 @@ std::string draw_metric_figure(const std::filesystem::path& dir, const Sweep& sw
   for (size_t a = 0; a < algs; ++a) {
     const size_t c = 3 + 4 * a;
     const double off = (static_cast<double>(a) - 0.5 * static_cast<double>(algs - 1)) * dx;
+    // gnuplot's own colours for the first four series; its fifth is a pale yellow that a
+    // reader barely sees on white and takes for the fourth's orange, so the fifth and
+    // later take dark hues of the house palette
+    const char* kLaterColours[] = {plot::style::kRed, plot::style::kBrown, plot::style::kPink,
+                                   plot::style::kGrey, plot::style::kCyan};
+    const std::string colour = a < 4 ? "" : fmt::format(" lc rgb '{}'", kLaterColours[(a - 4) % 5]);
     body += fmt::format(
-        "{}'{}.dat' using ($1{:+}):{}:{}:{} with yerrorlines lw 2 pt {} ps 1.2 "
+        "{}'{}.dat' using ($1{:+}):{}:{}:{} with yerrorlines lw 2{} pt {} ps 1.2 "
         "title '{}'",
-        a ? ", \\\n     " : "", stem, off, c, c + 1, c + 2, 7 + 2 * static_cast<int>(a),
+        a ? ", \\\n     " : "", stem, off, c, c + 1, c + 2, colour, 7 + 2 * static_cast<int>(a),
         controller::algorithm_name(sweep.algorithms[a]));
   }
   body += "\n";
