@@ -12,6 +12,21 @@
 #include "hribench/plot/style.h"
 
 namespace hribench::repro {
+namespace {
+
+// The goodness of fit of measured distances `b` with residuals `r` (b minus the fit), into
+// a SpeedFit or DutyFit: the residuals, their rms and largest magnitude, and R^2 (1 when
+// every distance is the same, which leaves nothing to explain).
+template <typename Fit>
+void set_residual_stats(const Eigen::VectorXd& b, const Eigen::VectorXd& r, Fit& f) {
+  f.residuals_cm.assign(r.data(), r.data() + r.size());
+  f.rms_residual_cm = std::sqrt(r.squaredNorm() / static_cast<double>(r.size()));
+  f.max_abs_residual_cm = r.cwiseAbs().maxCoeff();
+  const double ss_tot = (b.array() - b.mean()).square().sum();
+  f.r_squared = ss_tot > 0.0 ? 1.0 - r.squaredNorm() / ss_tot : 1.0;
+}
+
+}  // namespace
 
 std::vector<SpeedSample> read_speed_table(const std::string& path) {
   const core::CsvTable table = core::read_csv_file(path);
@@ -77,12 +92,7 @@ SpeedFit fit_speed(const std::vector<SpeedSample>& samples) {
   f.mean_ratio_cm_per_ms = ratio_sum / f.n;
 
   // residuals and goodness of fit
-  const Eigen::VectorXd r = b - a * x;
-  f.residuals_cm.assign(r.data(), r.data() + r.size());
-  f.rms_residual_cm = std::sqrt(r.squaredNorm() / f.n);
-  f.max_abs_residual_cm = r.cwiseAbs().maxCoeff();
-  const double ss_tot = (b.array() - b.mean()).square().sum();
-  f.r_squared = ss_tot > 0.0 ? 1.0 - r.squaredNorm() / ss_tot : 1.0;
+  set_residual_stats(b, b - a * x, f);
   return f;
 }
 
@@ -168,11 +178,7 @@ DutyFit fit_duty(const std::vector<SpeedSample>& samples, const std::string& pat
   for (int i = 0; i < f.n; ++i) {
     r(i) = b(i) - f.distance_cm(moved[i]->duty_pct.value_or(100.0), moved[i]->dt_ms);
   }
-  f.residuals_cm.assign(r.data(), r.data() + r.size());
-  f.rms_residual_cm = std::sqrt(r.squaredNorm() / f.n);
-  f.max_abs_residual_cm = r.cwiseAbs().maxCoeff();
-  const double ss_tot = (b.array() - b.mean()).square().sum();
-  f.r_squared = ss_tot > 0.0 ? 1.0 - r.squaredNorm() / ss_tot : 1.0;
+  set_residual_stats(b, r, f);
   return f;
 }
 
