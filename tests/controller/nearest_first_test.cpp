@@ -12,11 +12,6 @@ namespace {
 
 using ::testing::ElementsAreArray;
 
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
 ParamValues params(int order) {
   ParamValues v = default_values(kNearestFirstParams);
   v.value[static_cast<uint8_t>(NearestFirstParam::kOrder)] = order;

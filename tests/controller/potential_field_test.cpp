@@ -9,56 +9,11 @@
 
 #include "hribench/controller/algorithm_set.h"
 #include "hribench/controller/potential_field.h"
+#include "range_board.h"
 #include "test_support.h"
 
 namespace hribench::controller {
 namespace {
-
-constexpr uint32_t kSilenceUs = 38000;
-
-// Echo time that echo_to_range_mm reads as `mm`.
-uint32_t echo_for_mm(uint16_t mm) {
-  const auto echo = static_cast<uint32_t>(std::lround(mm / 0.1716));
-  EXPECT_EQ(echo_to_range_mm(echo), mm);
-  return echo;
-}
-
-// Every sensor reads its set range (0: silence) on every ping; calls are logged as text.
-class RangeBoard final : public Board {
- public:
-  void set_range(uint8_t sensor, uint16_t mm) { range_mm_[sensor] = mm; }
-  void clear() {
-    for (uint16_t& r : range_mm_) r = 0;
-  }
-  void stop_after_pings(int n) { pings_left_ = n; }
-
-  uint32_t now_us() override { return t_us_; }
-  uint32_t ping_echo_us(uint8_t sensor) override {
-    if (pings_left_ > 0) --pings_left_;
-    log.push_back(fmt::format("ping {}", sensor + 1));
-    const uint32_t echo = range_mm_[sensor] == 0 ? kSilenceUs : echo_for_mm(range_mm_[sensor]);
-    t_us_ += echo;
-    return echo;
-  }
-  void set_wheels(const int8_t d[kNumWheels]) override {
-    log.push_back(fmt::format("wheels {} {} {}", d[0], d[1], d[2]));
-  }
-  void set_arm(ArmPose p) override {
-    log.push_back(fmt::format("arm {} {}", p.servo1_deg, p.servo2_deg));
-  }
-  void wait_ms(uint16_t ms) override {
-    log.push_back(fmt::format("wait {}", ms));
-    t_us_ += ms * 1000u;
-  }
-  bool running() override { return pings_left_ != 0; }
-
-  std::vector<std::string> log;
-
- private:
-  uint16_t range_mm_[kNumSensors] = {};
-  uint32_t t_us_ = 0;
-  int pings_left_ = -1;  // -1: run for ever
-};
 
 // The log entries that are not pings.
 std::vector<std::string> commands(const std::vector<std::string>& log) {
@@ -67,10 +22,6 @@ std::vector<std::string> commands(const std::vector<std::string>& log) {
     if (e.rfind("ping", 0) != 0) out.push_back(e);
   }
   return out;
-}
-
-std::string arm_away(int k) {
-  return fmt::format("arm {} {}", kArmGeometric[k].servo1_deg, kArmGeometric[k].servo2_deg);
 }
 
 struct Fixture {
@@ -89,6 +40,15 @@ struct Fixture {
     return board.log;
   }
 };
+
+TEST(PotentialField, TheBoardsEchoesReadBackAsTheRangesSet) {
+  // the scripted board's echo stands for exactly the range set, at every range used here
+  for (int mm : {150, 300, 400, 450, 500, 600, 900}) {
+    RangeBoard board;
+    board.set_range(0, mm);
+    EXPECT_EQ(echo_to_range_mm(board.ping_echo_us(0)), mm);
+  }
+}
 
 TEST(PotentialField, IsRegisteredWithItsParameters) {
   AlgorithmId id;
@@ -117,8 +77,7 @@ TEST(PotentialField, SweepsAllSixThenCommandsNothingWhenNobodyIsInside) {
   Fixture f;
   f.board.set_range(0, 900);  // outside the 800 mm influence
   const auto log = f.pass();
-  EXPECT_EQ(log,
-            (std::vector<std::string>{"ping 1", "ping 2", "ping 3", "ping 4", "ping 5", "ping 6"}));
+  EXPECT_EQ(log, full_sweep());
 }
 
 TEST(PotentialField, OneReadingAtHalfTheInfluenceBacksAwayAtTopSpeedAlongItsAxis) {
@@ -129,7 +88,7 @@ TEST(PotentialField, OneReadingAtHalfTheInfluenceBacksAwayAtTopSpeedAlongItsAxis
   const auto log = f.pass();
   ASSERT_EQ(log.size(), 8u);
   EXPECT_EQ(log[5], "ping 6");  // the whole sweep comes before any command
-  EXPECT_EQ(commands(log), (std::vector<std::string>{"wheels 0 100 -100", arm_away(0)}));
+  EXPECT_EQ(commands(log), (std::vector<std::string>{"wheels 0 100 -100", arm_away_from(0)}));
 }
 
 TEST(PotentialField, FartherReadingAsksLessSpeed) {
@@ -137,7 +96,7 @@ TEST(PotentialField, FartherReadingAsksLessSpeed) {
   // the two wheels of +N get 20 + 80 / 2 = 60
   Fixture f;
   f.board.set_range(0, 600);
-  EXPECT_EQ(commands(f.pass()), (std::vector<std::string>{"wheels 0 60 -60", arm_away(0)}));
+  EXPECT_EQ(commands(f.pass()), (std::vector<std::string>{"wheels 0 60 -60", arm_away_from(0)}));
   // closer, faster: 500 mm is push 300, 3/4 of the top speed, 20 + 60 = 80
   f.board.set_range(0, 500);
   EXPECT_EQ(commands(f.pass()), (std::vector<std::string>{"wheels 0 80 -80"}));  // same arm
@@ -149,9 +108,9 @@ TEST(PotentialField, EverySensorAloneDrivesItsAwayPrimitive) {
     f.board.set_range(k, 300);
     int8_t d[kNumWheels];
     primitive_drive(kAwayFromSensor[k], d);
-    EXPECT_EQ(
-        commands(f.pass()),
-        (std::vector<std::string>{fmt::format("wheels {} {} {}", d[0], d[1], d[2]), arm_away(k)}))
+    EXPECT_EQ(commands(f.pass()),
+              (std::vector<std::string>{fmt::format("wheels {} {} {}", d[0], d[1], d[2]),
+                                        arm_away_from(k)}))
         << "sensor " << k + 1;
   }
 }
@@ -164,7 +123,7 @@ TEST(PotentialField, TwoFrontReadingsSumToStraightBack) {
   Fixture f;
   f.board.set_range(0, 500);
   f.board.set_range(5, 500);
-  EXPECT_EQ(commands(f.pass()), (std::vector<std::string>{"wheels 60 60 -100", arm_away(0)}));
+  EXPECT_EQ(commands(f.pass()), (std::vector<std::string>{"wheels 60 60 -100", arm_away_from(0)}));
 }
 
 TEST(PotentialField, OppositePushesCancelAndTheArmAnswersTheNearer) {
@@ -173,7 +132,7 @@ TEST(PotentialField, OppositePushesCancelAndTheArmAnswersTheNearer) {
   Fixture f;
   f.board.set_range(0, 400);
   f.board.set_range(3, 400);
-  EXPECT_EQ(commands(f.pass()), (std::vector<std::string>{arm_away(0)}));
+  EXPECT_EQ(commands(f.pass()), (std::vector<std::string>{arm_away_from(0)}));
 }
 
 TEST(PotentialField, WhenThePersonLeavesTheWheelsStopAndTheArmStandsUp) {
@@ -192,7 +151,7 @@ TEST(PotentialField, InfluenceParameterSetsWhereThePushStarts) {
   f.board.set_range(0, 400);  // outside 300 mm: nothing
   EXPECT_EQ(commands(f.pass()), (std::vector<std::string>{}));
   f.board.set_range(0, 150);  // push 150 of 300: full speed at gain 200
-  EXPECT_EQ(commands(f.pass()), (std::vector<std::string>{"wheels 0 100 -100", arm_away(0)}));
+  EXPECT_EQ(commands(f.pass()), (std::vector<std::string>{"wheels 0 100 -100", arm_away_from(0)}));
 }
 
 TEST(PotentialField, DeadbandParameterIsTheDriveItStepsOver) {
@@ -200,7 +159,7 @@ TEST(PotentialField, DeadbandParameterIsTheDriveItStepsOver) {
   p.value[static_cast<uint8_t>(PotentialFieldParam::kDeadbandPct)] = 0;
   Fixture f(p);
   f.board.set_range(0, 600);  // half the top speed: drive 50 without a deadband
-  EXPECT_EQ(commands(f.pass()), (std::vector<std::string>{"wheels 0 50 -50", arm_away(0)}));
+  EXPECT_EQ(commands(f.pass()), (std::vector<std::string>{"wheels 0 50 -50", arm_away_from(0)}));
 }
 
 TEST(PotentialField, StopsMidSweepWhenTheHostEnds) {

@@ -1,6 +1,7 @@
 // A scripted board for the algorithms that read all six sensors: each sensor reads a set
 // range until told otherwise, every call is logged as text, and time advances by the echo
-// and by waits as on the robot.
+// and by waits as on the robot; the host can end the run after a number of pings. With
+// helpers that spell expected logs.
 #ifndef HRIBENCH_TESTS_CONTROLLER_RANGE_BOARD_H_
 #define HRIBENCH_TESTS_CONTROLLER_RANGE_BOARD_H_
 
@@ -17,9 +18,16 @@ class RangeBoard final : public Board {
  public:
   /// Sensor `sensor` (0-based) reads `range_mm` from now on; 0 = nothing heard.
   void set_range(int sensor, int range_mm) { range_mm_[sensor] = range_mm; }
+  /// Every sensor hears nothing from now on.
+  void clear() {
+    for (int& r : range_mm_) r = 0;
+  }
+  /// running() turns false once `n` more pings have been made (default: never).
+  void stop_after_pings(int n) { pings_left_ = n; }
 
   uint32_t now_us() override { return t_us_; }
   uint32_t ping_echo_us(uint8_t sensor) override {
+    if (pings_left_ > 0) --pings_left_;
     const int r = range_mm_[sensor];
     // the inverse of echo_to_range_mm, rounded to the nearest microsecond
     const uint32_t echo = r == 0 ? 38000u : static_cast<uint32_t>(r * 10000.0 / 1716.0 + 0.5);
@@ -39,6 +47,7 @@ class RangeBoard final : public Board {
     log.push_back(fmt::format("wait {}", ms));
     t_us_ += ms * 1000u;
   }
+  bool running() override { return pings_left_ != 0; }
 
   /// Every call since the last clear, as "ping 3", "wheels 0 100 -100", "arm 90 90", "wait 200".
   std::vector<std::string> log;
@@ -48,6 +57,7 @@ class RangeBoard final : public Board {
  private:
   int range_mm_[kNumSensors] = {};
   uint32_t t_us_ = 0;
+  int pings_left_ = -1;  // -1: run for ever
 };
 
 /// "wheels a b c" for primitive `p` at `pct` percent of full drive.
@@ -59,6 +69,13 @@ inline std::string wheels_of(Primitive p, int pct) {
 /// "arm s1 s2" for the geometric pose away from sensor k (0-based).
 inline std::string arm_away_from(int k) {
   return fmt::format("arm {} {}", kArmGeometric[k].servo1_deg, kArmGeometric[k].servo2_deg);
+}
+
+/// `a` followed by `b`: an expected log in parts.
+inline std::vector<std::string> with(std::vector<std::string> a,
+                                     const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
 }
 
 /// "ping 1" .. "ping 6".

@@ -13,11 +13,6 @@ namespace {
 
 using ::testing::ElementsAreArray;
 
-std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
 TEST(SsmSeparation, DefaultsGiveHalfAMetreAtABareSweep) {
   // T_r 231 ms (docs/ssm.md's bare sweep), robot standing, person at 510 mm:
   // S_h = 1600 * 0.231 = 370 mm, Z_d = 3 + 510 * 0.268 = 140 mm, S_p = 510 mm
