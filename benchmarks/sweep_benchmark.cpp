@@ -74,7 +74,7 @@ void BM_Sweep10k(benchmark::State& state) {
   const double runs = static_cast<double>(f.sweep.num_runs() * state.iterations());
   state.counters["runs_per_s"] = benchmark::Counter(runs, benchmark::Counter::kIsRate);
   state.counters["realtime_factor"] =
-      benchmark::Counter(runs * f.sweep.scenario.duration_s, benchmark::Counter::kIsRate);
+      benchmark::Counter(runs * f.sweep.study.scenario.duration_s, benchmark::Counter::kIsRate);
   state.SetLabel(std::to_string(f.sweep.num_runs()) + " runs, " + std::to_string(jobs) +
                  " thread(s)");
 }

@@ -55,11 +55,11 @@ void run(const SearchArgs& args) {
     }
   }
   if (args.seed) {
-    s.seed = *args.seed;
+    s.study.seed = *args.seed;
     search::check_bounds(s);
   }
   const std::filesystem::path dir = args.out.empty()
-                                        ? std::filesystem::path("out") / ("search-" + s.name)
+                                        ? std::filesystem::path("out") / ("search-" + s.study.name)
                                         : std::filesystem::path(args.out);
   search::SearchOptions options;
   options.out_dir = dir;

@@ -62,7 +62,7 @@ void run(const SweepArgs& args) {
     for (sweep::Replicate& r : replicates) r.scenario.step_mode = mode;
   }
   sweep::SweepOptions options;
-  options.out_dir = args.out.empty() ? std::filesystem::path("out") / ("sweep-" + sweep.name)
+  options.out_dir = args.out.empty() ? std::filesystem::path("out") / ("sweep-" + sweep.study.name)
                                      : std::filesystem::path(args.out);
   options.jobs = args.jobs;
   options.shard = *shard;

@@ -21,7 +21,7 @@ size_t write_worst_replays(const std::filesystem::path& dir, const sweep::Sweep&
     const std::filesystem::path run_dir = dir / sweep::worst_run_dir(sweep, w);
     core::write_run_dir(run_dir, run);
     core::Scenario scenario = replicates[sweep::run_replicate(sweep, w.run_id)].scenario;
-    scenario.robot.algorithm = sweep.algorithms[w.algorithm];
+    scenario.robot.algorithm = sweep.study.algorithms[w.algorithm];
     view::write_run_replay(run_dir, scenario);
   }
   sweep::append_worst_runs_section(dir, sweep, worst);

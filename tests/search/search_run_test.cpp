@@ -42,7 +42,7 @@ TEST(SearchRun, SameSeedSameResultOnAnyNumberOfThreads) {
   EXPECT_EQ(progress_csv(s, one), progress_csv(s, two));
   // another seed draws other cases
   Search other = s;
-  other.seed = 4;
+  other.study.seed = 4;
   EXPECT_NE(objectives(run_search_in_memory(other, 2).algorithms[0].cem),
             objectives(one.algorithms[0].cem));
 }
@@ -115,7 +115,7 @@ TEST(SearchRun, StoppedAndResumedGivesTheSameFiles) {
   }
   // a directory of another search is refused before anything is written
   Search other = s;
-  other.seed = 9;
+  other.study.seed = 9;
   SearchOptions again = whole;
   EXPECT_THROW(run_search(other, again), sweep::ResultsError);
   fs::remove_all(root);
@@ -133,11 +133,11 @@ double off_gap_centre_deg(double bearing_deg) {
 // scripts/search-vs-random (docs/search.md); this is a smaller version of it.
 TEST(SearchRun, FindsTheBlindGapBetweenConesAndBeatsRandomSearch) {
   Search s = load_search_file((source_dir() / "searches/blind-spot-gap.yaml").string());
-  s.algorithms = {controller::AlgorithmId::kArmFirst};
+  s.study.algorithms = {controller::AlgorithmId::kArmFirst};
   double cem_sum = 0.0, random_sum = 0.0;
   int cem_better = 0;
   for (uint64_t seed = 1; seed <= 3; ++seed) {
-    s.seed = seed;
+    s.study.seed = seed;
     const SearchOutcome out = run_search_in_memory(s, 2);
     const AlgorithmSearch& as = out.algorithms[0];
     const Case& worst = as.cem[as.worst_cem];

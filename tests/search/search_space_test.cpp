@@ -29,7 +29,7 @@ TEST(SearchSpace, PointsMapLinearlyOntoTheBounds) {
   ASSERT_TRUE(c.scenario) << c.why;
   EXPECT_DOUBLE_EQ(c.scenario->humans[0].start.y(), 1.6);
   EXPECT_DOUBLE_EQ(c.scenario->humans[0].path[0].speed_mps, 0.14);
-  EXPECT_EQ(c.scenario->seed, s.scenario.seed);  // every run uses the base's seed
+  EXPECT_EQ(c.scenario->seed, s.study.scenario.seed);  // every run uses the base's seed
   // the scenario file of a case reads back as the very same scenario (worst.yaml runs as is)
   const core::Scenario again =
       core::parse_scenario_text(core::scenario_to_yaml_text(*c.scenario), "x.yaml");
@@ -50,7 +50,7 @@ TEST(SearchSpace, SegmentBoxDistanceByHand) {
 }
 
 TEST(SearchSpace, ImplausibleCasesAreNamed) {
-  core::Scenario s = tiny().scenario;
+  core::Scenario s = tiny().study.scenario;
   const sim::Box room{{-5.0, -5.0}, {5.0, 5.0}};
   EXPECT_EQ(implausible(s, room, 2.5), std::nullopt);
   core::Scenario fast = s;

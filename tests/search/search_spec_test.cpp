@@ -33,8 +33,8 @@ const char* kHead =
 
 TEST(SearchSpec, TheIssuesExampleReadsAsWritten) {
   const Search s = load_search_file((source_dir() / "searches/blind-spot.yaml").string());
-  EXPECT_EQ(s.name, "blind-spot");
-  ASSERT_EQ(s.algorithms.size(), 2u);
+  EXPECT_EQ(s.study.name, "blind-spot");
+  ASSERT_EQ(s.study.algorithms.size(), 2u);
   EXPECT_EQ(s.budget, 400u);
   EXPECT_EQ(s.population, 40u);  // default: a tenth of the budget
   EXPECT_EQ(s.iterations(), 10u);
@@ -49,7 +49,7 @@ TEST(SearchSpec, TheIssuesExampleReadsAsWritten) {
   EXPECT_FALSE(s.vary[0].periodic(0));  // the distance does not wrap
   EXPECT_DOUBLE_EQ(s.vary[2].lo, 0.1);
   EXPECT_DOUBLE_EQ(s.vary[2].hi, 1.6);
-  EXPECT_EQ(s.scenario.name, "fast-walker");
+  EXPECT_EQ(s.study.scenario.name, "fast-walker");
 }
 
 TEST(SearchSpec, EveryShippedSearchReads) {
@@ -121,7 +121,8 @@ TEST(SearchSpec, ExpandedTextReadsBackAsTheSameSearch) {
   const std::string text = search_expanded_yaml(s);
   const Search again = parse_search(YAML::Load(text), "x.yaml", source_dir());
   EXPECT_EQ(search_expanded_yaml(again), text);
-  EXPECT_EQ(core::scenario_to_yaml_text(again.scenario), core::scenario_to_yaml_text(s.scenario));
+  EXPECT_EQ(core::scenario_to_yaml_text(again.study.scenario),
+            core::scenario_to_yaml_text(s.study.scenario));
 }
 
 }  // namespace

@@ -130,8 +130,8 @@ TEST(SweepExpansion, KeysTheBaseLeavesAtTheirDefaultCanBeVaried) {
 
 TEST(SweepExpansion, NoAlgorithmsMeansTheBaseScenariosOwn) {
   const Sweep s = parse("name: t\nbase: ../scenarios/paper-s2.yaml\n");
-  ASSERT_EQ(s.algorithms.size(), 1u);
-  EXPECT_EQ(s.algorithms[0],
+  ASSERT_EQ(s.study.algorithms.size(), 1u);
+  EXPECT_EQ(s.study.algorithms[0],
             core::load_scenario_file((sweeps_dir() / "../scenarios/paper-s2.yaml").string())
                 .robot.algorithm);
   EXPECT_EQ(s.num_runs(), 1u);

@@ -26,7 +26,7 @@ TEST(SweepPhysics, ContactRateRisesWithWalkingSpeedAndIsCertainAtBriskWalk) {
 
   const std::vector<double> speeds = {0.1, 0.2, 0.3, 0.6, 1.2};
   ASSERT_EQ(s.num_points(), speeds.size());
-  for (size_t a = 0; a < s.algorithms.size(); ++a) {
+  for (size_t a = 0; a < s.study.algorithms.size(); ++a) {
     double last = -1.0;
     for (size_t p = 0; p < speeds.size(); ++p) {
       const CellEstimate& rate = st.cells[a][p][0];

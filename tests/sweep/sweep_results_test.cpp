@@ -98,7 +98,7 @@ TEST(ResultRow, MetricColumnsAreTheMetricsOfSummaryJsonWithItsNumbers) {
   EXPECT_EQ(cells[0], "3");
   EXPECT_EQ(cells[1], "0");
   EXPECT_EQ(cells[2], "base-first");
-  EXPECT_EQ(cells[3], fmt::format("{}", replicate_seed(s.seed, 1)));
+  EXPECT_EQ(cells[3], fmt::format("{}", replicate_seed(s.study.seed, 1)));
   // then every metric key of summary.json, in its order, as its JSON number
   std::vector<std::string> keys, expected;
   const nlohmann::ordered_json summary = core::summary_json(run);
@@ -247,7 +247,7 @@ TEST(ResultRow, ALineThatIsNotWrittenAsHribenchWritesItIsRefused) {
   EXPECT_EQ(with(0, "9").error, "run_id '9' is not a run of this sweep (0..3)");
   EXPECT_EQ(with(2, "base-first").error,
             fmt::format("run 0 should have point_id 0, algorithm arm-first and seed {}",
-                        replicate_seed(s.seed, 0)));
+                        replicate_seed(s.study.seed, 0)));
   EXPECT_EQ(parse_result_line("0,0", s).error,
             "expected 38 fields, found 2");  // 4 key columns, 34 metrics
   EXPECT_EQ(parse_result_line("\"0\"" + good.substr(1, good.size() - 2), s).error,

@@ -190,7 +190,7 @@ TEST(SweepStats, ABaselineTurnsTheComparisonAround) {
 
 TEST(SweepStats, WithoutABaselineEveryPairIsCompared) {
   Sweep s = tiny_sweep();
-  s.algorithms.push_back(s.algorithms[0]);  // a third column (the same algorithm again)
+  s.study.algorithms.push_back(s.study.algorithms[0]);  // a third column (the same algorithm again)
   EXPECT_EQ(s.comparisons(), (std::vector<std::pair<size_t, size_t>>{{1, 0}, {2, 0}, {2, 1}}));
   s.baseline = 2;
   EXPECT_EQ(s.comparisons(), (std::vector<std::pair<size_t, size_t>>{{0, 2}, {1, 2}}));

@@ -45,7 +45,7 @@ std::optional<double> worst_prefix(const Search& s, const std::vector<Case>& cas
 }
 
 std::string worst_name(const Search& s, controller::AlgorithmId a) {
-  const std::string n = fmt::format("{}-worst-{}", s.name, controller::algorithm_name(a));
+  const std::string n = fmt::format("{}-worst-{}", s.study.name, controller::algorithm_name(a));
   return core::is_valid_name(n) ? n : fmt::format("worst-{}", controller::algorithm_name(a));
 }
 
@@ -79,10 +79,10 @@ plot::FigureFiles draw_progress(const std::filesystem::path& dir, const Search& 
       "set xlabel 'runs (per algorithm and method)'\n";
   body += fmt::format("set ylabel '{} ({})' noenhanced\n", s.objective.metric,
                       s.objective.maximize ? "maximised" : "minimised");
-  body += fmt::format("set title 'search {}: worst case found so far' noenhanced\n", s.name);
+  body += fmt::format("set title 'search {}: worst case found so far' noenhanced\n", s.study.name);
   body += "plot ";
-  for (size_t a = 0; a < s.algorithms.size(); ++a) {
-    const std::string alg(controller::algorithm_name(s.algorithms[a]));
+  for (size_t a = 0; a < s.study.algorithms.size(); ++a) {
+    const std::string alg(controller::algorithm_name(s.study.algorithms[a]));
     const char* colour = kColours[a % std::size(kColours)];
     const size_t cem_col = 3 + 2 * a;
     if (a > 0) body += ", \\\n     ";
@@ -101,7 +101,7 @@ plot::FigureFiles draw_progress(const std::filesystem::path& dir, const Search& 
 
 std::string report_md(const Search& s, const SearchOutcome& outcome,
                       const std::vector<WorstCase>& worst) {
-  std::string md = fmt::format("# Search {}\n\n", s.name);
+  std::string md = fmt::format("# Search {}\n\n", s.study.name);
   md += fmt::format(
       "Objective: **{} {}**. Base scenario: {}. Seed {}; budget {} runs per algorithm for the "
       "cross-entropy method (CEM: {} iterations of {} cases, elite fraction {}, smoothing {}, "
@@ -110,10 +110,11 @@ std::string report_md(const Search& s, const SearchOutcome& outcome,
       "through an obstacle, a start overlapping the robot, or a point outside the room "
       "[{}, {}] x [{}, {}] m.\n\n",
       s.objective.maximize ? "maximize" : "minimize", s.objective.metric,
-      s.base.empty() ? "inline" : "`" + s.base + "`", s.seed, s.budget, s.iterations(),
-      s.population, s.elite_fraction, s.smoothing, s.min_sd,
-      s.random_baseline ? "; beside it a random search with the same budget" : "", s.scenario.seed,
-      s.max_person_speed_mps, s.room.min.x(), s.room.max.x(), s.room.min.y(), s.room.max.y());
+      s.study.base.empty() ? "inline" : "`" + s.study.base + "`", s.study.seed, s.budget,
+      s.iterations(), s.population, s.elite_fraction, s.smoothing, s.min_sd,
+      s.random_baseline ? "; beside it a random search with the same budget" : "",
+      s.study.scenario.seed, s.max_person_speed_mps, s.room.min.x(), s.room.max.x(), s.room.min.y(),
+      s.room.max.y());
   md += "| varied | bounds |\n|---|---|\n";
   for (const auto& b : s.vary) md += fmt::format("| `{}` | {} |\n", b.path, bound_text(b));
   md += "\n## The worst case per algorithm\n\n";
@@ -189,7 +190,7 @@ const Case& worst_case(const Search& s, const AlgorithmSearch& as, bool* by_rand
 
 std::string progress_csv(const Search& s, const SearchOutcome& outcome) {
   std::string text = "iteration,runs";
-  for (const auto a : s.algorithms) {
+  for (const auto a : s.study.algorithms) {
     const std::string n(controller::algorithm_name(a));
     text += fmt::format(",cem_{0},random_{0}", n);
   }
@@ -216,7 +217,7 @@ std::string worst_yaml_text(const Search& s, const AlgorithmSearch& as) {
   std::string head = fmt::format(
       "# The worst case `hribench search` found for {} in search '{}' ({}, seed {}, budget {}):\n"
       "# {} = {}, by the {}. Run it as is: hribench run THIS_FILE\n",
-      controller::algorithm_name(as.algorithm), s.name, s.source, s.seed, s.budget,
+      controller::algorithm_name(as.algorithm), s.study.name, s.source, s.study.seed, s.budget,
       s.objective.metric, cell(c.objective), by_random ? "random search" : "cross-entropy method");
   const auto cols = value_columns(s);
   head += "# varied:";

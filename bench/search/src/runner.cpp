@@ -66,7 +66,7 @@ std::string header_line(const Search& s) {
 std::string row_line(const Search& s, size_t algorithm, int method, size_t index, const Case& c) {
   std::string line =
       fmt::format("{},{},{},{},{}", run_id_of(s, algorithm, method, index),
-                  controller::algorithm_name(s.algorithms[algorithm]), kMethodNames[method],
+                  controller::algorithm_name(s.study.algorithms[algorithm]), kMethodNames[method],
                   index / s.population, objective_cell(c.objective));
   for (const auto& cell : c.cells) line += "," + cell;
   return line + "\n";
@@ -118,10 +118,10 @@ std::map<size_t, KnownRow> parse_runs(std::string_view text, const std::string& 
     const size_t algorithm = id / (2 * per_method);
     const int method = static_cast<int>((id / per_method) % 2);
     const size_t index = id % per_method;
-    if (algorithm >= s.algorithms.size() || (method == 1 && !s.random_baseline)) {
+    if (algorithm >= s.study.algorithms.size() || (method == 1 && !s.random_baseline)) {
       bad(fmt::format("run {} is not a run of this search", id));
     }
-    if (fields[1] != controller::algorithm_name(s.algorithms[algorithm]) ||
+    if (fields[1] != controller::algorithm_name(s.study.algorithms[algorithm]) ||
         fields[2] != kMethodNames[method] || fields[3] != fmt::format("{}", index / s.population)) {
       bad(fmt::format("run {}: algorithm, method or iteration disagree with the run layout", id));
     }
@@ -214,13 +214,13 @@ class Engine {
     for (const auto& b : s_.vary) {
       for (size_t k = 0; k < b.dims(); ++k) periodic.push_back(b.periodic(k));
     }
-    for (size_t a = 0; a < s_.algorithms.size(); ++a) {
+    for (size_t a = 0; a < s_.study.algorithms.size(); ++a) {
       out.algorithms.emplace_back();
       AlgorithmSearch& as = out.algorithms.back();
-      as.algorithm = s_.algorithms[a];
+      as.algorithm = s_.study.algorithms[a];
       if (s_.random_baseline) {
         for (size_t i = 0; i < s_.budget; ++i) {
-          sweep::SplitMix64 rng(sweep::derive_seed(s_.seed ^ kRandomSalt, i));
+          sweep::SplitMix64 rng(sweep::derive_seed(s_.study.seed ^ kRandomSalt, i));
           const auto draw = [&] {
             UnitPoint u(periodic.size());
             for (double& x : u) x = rng.uniform01();
@@ -238,7 +238,8 @@ class Engine {
         const Case* fallback = first > 0 ? &as.cem[worst_of(s_, as.cem, 0, first)] : nullptr;
         std::vector<Case> batch;
         for (size_t j = 0; j < n; ++j) {
-          sweep::SplitMix64 rng(sweep::derive_seed(sweep::derive_seed(s_.seed ^ kCemSalt, k), j));
+          sweep::SplitMix64 rng(
+              sweep::derive_seed(sweep::derive_seed(s_.study.seed ^ kCemSalt, k), j));
           const auto draw = [&] { return dist.sample(rng); };
           batch.push_back(propose(s_, draw, fallback));
         }
@@ -311,7 +312,7 @@ class Engine {
           ++ran_started_;
           Case& c = cases[todo[t]];
           core::Scenario sc = c.scenario;
-          sc.robot.algorithm = s_.algorithms[a];
+          sc.robot.algorithm = s_.study.algorithms[a];
           const core::RunOutput run = core::run_native(sc, /*trace=*/false);
           sweep::ResultRow row;
           row.summary = run.summary;
@@ -356,7 +357,7 @@ class Engine {
 };
 
 size_t total_runs(const Search& s) {
-  return s.algorithms.size() * s.budget * (s.random_baseline ? 2 : 1);
+  return s.study.algorithms.size() * s.budget * (s.random_baseline ? 2 : 1);
 }
 
 }  // namespace

@@ -186,7 +186,7 @@ std::optional<std::string> implausible(const core::Scenario& s, const sim::Box& 
 
 Candidate make_candidate(const Search& search, const UnitPoint& u) {
   Candidate c;
-  YAML::Node node = YAML::Clone(search.scenario_node);
+  YAML::Node node = YAML::Clone(search.study.scenario_node);
   const std::vector<YAML::Node> values = point_values(search, u);
   for (size_t j = 0; j < values.size(); ++j) {
     if (std::string why = sweep::apply_path(node, search.vary[j].steps, values[j]); !why.empty()) {
@@ -205,7 +205,7 @@ Candidate make_candidate(const Search& search, const UnitPoint& u) {
     c.why = *why;
     return c;
   }
-  s.source = search.base.empty() ? search.source : search.base;
+  s.source = search.study.base.empty() ? search.source : search.study.base;
   c.scenario = std::move(s);
   return c;
 }
@@ -220,7 +220,7 @@ void check_bounds(const Search& search) {
       ends = {point_node(polar_value(b, 0.0, 0.0)), point_node(polar_value(b, 1.0, 1.0))};
     }
     for (const auto& end : ends) {
-      YAML::Node node = YAML::Clone(search.scenario_node);
+      YAML::Node node = YAML::Clone(search.study.scenario_node);
       if (std::string why = sweep::apply_path(node, b.steps, end); !why.empty()) {
         fail_at(search, b.key_mark, fmt::format("vary '{}': {}", b.path, why));
       }
@@ -235,7 +235,7 @@ void check_bounds(const Search& search) {
     }
   }
   // some plausible case exists
-  sweep::SplitMix64 rng(sweep::derive_seed(search.seed ^ kCheckSalt, 0));
+  sweep::SplitMix64 rng(sweep::derive_seed(search.study.seed ^ kCheckSalt, 0));
   std::string last;
   for (int t = 0; t < kMaxTries; ++t) {
     UnitPoint u(search.dims());

@@ -171,13 +171,7 @@ Search parse_search(const YAML::Node& root, const std::string& source,
   if (!root.IsMap()) r.fail(root, fmt::format("a search must be a map, got {}", describe(root)));
   const YamlEntries e = r.entries({root, root, kSearchWhat}, kSearchWhat, kSearchKeys);
 
-  sweep::StudyHeader head = sweep::read_study_header(r, e, root, source, base_dir, kSearchWhat);
-  s.name = std::move(head.name);
-  s.base = std::move(head.base);
-  s.scenario = std::move(head.scenario);
-  s.scenario_node = std::move(head.scenario_node);
-  s.algorithms = std::move(head.algorithms);
-  s.seed = head.seed;
+  s.study = sweep::read_study_header(r, e, root, source, base_dir, kSearchWhat);
   if (const YamlEntry* v = e.find("budget"); v != nullptr) {
     s.budget = r.count(v->value, 1, kMaxBudget);
   }
@@ -276,10 +270,10 @@ std::string search_expanded_yaml(const Search& s) {
     e << YAML::Flow << YAML::BeginSeq << num(a) << num(b) << YAML::EndSeq;
   };
   e << YAML::BeginMap;
-  e << YAML::Key << "name" << YAML::Value << s.name;
-  e << YAML::Key << "seed" << YAML::Value << s.seed;
+  e << YAML::Key << "name" << YAML::Value << s.study.name;
+  e << YAML::Key << "seed" << YAML::Value << s.study.seed;
   e << YAML::Key << "algorithms" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (auto a : s.algorithms) e << controller::algorithm_name(a);
+  for (auto a : s.study.algorithms) e << controller::algorithm_name(a);
   e << YAML::EndSeq;
   e << YAML::Key << "budget" << YAML::Value << s.budget;
   e << YAML::Key << "population" << YAML::Value << s.population;
@@ -314,12 +308,12 @@ std::string search_expanded_yaml(const Search& s) {
     e << YAML::EndMap;
   }
   e << YAML::EndMap;
-  e << YAML::Key << "scenario" << YAML::Value << s.scenario_node;
+  e << YAML::Key << "scenario" << YAML::Value << s.study.scenario_node;
   e << YAML::Key << "expanded" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "note" << YAML::Value
     << "written by hribench; ignored when this file is read back as a search, except base";
   e << YAML::Key << "version" << YAML::Value << core::kVersion;
-  e << YAML::Key << "base" << YAML::Value << s.base;
+  e << YAML::Key << "base" << YAML::Value << s.study.base;
   e << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";

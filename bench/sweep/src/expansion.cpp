@@ -52,7 +52,7 @@ struct Fault {
 
 std::optional<Fault> check_alone(const Sweep& sweep, const std::vector<PathStep>& steps,
                                  const YAML::Node& value) {
-  YAML::Node node = YAML::Clone(sweep.scenario_node);
+  YAML::Node node = YAML::Clone(sweep.study.scenario_node);
   const std::string why = apply_path(node, steps, value);
   if (!why.empty()) return Fault{why, true};
   try {
@@ -128,7 +128,7 @@ std::vector<Replicate> expand_sweep(const Sweep& sweep) {
       Replicate rep;
       rep.point_id = p;
       rep.repetition = r;
-      rep.seed = replicate_seed(sweep.seed, out.size());
+      rep.seed = replicate_seed(sweep.study.seed, out.size());
       if (!random && r > 0) {
         // grid-only: every repetition of a point is the same scenario with its own seed
         const Replicate& first = out[out.size() - r];
@@ -138,13 +138,13 @@ std::vector<Replicate> expand_sweep(const Sweep& sweep) {
         out.push_back(std::move(rep));
         continue;
       }
-      SplitMix64 rng(derive_seed(derive_seed(sweep.seed ^ kDrawSalt, p), r));
+      SplitMix64 rng(derive_seed(derive_seed(sweep.study.seed ^ kDrawSalt, p), r));
       std::vector<YAML::Node> values;
       for (const auto& v : sweep.vary) {
         values.push_back(v.kind == VaryKind::kGrid ? v.grid[idx[values.size()]] : draw(v, rng));
         rep.values.push_back(value_cell(values.back()));
       }
-      YAML::Node node = YAML::Clone(sweep.scenario_node);
+      YAML::Node node = YAML::Clone(sweep.study.scenario_node);
       for (size_t j = 0; j < values.size(); ++j) {
         if (std::string why = apply_path(node, steps[j], YAML::Clone(values[j])); !why.empty()) {
           fail(sweep.source, sweep.vary[j].key_mark,
@@ -177,7 +177,7 @@ std::vector<Replicate> expand_sweep(const Sweep& sweep) {
              e.message() + context);
       }
       rep.scenario.seed = rep.seed;
-      rep.scenario.source = sweep.base.empty() ? sweep.source : sweep.base;
+      rep.scenario.source = sweep.study.base.empty() ? sweep.source : sweep.study.base;
       out.push_back(std::move(rep));
     }
   }
@@ -202,15 +202,15 @@ std::optional<Shard> parse_shard(const std::string& text) {
 std::string sweep_expanded_yaml(const Sweep& sweep, const Shard& shard) {
   YAML::Emitter e;
   e << YAML::BeginMap;
-  e << YAML::Key << "name" << YAML::Value << sweep.name;
-  e << YAML::Key << "seed" << YAML::Value << sweep.seed;
+  e << YAML::Key << "name" << YAML::Value << sweep.study.name;
+  e << YAML::Key << "seed" << YAML::Value << sweep.study.seed;
   e << YAML::Key << "runs_per_point" << YAML::Value << sweep.runs_per_point;
   e << YAML::Key << "algorithms" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (auto a : sweep.algorithms) e << controller::algorithm_name(a);
+  for (auto a : sweep.study.algorithms) e << controller::algorithm_name(a);
   e << YAML::EndSeq;
   if (sweep.baseline) {
     e << YAML::Key << "baseline" << YAML::Value
-      << controller::algorithm_name(sweep.algorithms[*sweep.baseline]);
+      << controller::algorithm_name(sweep.study.algorithms[*sweep.baseline]);
   }
   e << YAML::Key << "vary" << YAML::Value;
   if (sweep.vary.empty()) {
@@ -235,12 +235,12 @@ std::string sweep_expanded_yaml(const Sweep& sweep, const Shard& shard) {
     }
     e << YAML::EndMap;
   }
-  e << YAML::Key << "scenario" << YAML::Value << sweep.scenario_node;
+  e << YAML::Key << "scenario" << YAML::Value << sweep.study.scenario_node;
   e << YAML::Key << "expanded" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "note" << YAML::Value
     << "written by hribench; ignored when this file is read back as a sweep, except base";
   e << YAML::Key << "version" << YAML::Value << core::kVersion;
-  e << YAML::Key << "base" << YAML::Value << sweep.base;
+  e << YAML::Key << "base" << YAML::Value << sweep.study.base;
   if (!shard.whole()) {
     e << YAML::Key << "shard" << YAML::Value << fmt::format("{}/{}", shard.index, shard.count);
   }

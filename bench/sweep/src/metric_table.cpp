@@ -25,7 +25,7 @@ MetricTable make_metric_table(const Sweep& sweep, const std::vector<ResultRow>& 
     rate_source.push_back(
         static_cast<size_t>(std::find(metrics.begin(), metrics.end(), r.metric) - metrics.begin()));
   }
-  const size_t algs = sweep.algorithms.size();
+  const size_t algs = sweep.study.algorithms.size();
   const size_t reps = static_cast<size_t>(sweep.runs_per_point);
   for (const auto& row : rows) {
     MetricTable::Row out;

@@ -12,7 +12,7 @@ namespace hribench::sweep {
 namespace {
 
 std::string alg_name(const Sweep& sweep, size_t a) {
-  return controller::algorithm_name(sweep.algorithms[a]);
+  return controller::algorithm_name(sweep.study.algorithms[a]);
 }
 
 /// A point's name in the CSV files; the pooled index (num_points()) is "all".
@@ -24,7 +24,7 @@ std::string point_name(const Sweep& sweep, size_t p) {
 std::string stats_csv_text(const Sweep& sweep, const SweepStats& s) {
   const size_t points = sweep.num_points();
   std::string stats = "algorithm,point_id,metric,kind,n,estimate,lo,hi\n";
-  for (size_t a = 0; a < sweep.algorithms.size(); ++a) {
+  for (size_t a = 0; a < sweep.study.algorithms.size(); ++a) {
     for (size_t p = 0; p <= points; ++p) {
       if (p == points && points == 1) continue;  // one point: pooled is that point
       for (const auto& e : s.cells[a][p]) {

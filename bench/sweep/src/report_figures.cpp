@@ -149,7 +149,7 @@ std::string draw_metric_figure(const std::filesystem::path& dir, const Sweep& sw
                                const FigureMetric& km, const char* title, size_t figure_index) {
   const size_t m = t.index(km.name);
   const bool is_rate = m < t.num_rates;
-  const size_t algs = sweep.algorithms.size();
+  const size_t algs = sweep.study.algorithms.size();
   const size_t groups = axis.x.size();
   std::vector<std::vector<std::vector<double>>> values(algs,
                                                        std::vector<std::vector<double>>(groups));
@@ -162,7 +162,7 @@ std::string draw_metric_figure(const std::filesystem::path& dir, const Sweep& sw
   const double dx = algs > 1 ? 0.012 * (span == 0.0 ? 1.0 : std::abs(span)) : 0.0;
   std::string data = "# x\tlabel";
   for (size_t a = 0; a < algs; ++a) {
-    const std::string n = controller::algorithm_name(sweep.algorithms[a]);
+    const std::string n = controller::algorithm_name(sweep.study.algorithms[a]);
     data += fmt::format("\t{0}_estimate\t{0}_lo\t{0}_hi\t{0}_n", n);
   }
   data += "\n";
@@ -171,7 +171,7 @@ std::string draw_metric_figure(const std::filesystem::path& dir, const Sweep& sw
     for (size_t a = 0; a < algs; ++a) {
       const CellEstimate e = estimate_cell(
           km.name, is_rate, values[a][g],
-          derive_seed(sweep.seed ^ kFigureSalt, figure_index * 1'000'003 + a * groups + g));
+          derive_seed(sweep.study.seed ^ kFigureSalt, figure_index * 1'000'003 + a * groups + g));
       if (e.n == 0) {
         data += "\tNaN\tNaN\tNaN\t0";
       } else {
@@ -188,8 +188,8 @@ std::string draw_metric_figure(const std::filesystem::path& dir, const Sweep& sw
 
   const VarySpec& v = sweep.vary[j];
   std::string body = "set termoption noenhanced\n";
-  body += fmt::format("set title \"{}: {}\\n(error bars: 95% {} interval)\"\n", sweep.name, title,
-                      is_rate ? "Wilson" : "bootstrap");
+  body += fmt::format("set title \"{}: {}\\n(error bars: 95% {} interval)\"\n", sweep.study.name,
+                      title, is_rate ? "Wilson" : "bootstrap");
   body += fmt::format(
       "set xlabel \"{}{}{}\"\n", v.path, unit_of(v.path),
       v.kind == VaryKind::kUniform ? fmt::format(", drawn uniformly; {} bins", kUniformBins) : "");
@@ -221,7 +221,7 @@ std::string draw_metric_figure(const std::filesystem::path& dir, const Sweep& sw
         "{}'{}.dat' using ($1{:+}):{}:{}:{} with yerrorlines lw 2 pt {} ps 1.2 "
         "title '{}'",
         a ? ", \\\n     " : "", stem, off, c, c + 1, c + 2, 7 + 2 * static_cast<int>(a),
-        controller::algorithm_name(sweep.algorithms[a]));
+        controller::algorithm_name(sweep.study.algorithms[a]));
   }
   body += "\n";
   plot::draw_figure(fig_dir / stem, body);

@@ -27,7 +27,7 @@ constexpr TableMetric kTableMetrics[] = {
 };
 
 std::string alg_name(const Sweep& sweep, size_t a) {
-  return controller::algorithm_name(sweep.algorithms[a]);
+  return controller::algorithm_name(sweep.study.algorithms[a]);
 }
 
 /// A point's name in the tables; the pooled index (num_points()) is "all".
@@ -83,16 +83,16 @@ std::string paired_text(const PairedEstimate& e, bool is_rate) {
 }
 
 std::string report_intro_section(const Sweep& sweep, size_t num_rows, const Shard& shard) {
-  const size_t algs = sweep.algorithms.size();
-  std::string md = fmt::format("# Sweep report: {}\n\n", sweep.name);
+  const size_t algs = sweep.study.algorithms.size();
+  std::string md = fmt::format("# Sweep report: {}\n\n", sweep.study.name);
   std::string alg_list;
   for (size_t a = 0; a < algs; ++a)
     alg_list += fmt::format("{}{}", a ? ", " : "", alg_name(sweep, a));
   md += fmt::format(
       "{} runs: {} grid point(s) x {} run(s) per point x {} algorithm(s) ({}); sweep seed {}; "
       "hribench {}. The base scenario is `{}`; `sweep.expanded.yaml` has every value.\n\n",
-      sweep.num_runs(), sweep.num_points(), sweep.runs_per_point, algs, alg_list, sweep.seed,
-      core::kVersion, sweep.scenario.name);
+      sweep.num_runs(), sweep.num_points(), sweep.runs_per_point, algs, alg_list, sweep.study.seed,
+      core::kVersion, sweep.study.scenario.name);
   if (!shard.whole() || num_rows != sweep.num_runs()) {
     md += fmt::format(
         "**Partial: shard {}/{}, {} of the sweep's {} runs.** `hribench merge` combines the "
@@ -169,7 +169,7 @@ std::string key_metrics_section(const Sweep& sweep, const SweepStats& stats) {
   md += "\n";
   for (size_t p = 0; p <= sweep.num_points(); ++p) {
     if (!shown(sweep, p)) continue;
-    for (size_t a = 0; a < sweep.algorithms.size(); ++a) {
+    for (size_t a = 0; a < sweep.study.algorithms.size(); ++a) {
       const auto& cells = stats.cells[a][p];
       md += fmt::format("| {} | {} | {} |", point_name(sweep, p), alg_name(sweep, a),
                         cells[stats.index("contact_rate")].n);
@@ -216,7 +216,7 @@ std::string every_metric_section(const Sweep& sweep, const SweepStats& stats) {
   std::string md =
       "## Every metric\n\nMean [95% bootstrap interval] per grid point (rates: Wilson); "
       "docs/metrics.md defines them.\n\n";
-  for (size_t a = 0; a < sweep.algorithms.size(); ++a) {
+  for (size_t a = 0; a < sweep.study.algorithms.size(); ++a) {
     md += fmt::format("### {}\n\n| metric |", alg_name(sweep, a));
     const size_t columns = points == 1 ? 1 : points + 1;
     for (size_t p = 0; p < columns; ++p) {

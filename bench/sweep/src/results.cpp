@@ -302,7 +302,7 @@ ResultRow make_result_row(const Sweep& sweep, size_t run_id, const Replicate& re
   ResultRow row;
   row.run_id = run_id;
   row.point_id = replicate.point_id;
-  row.algorithm = sweep.algorithms[run_algorithm(sweep, run_id)];
+  row.algorithm = sweep.study.algorithms[run_algorithm(sweep, run_id)];
   row.seed = replicate.seed;
   row.varied = replicate.values;
   row.summary = run.summary;
@@ -352,8 +352,8 @@ ParsedResultLine parse_result_line(std::string_view line, const Sweep& sweep) {
   }
   const size_t rep = run_replicate(sweep, row.run_id);
   row.point_id = rep / static_cast<size_t>(sweep.runs_per_point);
-  row.algorithm = sweep.algorithms[run_algorithm(sweep, row.run_id)];
-  row.seed = replicate_seed(sweep.seed, rep);
+  row.algorithm = sweep.study.algorithms[run_algorithm(sweep, row.run_id)];
+  row.seed = replicate_seed(sweep.study.seed, rep);
   const std::string expect_point = fmt::format("{}", row.point_id);
   const std::string expect_alg = controller::algorithm_name(row.algorithm);
   const std::string expect_seed = fmt::format("{}", row.seed);

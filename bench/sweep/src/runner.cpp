@@ -31,7 +31,7 @@ int resolve_jobs(int jobs) {
 /// Runs of the shard, ascending.
 std::vector<size_t> shard_runs(const Sweep& sweep, const Shard& shard) {
   const size_t reps = sweep.num_replicates();
-  const size_t algs = sweep.algorithms.size();
+  const size_t algs = sweep.study.algorithms.size();
   std::vector<size_t> ids;
   for (size_t r = shard.first_replicate(reps); r < shard.end_replicate(reps); ++r) {
     for (size_t a = 0; a < algs; ++a) ids.push_back(r * algs + a);
@@ -120,7 +120,7 @@ core::RunOutput run_one(const Sweep& sweep, const std::vector<Replicate>& replic
   // a parameter applies to the algorithms that declare it: the expanded base spells out
   // every parameter of its own algorithm (arm_hold_ms, ...), which another algorithm of the
   // sweep (ssm) may not have
-  (void)core::switch_algorithm(s.robot, sweep.algorithms[run_algorithm(sweep, run_id)]);
+  (void)core::switch_algorithm(s.robot, sweep.study.algorithms[run_algorithm(sweep, run_id)]);
   return core::run_native(s, trace);
 }
 

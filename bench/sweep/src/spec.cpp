@@ -149,8 +149,9 @@ void check_run_count(const StrictReader& r, const Sweep& sw, const YamlEntries& 
   for (const auto& v : sw.vary) {
     if (v.kind == VaryKind::kGrid) points = checked_product(points, v.grid.size());
   }
-  const std::optional<uint64_t> runs = checked_product(
-      checked_product(points, static_cast<uint64_t>(sw.runs_per_point)), sw.algorithms.size());
+  const std::optional<uint64_t> runs =
+      checked_product(checked_product(points, static_cast<uint64_t>(sw.runs_per_point)),
+                      sw.study.algorithms.size());
   if (runs && *runs <= kMaxRuns) return;
   const YamlEntry* vary = e.find("vary");
   const YamlEntry* reps = e.find("runs_per_point");
@@ -159,8 +160,8 @@ void check_run_count(const StrictReader& r, const Sweep& sw, const YamlEntries& 
   r.fail(at != nullptr ? at->value.key : e.map,
          fmt::format("the sweep expands to {} runs ({} grid points x {} runs_per_point x {} "
                      "algorithms); at most {} are allowed: split it into several sweeps",
-                     count_text(runs), count_text(points), sw.runs_per_point, sw.algorithms.size(),
-                     kMaxRuns));
+                     count_text(runs), count_text(points), sw.runs_per_point,
+                     sw.study.algorithms.size(), kMaxRuns));
 }
 
 }  // namespace
@@ -178,7 +179,7 @@ size_t Sweep::num_replicates() const {
 }
 
 size_t Sweep::num_runs() const {
-  return num_replicates() * algorithms.size();
+  return num_replicates() * study.algorithms.size();
 }
 
 std::vector<size_t> Sweep::grid_indices(size_t point_id) const {
@@ -195,13 +196,13 @@ std::vector<size_t> Sweep::grid_indices(size_t point_id) const {
 std::vector<std::pair<size_t, size_t>> Sweep::comparisons() const {
   std::vector<std::pair<size_t, size_t>> out;
   if (baseline) {
-    for (size_t a = 0; a < algorithms.size(); ++a) {
+    for (size_t a = 0; a < study.algorithms.size(); ++a) {
       if (a != *baseline) out.emplace_back(a, *baseline);
     }
     return out;
   }
-  for (size_t i = 0; i < algorithms.size(); ++i) {
-    for (size_t j = i + 1; j < algorithms.size(); ++j) out.emplace_back(j, i);
+  for (size_t i = 0; i < study.algorithms.size(); ++i) {
+    for (size_t j = i + 1; j < study.algorithms.size(); ++j) out.emplace_back(j, i);
   }
   return out;
 }
@@ -222,27 +223,21 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
   if (!root.IsMap()) r.fail(root, fmt::format("a sweep must be a map, got {}", describe(root)));
   const YamlEntries e = r.entries({root, root, kSweepWhat}, kSweepWhat, kSweepKeys);
 
-  StudyHeader head = read_study_header(r, e, root, source, base_dir, kSweepWhat);
-  sw.name = std::move(head.name);
-  sw.base = std::move(head.base);
-  sw.scenario = std::move(head.scenario);
-  sw.scenario_node = std::move(head.scenario_node);
-  sw.algorithms = std::move(head.algorithms);
-  sw.seed = head.seed;
+  sw.study = read_study_header(r, e, root, source, base_dir, kSweepWhat);
 
   if (const YamlEntry* b = e.find("baseline"); b != nullptr) {
     const controller::AlgorithmId id = r.algorithm(b->value);
-    const auto at = std::find(sw.algorithms.begin(), sw.algorithms.end(), id);
-    if (at == sw.algorithms.end()) {
+    const auto at = std::find(sw.study.algorithms.begin(), sw.study.algorithms.end(), id);
+    if (at == sw.study.algorithms.end()) {
       std::string listed;
-      for (controller::AlgorithmId a : sw.algorithms) {
+      for (controller::AlgorithmId a : sw.study.algorithms) {
         listed += fmt::format("{}{}", listed.empty() ? "" : ", ", controller::algorithm_name(a));
       }
       r.fail(b->value.where(),
              fmt::format("baseline '{}' is not one of the sweep's algorithms ({})",
                          controller::algorithm_name(id), listed));
     }
-    sw.baseline = static_cast<size_t>(at - sw.algorithms.begin());
+    sw.baseline = static_cast<size_t>(at - sw.study.algorithms.begin());
   }
 
   if (const YamlEntry* n = e.find("runs_per_point"); n != nullptr) {
@@ -273,7 +268,8 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
   // the base's old robot: spelling (safe_distance_m, ...) cannot clash with the varied one
   for (const auto& v : sw.vary) {
     if (v.path.rfind("robot.params.", 0) == 0) {
-      sw.scenario_node = core::scenario_to_yaml(sw.scenario, core::ParamSpelling::kCanonical);
+      sw.study.scenario_node =
+          core::scenario_to_yaml(sw.study.scenario, core::ParamSpelling::kCanonical);
       break;
     }
   }

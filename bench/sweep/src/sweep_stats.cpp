@@ -31,7 +31,7 @@ const std::vector<RateDef>& report_rates() {
 
 SweepStats compute_sweep_stats(const Sweep& sweep, const std::vector<ResultRow>& rows) {
   const MetricTable t = make_metric_table(sweep, rows);
-  const size_t algs = sweep.algorithms.size();
+  const size_t algs = sweep.study.algorithms.size();
   const size_t points = sweep.num_points();
   const size_t metrics = t.names.size();
   SweepStats s;
@@ -58,7 +58,7 @@ SweepStats compute_sweep_stats(const Sweep& sweep, const std::vector<ResultRow>&
       }
       for (size_t m = 0; m < metrics; ++m) {
         const uint64_t seed =
-            derive_seed(derive_seed(sweep.seed ^ kCellSalt, a * (points + 1) + p), m);
+            derive_seed(derive_seed(sweep.study.seed ^ kCellSalt, a * (points + 1) + p), m);
         s.cells[a][p].push_back(estimate_cell(t.names[m], m < t.num_rates, values[a][p][m], seed));
       }
     }
@@ -106,7 +106,7 @@ SweepStats compute_sweep_stats(const Sweep& sweep, const std::vector<ResultRow>&
         // against algorithm 0 the stream of earlier versions (which compared only with it)
         const size_t stream = (ref_alg * algs + b) * (points + 1) + p;
         const MeanEstimate me = bootstrap_mean(
-            diffs[p][m], derive_seed(derive_seed(sweep.seed ^ kPairSalt, stream), m));
+            diffs[p][m], derive_seed(derive_seed(sweep.study.seed ^ kPairSalt, stream), m));
         e.pairs = me.n;
         e.mean_diff = me.mean;
         e.lo = me.lo;

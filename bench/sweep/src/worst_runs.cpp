@@ -11,7 +11,7 @@
 namespace hribench::sweep {
 
 std::vector<WorstRun> select_worst_runs(const Sweep& sweep, const std::vector<ResultRow>& rows) {
-  const size_t algs = sweep.algorithms.size();
+  const size_t algs = sweep.study.algorithms.size();
   const size_t points = sweep.num_points();
   // cells[a * points + p]: the worst row so far of algorithm a at point p
   std::vector<std::optional<WorstRun>> cells(algs * points);
@@ -33,7 +33,7 @@ std::vector<WorstRun> select_worst_runs(const Sweep& sweep, const std::vector<Re
 
 std::filesystem::path worst_run_dir(const Sweep& sweep, const WorstRun& worst) {
   return std::filesystem::path("worst") /
-         fmt::format("{}-p{}", controller::algorithm_name(sweep.algorithms[worst.algorithm]),
+         fmt::format("{}-p{}", controller::algorithm_name(sweep.study.algorithms[worst.algorithm]),
                      worst.point_id);
 }
 
@@ -48,7 +48,7 @@ std::string worst_runs_section(const Sweep& sweep, const std::vector<WorstRun>& 
   for (const auto& w : worst) {
     const std::string dir = worst_run_dir(sweep, w).generic_string();
     md += fmt::format("| {} | {} | {:.3f} | {} | {} | [{}]({}/replay.html) |\n",
-                      controller::algorithm_name(sweep.algorithms[w.algorithm]), w.point_id,
+                      controller::algorithm_name(sweep.study.algorithms[w.algorithm]), w.point_id,
                       w.min_clearance_m, w.run_id, w.seed, dir, dir);
   }
   md += "\n";

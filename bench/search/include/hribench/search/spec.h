@@ -29,6 +29,7 @@
 #include "hribench/sim/geometry.h"
 #include "hribench/sweep/scenario_path.h"
 #include "hribench/sweep/spec.h"
+#include "hribench/sweep/study_header.h"
 
 namespace hribench::search {
 
@@ -71,13 +72,10 @@ struct Objective {
 
 /// A parsed and validated search. Every key's unit, default and range: docs/search.md.
 struct Search {
-  std::string name;          ///< name: titles the report, names the worst scenarios.
-  std::string source;        ///< The search file, as given (names it in errors).
-  std::string base;          ///< base: as written; empty when the scenario is inline.
-  core::Scenario scenario;   ///< The base scenario.
-  YAML::Node scenario_node;  ///< scenario_to_yaml(scenario): every key, defaults included.
-  std::vector<controller::AlgorithmId> algorithms;  ///< algorithms: default the base's.
-  uint64_t seed = 1;                                ///< seed: the root of every proposal stream.
+  /// name (titles the report, names the worst scenarios), base, scenario, algorithms and
+  /// seed (the root of every proposal stream), as every study file has them.
+  sweep::StudyHeader study;
+  std::string source;             ///< The search file, as given (names it in errors).
   size_t budget = 200;            ///< budget: runs per algorithm of the cross-entropy method.
   size_t population = 0;          ///< population: runs per iteration (default_population(budget)).
   bool population_given = false;  ///< Whether the file gives `population`.

@@ -37,11 +37,11 @@ std::vector<Replicate> expand_sweep(const Sweep& sweep);
 
 /// run_id = replicate * algorithms + algorithm index: the replicate of a run.
 inline size_t run_replicate(const Sweep& sweep, size_t run_id) {
-  return run_id / sweep.algorithms.size();
+  return run_id / sweep.study.algorithms.size();
 }
-/// The index into sweep.algorithms of a run.
+/// The index into sweep.study.algorithms of a run.
 inline size_t run_algorithm(const Sweep& sweep, size_t run_id) {
-  return run_id % sweep.algorithms.size();
+  return run_id % sweep.study.algorithms.size();
 }
 
 /// A slice of a sweep: shard `index` (1-based) of `count`. Shard K of N runs the replicates

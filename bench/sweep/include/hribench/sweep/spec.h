@@ -31,6 +31,7 @@
 
 #include "hribench/controller/algorithms.h"
 #include "hribench/core/scenario.h"
+#include "hribench/sweep/study_header.h"
 
 namespace hribench::sweep {
 
@@ -65,17 +66,14 @@ struct VarySpec {
 /// A parsed and validated sweep (the base scenario is valid; the varied values are checked
 /// by expand_sweep, expansion.h).
 struct Sweep {
-  std::string name;          ///< name: titles the report.
-  std::string source;        ///< The sweep file, as given (names it in errors).
-  std::string base;          ///< base: as written; empty when the scenario is inline.
-  core::Scenario scenario;   ///< The base scenario.
-  YAML::Node scenario_node;  ///< scenario_to_yaml(scenario): every key, defaults included.
-  std::vector<controller::AlgorithmId> algorithms;  ///< algorithms: default the base's.
-  /// baseline: the algorithm (an index into `algorithms`) every other one is compared
+  /// name (titles the report), base, scenario, algorithms and seed (the root of every run
+  /// seed and every drawn value), as every study file has them.
+  StudyHeader study;
+  std::string source;  ///< The sweep file, as given (names it in errors).
+  /// baseline: the algorithm (an index into `study.algorithms`) every other one is compared
   /// against; none: every pair of algorithms is compared.
   std::optional<size_t> baseline;
   int runs_per_point = 1;      ///< runs_per_point: repetitions of each grid point, >= 1.
-  uint64_t seed = 1;           ///< seed: the root of every run seed and every drawn value.
   std::vector<VarySpec> vary;  ///< vary: in file order.
 
   /// Grid points: the product of the grid sizes (1 without grid entries).
@@ -86,7 +84,7 @@ struct Sweep {
   size_t num_runs() const;
   /// Index of each grid entry's value at a point (one per vary entry; 0 for random kinds).
   std::vector<size_t> grid_indices(size_t point_id) const;
-  /// The paired comparisons, as (algorithm, reference) indices into `algorithms`, each
+  /// The paired comparisons, as (algorithm, reference) indices into `study.algorithms`, each
   /// read as algorithm - reference: with a baseline B, (a, B) for every other a in list
   /// order; without, every pair (j, i) with i < j, ordered by i then j (two algorithms:
   /// the second minus the first).

@@ -53,8 +53,8 @@ struct PairedEstimate {
 
 /// The paired differences of one comparison: `algorithm - reference`.
 struct PairedComparison {
-  size_t algorithm = 0;  ///< Index into Sweep::algorithms.
-  size_t reference = 0;  ///< Index into Sweep::algorithms.
+  size_t algorithm = 0;  ///< Index into Sweep::study.algorithms.
+  size_t reference = 0;  ///< Index into Sweep::study.algorithms.
   /// by_point[p]: every rate and metric (SweepStats::names order) at grid point p, and
   /// pooled over every point at index P.
   std::vector<std::vector<PairedEstimate>> by_point;

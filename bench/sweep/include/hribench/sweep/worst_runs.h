@@ -18,7 +18,7 @@ namespace hribench::sweep {
 
 /// The worst run of one (algorithm, grid point) cell.
 struct WorstRun {
-  size_t algorithm = 0;          ///< Index into sweep.algorithms.
+  size_t algorithm = 0;          ///< Index into sweep.study.algorithms.
   size_t point_id = 0;           ///< Grid point.
   size_t run_id = 0;             ///< The run.
   uint64_t seed = 0;             ///< Its replicate's seed.
