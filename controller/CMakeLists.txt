@@ -18,7 +18,6 @@ set(HRIBENCH_CONTROLLER_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sweep.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/inverse_kinematics.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/params.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/rest.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/telemetry.cpp
   ${HRIBENCH_ALGORITHM_SOURCES}
   CACHE INTERNAL "controller sources")

@@ -1,7 +1,5 @@
 #include "hribench/controller/nearest_first.h"
 
-#include "hribench/controller/rest.h"
-
 namespace hribench {
 namespace controller {
 
@@ -17,7 +15,11 @@ void NearestFirst::begin(Board& board, const ParamValues& params) {
   base_hold_ms_ = static_cast<uint16_t>(value(params, NearestFirstParam::kBaseHoldMs));
   mapping_ = static_cast<ArmMapping>(value(params, NearestFirstParam::kArmMapping));
   arm_first_ = value(params, NearestFirstParam::kOrder) == 0;
-  rest(board, &arm_, drive_);
+  arm_ = kArmUpright;
+  for (uint8_t i = 0; i < kNumWheels; ++i) drive_[i] = 0;
+  board.set_wheels(drive_);
+  board.set_arm(arm_);
+  board.report_state(Phase::kIdle, kNumSensors);
 }
 
 void NearestFirst::loop(Board& board) {

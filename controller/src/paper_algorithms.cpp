@@ -1,13 +1,15 @@
 #include "hribench/controller/paper_algorithms.h"
 
-#include "hribench/controller/rest.h"
-
 namespace hribench {
 namespace controller {
 
 void PaperReactive::begin(Board& board, const ParamValues& params) {
   params_ = PaperParams::from(params);
-  rest(board, &arm_, drive_);
+  arm_ = kArmUpright;
+  for (uint8_t i = 0; i < kNumWheels; ++i) drive_[i] = 0;
+  board.set_wheels(drive_);
+  board.set_arm(arm_);
+  board.report_state(Phase::kIdle, kNumSensors);
 }
 
 void PaperReactive::loop(Board& board) {

@@ -1,7 +1,5 @@
 #include "hribench/controller/potential_field.h"
 
-#include "hribench/controller/rest.h"
-
 namespace hribench {
 namespace controller {
 namespace {
@@ -33,7 +31,11 @@ void PotentialField::begin(Board& board, const ParamValues& params) {
   model_ = DriveModel();
   model_.deadband_pct =
       static_cast<uint8_t>(params.value[static_cast<uint8_t>(PotentialFieldParam::kDeadbandPct)]);
-  rest(board, &arm_, drive_);
+  arm_ = kArmUpright;
+  for (uint8_t i = 0; i < kNumWheels; ++i) drive_[i] = 0;
+  board.set_wheels(drive_);
+  board.set_arm(arm_);
+  board.report_state(Phase::kIdle, kNumSensors);
 }
 
 PlanarVelocity PotentialField::velocity_for(int32_t fx_mm, int32_t fy_mm, uint16_t influence_mm,

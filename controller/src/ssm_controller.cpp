@@ -1,7 +1,5 @@
 #include "hribench/controller/ssm_controller.h"
 
-#include "hribench/controller/rest.h"
-
 namespace hribench {
 namespace controller {
 
@@ -60,7 +58,11 @@ void SpeedSeparation::begin(Board& board, const ParamValues& params) {
   worst_pass_us_ = 0;
   speed_pct_ = 0;
   toward_ = 0;
-  rest(board, &arm_, drive_);
+  arm_ = kArmUpright;
+  for (uint8_t i = 0; i < kNumWheels; ++i) drive_[i] = 0;
+  board.set_wheels(drive_);
+  board.set_arm(arm_);
+  board.report_state(Phase::kIdle, kNumSensors);
 }
 
 void SpeedSeparation::loop(Board& board) {
