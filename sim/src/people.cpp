@@ -65,6 +65,11 @@ double allowed_fraction(const WorldModel& model, const WorldState& s, size_t h, 
   return f;
 }
 
+// A reactive person's position on its straight piece at t_us.
+Vec2 piece_position(const PersonState& p, int64_t t_us) {
+  return p.piece_from_m + p.command_mps * (static_cast<double>(t_us - p.piece_from_us) * 1e-6);
+}
+
 // The people as they perceive each other at a decision.
 void fill_view(const WorldModel& model, WorldState& s) {
   s.people_view.resize(model.humans.size());
@@ -185,6 +190,11 @@ void step_people(const WorldModel& model, WorldState& s, int64_t dt_us) {
   if (s.t_us - dt_us >= s.people_decide_us) {
     decide(model, s, model.people_period_s);
     while (s.people_decide_us <= s.t_us - dt_us) s.people_decide_us += period_us;
+    // each reactive person starts a new straight piece from where it stands
+    for (size_t h = 0; h < n; ++h) {
+      s.people[h].piece_from_m = s.humans[h];
+      s.people[h].piece_from_us = s.t_us - dt_us;
+    }
   }
 
   // how far any other body may have come this step: the robot's move plus the fastest person
@@ -199,7 +209,7 @@ void step_people(const WorldModel& model, WorldState& s, int64_t dt_us) {
     const bool scripted = track.spec().model == HumanModelKind::kScripted;
     const Vec2 p1 = scripted ? track.position_at(static_cast<double>(p.path_us + dt_us) * 1e-6,
                                                  &s.human_hint[h])
-                             : p0 + p.command_mps * dt_s;
+                             : piece_position(p, s.t_us);
     // solid bodies: check contacts only once the free space around the person is used up
     const double move_m = (p1 - p0).norm();
     p.free_m -= move_m + others_m;
@@ -227,10 +237,16 @@ void step_people(const WorldModel& model, WorldState& s, int64_t dt_us) {
         p.free_m = 0.0;
       }
     } else if (f < 1.0) {
+      // cut at a contact: the piece goes on from where the body stopped
       next = p0 + f * (p1 - p0);
       p.free_m = 0.0;
+      p.piece_from_m = next;
+      p.piece_from_us = s.t_us;
     }
-    p.velocity_mps = (next - p0) / dt_s;
+    // a reactive person who walked the whole step on its piece moves at the piece's
+    // velocity, exactly: the difference of two positions would carry their rounding,
+    // which one long step and many short ones round differently
+    p.velocity_mps = !scripted && f >= 1.0 ? p.command_mps : (next - p0) / dt_s;
     s.humans[h] = next;
   }
 }

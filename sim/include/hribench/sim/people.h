@@ -36,6 +36,13 @@ struct PersonState {
   double desired_speed_mps = 0.0;
   double behavior_dist_m = 0.0;      ///< Resolved: never 0 for a behaviour with a distance.
   double behavior_duration_s = 0.0;  ///< s.
+  /// Reactive models: where and when the current straight piece began (the last decision,
+  /// or the last contact that cut a step short). The position on the piece is
+  /// piece_from_m + command_mps * (t - piece_from_us), a function of the time alone, so
+  /// one long step and many short ones to the same instant put the person at the same
+  /// point to the bit (the adaptive world step relies on it).
+  Vec2 piece_from_m{0.0, 0.0};
+  int64_t piece_from_us = 0;  ///< us.
 };
 
 /// One body as a person perceives it.
