@@ -1,6 +1,11 @@
 // Real-time factor of a native run with reactive people: 1, 6 and 20 social-force walkers
 // and 6 ORCA walkers crossing a walled room past the robot for 60 s, untraced, one thread.
+// Arguments: the model (1 social-force, 2 orca), the number of people, the world step
+// (0 adaptive, 1 the fixed 1 ms reference), as bench_run's third argument, and the lanes
+// (0 through the robot, which then answers them; 1 kept 0.9 m further out, so nobody
+// comes inside its safe distance and it stands still: the people's own cost).
 // docs/performance.md records the results (target: >= 10,000x with 6 people).
+#include <algorithm>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -10,15 +15,17 @@
 namespace hribench::core {
 namespace {
 
-// n people walking back and forth across a 10 m x 6 m room in lanes, neighbours opposite ways.
-Scenario crowd(int n, sim::HumanModelKind model) {
+// n people walking back and forth across a 10 m x 6 m room in lanes, neighbours opposite
+// ways; with `clear`, every lane moved 0.9 m away from the robot (at most 2.7 m out).
+Scenario crowd(int n, sim::HumanModelKind model, bool clear) {
   Scenario s;
   s.name = "bench-people";
   s.duration_s = 60.0;
   s.robot.algorithm = controller::AlgorithmId::kBaseFirst;
   for (int i = 0; i < n; ++i) {
     sim::HumanSpec h;
-    const double y = -2.5 + 5.0 * (i + 0.5) / n;
+    double y = -2.5 + 5.0 * (i + 0.5) / n;
+    if (clear) y = std::clamp(y + (y > 0.0 ? 0.9 : -0.9), -2.7, 2.7);
     const double x = i % 2 == 0 ? -4.5 : 4.5;
     h.start = {x, y};
     h.model = model;
@@ -39,7 +46,8 @@ Scenario crowd(int n, sim::HumanModelKind model) {
 
 void BM_People(benchmark::State& state) {
   const auto model = static_cast<sim::HumanModelKind>(state.range(0));
-  const Scenario s = crowd(static_cast<int>(state.range(1)), model);
+  Scenario s = crowd(static_cast<int>(state.range(1)), model, state.range(3) == 1);
+  s.step_mode = state.range(2) == 0 ? StepMode::kAdaptive : StepMode::kReference;
   for (auto _ : state) {
     RunOutput r = run_native(s, false);
     benchmark::DoNotOptimize(r.summary.min_clearance_m);
@@ -47,10 +55,16 @@ void BM_People(benchmark::State& state) {
   state.counters["realtime_factor"] = benchmark::Counter(
       s.duration_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.SetLabel(std::string(model == sim::HumanModelKind::kOrca ? "orca" : "social-force") + " x" +
-                 std::to_string(state.range(1)));
+                 std::to_string(state.range(1)) +
+                 (state.range(2) == 0 ? " adaptive" : " reference") +
+                 (state.range(3) == 1 ? " clear" : ""));
 }
-BENCHMARK(BM_People)->Args({1, 1})->Args({1, 6})->Args({1, 20})->Args({2, 6})->Unit(
-    benchmark::kMillisecond);
+BENCHMARK(BM_People)
+    ->ArgsProduct({{1}, {1, 6, 20}, {0, 1}, {0}})
+    ->Args({2, 6, 0, 0})
+    ->Args({2, 6, 1, 0})
+    ->ArgsProduct({{1, 2}, {6}, {0, 1}, {1}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace hribench::core

@@ -2,6 +2,7 @@
 // never within 1 m over 50 seeds, curious stops at its 1.5 m, ...), no body ever presses
 // more than 1 cm into another in any shipped scenario, and reactive runs are deterministic.
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -97,6 +98,67 @@ TEST(PeopleRuns, NoBodyPressesMoreThanOneCentimetreInAnyShippedScenario) {
                 << path << " person " << i << " at " << row.t_us;
           }
         }
+      }
+    }
+  }
+}
+
+// The shipped scenarios with a reactive person.
+std::vector<fs::path> shipped_reactive() {
+  std::vector<fs::path> out;
+  for (const fs::path& path : all_shipped()) {
+    const Scenario s = load_scenario_file(path.string());
+    if (std::any_of(s.humans.begin(), s.humans.end(), [](const sim::HumanSpec& h) {
+          return h.model != sim::HumanModelKind::kScripted;
+        })) {
+      out.push_back(path);
+    }
+  }
+  return out;
+}
+
+// Least edge-to-edge gap between two people over a trace, m.
+double least_people_gap_m(const Scenario& s, const RunOutput& out) {
+  double least = 1e9;
+  for (const TraceRow& row : out.trace) {
+    for (size_t i = 0; i < s.humans.size(); ++i) {
+      for (size_t j = i + 1; j < s.humans.size(); ++j) {
+        least = std::min(least, (row.people_m[i] - row.people_m[j]).norm() - s.humans[i].radius_m -
+                                    s.humans[j].radius_m);
+      }
+    }
+  }
+  return least;
+}
+
+// Decisions at the default 20 Hz (people_rate_hz) against decisions at every 1 ms step,
+// the finest the world can take: in every shipped reactive scenario, under both paper
+// algorithms, the least robot-person clearance agrees within 5 cm (less than the 6 cm a
+// person at 1.2 m/s walks in one 50 ms decision period; the largest difference seen is
+// 3.4 cm, scared.yaml) and no body presses more than 1 cm into another at either rate.
+// The values printed are the ones a person can compare by hand.
+TEST(PeopleRuns, DecisionsAtTwentyHertzAgreeWithDecisionsEveryStep) {
+  const std::vector<fs::path> files = shipped_reactive();
+  ASSERT_GE(files.size(), 6u);
+  for (const fs::path& path : files) {
+    Scenario s = load_scenario_file(path.string());
+    for (auto algorithm :
+         {controller::AlgorithmId::kArmFirst, controller::AlgorithmId::kBaseFirst}) {
+      s.robot.algorithm = algorithm;
+      s.people_rate_hz = 20.0;
+      const RunOutput slow = run_native(s, true);
+      s.people_rate_hz = 1000.0;
+      const RunOutput fine = run_native(s, true);
+      const std::string what = path.filename().string() + " " + slow.algorithm;
+      std::printf("%-28s min clearance 20 Hz %.4f m, 1 kHz %.4f m; people gap %.4f / %.4f m\n",
+                  what.c_str(), slow.summary.min_clearance_m, fine.summary.min_clearance_m,
+                  least_people_gap_m(s, slow), least_people_gap_m(s, fine));
+      EXPECT_NEAR(slow.summary.min_clearance_m, fine.summary.min_clearance_m, 0.05) << what;
+      EXPECT_GT(slow.summary.min_clearance_m, -0.01) << what;
+      EXPECT_GT(fine.summary.min_clearance_m, -0.01) << what;
+      if (s.humans.size() > 1) {
+        EXPECT_GT(least_people_gap_m(s, slow), -0.01) << what;
+        EXPECT_GT(least_people_gap_m(s, fine), -0.01) << what;
       }
     }
   }

@@ -158,6 +158,26 @@ TEST(StepFidelity, TraceRowsFallAtTheLogTimesWithTheReferenceValues) {
   }
 }
 
+TEST(StepFidelity, ReactivePeopleAreWhereTheReferencePutsThemToTheBit) {
+  // a reactive person walks its straight piece as a function of time (PersonState::
+  // piece_from_m), so a long step across a piece ends where the 1 ms steps end, exactly
+  for (const char* name : {"crowd.yaml", "orca-crossing.yaml", "scared.yaml"}) {
+    const Scenario s =
+        load_scenario_file((test_support::source_dir() / "scenarios" / "people" / name).string());
+    const RunOutput ref = run_as(s, StepMode::kReference, true);
+    const RunOutput fast = run_as(s, StepMode::kAdaptive, true);
+    ASSERT_EQ(ref.trace.size(), fast.trace.size()) << name;
+    for (size_t i = 0; i < ref.trace.size(); ++i) {
+      ASSERT_EQ(ref.trace[i].t_us, fast.trace[i].t_us) << name;
+      ASSERT_TRUE(ref.trace[i].people_m == fast.trace[i].people_m)
+          << name << " at " << ref.trace[i].t_us;
+      ASSERT_TRUE(ref.trace[i].position_m == fast.trace[i].position_m)
+          << name << " at " << ref.trace[i].t_us;
+    }
+    expect_faithful(ref, fast, name);
+  }
+}
+
 TEST(StepFidelity, AQuietRunTakesFarFewerSteps) {
   // a person waiting 3 m away for the whole run: nothing can change, so the adaptive run
   // reaches the same summary; the speed itself is benchmarked (benchmarks/), not timed here

@@ -25,6 +25,7 @@ sim::WorldModel Scenario::world_model() const {
   m.sonar = sensors;
   for (const auto& h : humans) m.humans.emplace_back(h);
   m.obstacles = obstacles;
+  m.people_period_s = 1.0 / people_rate_hz;
   m.robot_start = robot.start;
   m.robot_heading_rad = robot.heading_deg * std::numbers::pi / 180.0;
   return m;

@@ -249,6 +249,7 @@ const Field<Scenario> kScenarioFields[] = {
     field<&Scenario::duration_s>("duration_s", plausible::kDurationS, kRequired),
     field<&Scenario::seed>("seed"),
     field<&Scenario::log_period_s>("log_period_s", plausible::kLogPeriodS),
+    field<&Scenario::people_rate_hz>("people_rate_hz", plausible::kPeopleRateHz),
     field<&Scenario::robot>("robot", kAnyFinite, kRequired),
     field<&Scenario::humans>("humans", kAnyFinite, kRequired),
     field<&Scenario::obstacles>("obstacles"),

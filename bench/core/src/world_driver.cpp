@@ -14,14 +14,6 @@ int64_t to_us(double s) {
   return std::llround(s * 1e6);
 }
 
-// Whether every person walks a scripted path (the adaptive step's people; reactive people
-// decide from the robot's motion at their own period, so they keep the fixed grid).
-bool scripted_only(const sim::WorldModel& model) {
-  return std::all_of(model.humans.begin(), model.humans.end(), [](const sim::HumanTrack& t) {
-    return t.spec().model == sim::HumanModelKind::kScripted;
-  });
-}
-
 // Distance from c to the chord a -> a + d, m.
 double chord_distance_m(const sim::Vec2& a, const sim::Vec2& d, const sim::Vec2& c) {
   const sim::Vec2 q = a - c;
@@ -42,8 +34,7 @@ WorldDriver::WorldDriver(const Scenario& scenario, const sim::WorldModel& model,
       step_us_(std::max<int64_t>(1, to_us(model.max_step_s))),
       log_us_(std::max<int64_t>(1, to_us(scenario.log_period_s))),
       next_log_us_(0),
-      adaptive_(scenario.step_mode == StepMode::kAdaptive && scenario.faults.empty() &&
-                scripted_only(model)),
+      adaptive_(scenario.step_mode == StepMode::kAdaptive && scenario.faults.empty()),
       quiet_from_(model.humans.size()) {
   log_row();
 }
@@ -112,20 +103,12 @@ int64_t WorldDriver::quiet_end_us(int64_t stop_us) {
   const size_t n = model_.humans.size();
   int64_t end_us = stop_us;
   double budget_s = static_cast<double>(stop_us - s.t_us) * 1e-6;
-  // each person on one straight piece of its path: its chord over the step is its path,
-  // and its speed is the piece's (zero while it waits)
+  // each person on one straight piece (of its path, or between two decisions): its chord
+  // over the step is its path, and its speed is the piece's (zero while it waits)
   for (size_t h = 0; h < n; ++h) {
-    const sim::PersonState& p = s.people[h];
-    size_t hint = s.human_hint[h];
-    const sim::HumanTrack::Piece piece =
-        model_.humans[h].piece_at(static_cast<double>(p.path_us) * 1e-6, &hint);
-    if (std::isfinite(piece.t1_s)) {
-      // stop a microsecond short of the corner; the grid step after takes it as the
-      // reference does. The path clock runs with the world's while nobody touches
-      const int64_t left_us = static_cast<int64_t>(std::floor(piece.t1_s * 1e6)) - 1 - p.path_us;
-      if (left_us <= 0) return 0;
-      end_us = std::min(end_us, s.t_us + left_us);
-    }
+    const PersonPiece piece = person_piece(h);
+    if (piece.end_us <= s.t_us) return 0;
+    end_us = std::min(end_us, piece.end_us);
     const double speed_mps = piece.velocity_mps.norm();
     // each clearance may use at most half its way to the nearest threshold
     const auto within = [&budget_s](double gap_m, double closing_mps) {
@@ -138,11 +121,7 @@ int64_t WorldDriver::quiet_end_us(int64_t stop_us) {
     const double edge_m = (s.humans[h] - s.position).norm() - model_.platform.base_radius_m - r_m;
     if (!within(metrics_.threshold_gap_m(edge_m, s.t_us), speed_mps)) return 0;
     for (size_t j = h + 1; j < n; ++j) {
-      size_t hint_j = s.human_hint[j];
-      const double speed_j_mps =
-          model_.humans[j]
-              .piece_at(static_cast<double>(s.people[j].path_us) * 1e-6, &hint_j)
-              .velocity_mps.norm();
+      const double speed_j_mps = person_piece(j).velocity_mps.norm();
       const double pair_m = (s.humans[h] - s.humans[j]).norm() - r_m - model_.humans[j].radius_m();
       if (!within(pair_m, speed_mps + speed_j_mps)) return 0;
     }
@@ -153,6 +132,24 @@ int64_t WorldDriver::quiet_end_us(int64_t stop_us) {
   end_us = std::min(end_us, s.t_us + static_cast<int64_t>(std::floor(budget_s * 1e6)));
   if (end_us >= stop_us) return stop_us;
   return end_us / step_us_ * step_us_;
+}
+
+WorldDriver::PersonPiece WorldDriver::person_piece(size_t h) const {
+  const sim::WorldState& s = state_;
+  const sim::PersonState& p = s.people[h];
+  if (model_.humans[h].spec().model != sim::HumanModelKind::kScripted) {
+    // a reactive person walks straight at its command until the next decision; a decision
+    // due now is taken by the grid step that starts here (it needs the robot's motion in it)
+    return {p.command_mps, s.people_decide_us > s.t_us ? s.people_decide_us : s.t_us};
+  }
+  size_t hint = s.human_hint[h];
+  const sim::HumanTrack::Piece piece =
+      model_.humans[h].piece_at(static_cast<double>(p.path_us) * 1e-6, &hint);
+  if (!std::isfinite(piece.t1_s)) return {piece.velocity_mps, std::numeric_limits<int64_t>::max()};
+  // stop a microsecond short of the corner; the grid step after takes it as the reference
+  // does. The path clock runs with the world's while nobody touches
+  const int64_t left_us = static_cast<int64_t>(std::floor(piece.t1_s * 1e6)) - 1 - p.path_us;
+  return {piece.velocity_mps, s.t_us + std::max<int64_t>(0, left_us)};
 }
 
 void WorldDriver::observe_quiet_step() {

@@ -188,8 +188,8 @@ struct WorldModel {
   double robot_heading_rad = 0.0;
   /// Largest physics step, s. 1 ms keeps a 2 m/s closing speed to 2 mm per step.
   double max_step_s = 0.001;
-  /// How often reactive people choose a new velocity, s. Between decisions they walk
-  /// straight; 0.05 s (20 Hz) is finer than CrowdNav's 0.25 s and keeps six people cheap.
+  /// How often reactive people choose a new velocity, s: the scenario's 1 / people_rate_hz.
+  /// Between decisions they walk straight; 0.05 s (20 Hz) is finer than CrowdNav's 0.25 s.
   double people_period_s = 0.05;
 };
 

@@ -45,6 +45,9 @@ inline constexpr Range kDurationS =
 /// Period of the trace rows, s.
 inline constexpr Range kLogPeriodS =
     because(closed(0.001, 3600.0), "s", "at most one trace row per 1 ms simulation step");
+/// How often reactive people decide, Hz.
+inline constexpr Range kPeopleRateHz = because(
+    closed(1.0, 1000.0), "Hz", "at least once a second, at most once per 1 ms simulation step");
 /// A person's wait on a path, s.
 inline constexpr Range kWaitS = because(closed(0.0, 3600.0), "s", "at most the longest run");
 /// The algorithms' arm and base holds, s.

@@ -72,6 +72,10 @@ struct Scenario {
   std::vector<FaultSpec> faults;       ///< faults: hardware faults and their windows (none).
   std::string source;                  ///< File the scenario came from ("" when built in code).
   StepMode step_mode = StepMode::kReference;  ///< How the run steps the world (not from YAML).
+  /// people_rate_hz: how often reactive people (social-force, orca) choose a new velocity,
+  /// Hz; 20 by default, between pedsim_ros's 25 Hz update rate and CrowdNav's 4 Hz
+  /// (time_step 0.25 s). Between decisions they walk straight (docs/people.md).
+  double people_rate_hz = 20.0;
 
   /// Every declared parameter of robot.algorithm: the defaults with robot.params applied.
   /// A name the algorithm does not declare, or a value out of its range (possible after

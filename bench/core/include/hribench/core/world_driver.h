@@ -90,10 +90,18 @@ class WorldDriver {
   void log_row();
   /// The latest time up to stop_us (a grid point, or stop_us itself) that one step may
   /// reach with nothing able to change an outcome on the way: the robot at rest (wheels
-  /// stopped, servos at their command), no faults, only scripted people, each on one
-  /// straight piece of its path and clear of every metric's threshold, of each other and
-  /// of the boxes by twice what it can walk. 0 when the world is not quiet.
+  /// stopped, servos at their command), no faults, each person on one straight piece (of
+  /// its path, or a reactive person's between two decisions) and clear of every metric's threshold,
+  /// of each other and of the boxes by twice what it can walk. 0 when the world is not quiet.
   int64_t quiet_end_us(int64_t stop_us);
+  /// The straight piece person h walks from now: its velocity and the last instant it
+  /// holds (us; now when it ends now, INT64_MAX when it never ends). A scripted person's
+  /// is the piece of its path; a reactive person's runs to the next decision.
+  struct PersonPiece {
+    sim::Vec2 velocity_mps;
+    int64_t end_us;
+  };
+  PersonPiece person_piece(size_t h) const;
   /// After a quiet step from the positions in quiet_from_: the step's own least clearances.
   void observe_quiet_step();
 
@@ -105,7 +113,7 @@ class WorldDriver {
   std::vector<TraceRow> rows_;
   std::array<std::optional<double>, controller::kNumSensors> readings_{};
   int64_t end_us_, step_us_, log_us_, next_log_us_;
-  bool adaptive_;                      ///< StepMode::kAdaptive and only scripted people.
+  bool adaptive_;                      ///< StepMode::kAdaptive and no faults.
   std::vector<sim::Vec2> quiet_from_;  ///< People's positions at the start of a quiet step.
 };
 
