@@ -16,7 +16,8 @@ namespace hribench::core {
 namespace {
 
 // n people walking back and forth across a 10 m x 6 m room in lanes, neighbours opposite
-// ways; with `clear`, every lane moved 0.9 m away from the robot (at most 2.7 m out).
+// ways; with `clear`, the lanes 1.3 to 2.5 m to either side of the robot (its rim 0.85 m or
+// more from a body, beyond the 0.5 m safe distance), 0.3 m or more from the walls.
 Scenario crowd(int n, sim::HumanModelKind model, bool clear) {
   Scenario s;
   s.name = "bench-people";
@@ -25,7 +26,12 @@ Scenario crowd(int n, sim::HumanModelKind model, bool clear) {
   for (int i = 0; i < n; ++i) {
     sim::HumanSpec h;
     double y = -2.5 + 5.0 * (i + 0.5) / n;
-    if (clear) y = std::clamp(y + (y > 0.0 ? 0.9 : -0.9), -2.7, 2.7);
+    if (clear) {
+      // half the lanes on each side, evenly from 1.3 to 2.5 m out
+      const int side = n / 2 > 0 ? n / 2 : 1, k = i % side;
+      const double out = side > 1 ? 1.3 + 1.2 * k / (side - 1) : 1.9;
+      y = i < side ? -out : out;
+    }
     const double x = i % 2 == 0 ? -4.5 : 4.5;
     h.start = {x, y};
     h.model = model;

@@ -87,6 +87,7 @@ Scenario rich_scenario() {
   s.duration_s = 12.345678901234567;
   s.seed = 18446744073709551615ull;
   s.log_period_s = 0.1 + 0.2;  // 0.30000000000000004
+  s.people_rate_hz = 10.0 / 3.0;
   s.robot.start = {-1.0 / 3.0, 2.0 / 7.0};
   s.robot.heading_deg = -123.456;
   s.robot.algorithm = controller::AlgorithmId::kBaseFirst;
@@ -395,6 +396,10 @@ const ErrorCase kErrorCases[] = {
      {{"log_period_s: 0.01", "log_period_s: 1e-6"}},
      "4:15",
      {"log_period_s must be >= 0.001"}},
+    {"PeopleDecidingLessThanOnceASecond",
+     {{"log_period_s: 0.01", "log_period_s: 0.01\npeople_rate_hz: 0.5"}},
+     "5:17",
+     {"people_rate_hz must be >= 1"}},
     {"MinRangeNotBelowMaxRange",
      {{"noise_sd_m: 0.0", "min_range_m: 2\n  max_range_m: 1"}},
      "24:16",
@@ -620,8 +625,8 @@ std::vector<std::string> keys(const YAML::Node& map) {
 TEST(ScenarioYaml, WritesEveryKeyInSchemaOrder) {
   const YAML::Node y = scenario_to_yaml(rich_scenario());
   using V = std::vector<std::string>;
-  EXPECT_EQ(keys(y), (V{"name", "duration_s", "seed", "log_period_s", "robot", "humans",
-                        "obstacles", "sensors", "platform", "ssm", "metrics"}));
+  EXPECT_EQ(keys(y), (V{"name", "duration_s", "seed", "log_period_s", "people_rate_hz", "robot",
+                        "humans", "obstacles", "sensors", "platform", "ssm", "metrics"}));
   EXPECT_EQ(keys(y["robot"]), (V{"start", "heading_deg", "algorithm", "safe_distance_m",
                                  "arm_mapping", "arm_hold_s", "base_hold_s"}));
   EXPECT_EQ(keys(y["humans"][0]),
