@@ -77,7 +77,8 @@ TEST(InputMessages, AValueOutOfRange) {
 TEST(InputMessages, AnUnknownKey) {
   EXPECT_EQ(scenario_error(std::string(kScenario) + "sed: 3\n"),
             "s.yaml:5:1: unknown key 'sed' in the scenario (expected: name, duration_s, seed, "
-            "log_period_s, robot, humans, obstacles, sensors, platform, ssm, metrics, faults); did "
+            "log_period_s, people_rate_hz, robot, humans, obstacles, sensors, platform, ssm, "
+            "metrics, faults); did "
             "you "
             "mean 'seed'?");
   EXPECT_EQ(sweep_error(std::string(kSweep) + "sed: 3\n"),
