@@ -1,6 +1,8 @@
 #include "command_support.h"
 
+#include <algorithm>
 #include <charconv>
+#include <cstring>
 
 #include <fmt/format.h>
 
@@ -42,10 +44,17 @@ const CLI::Validator kSeed(
 }  // namespace
 
 void add_override_options(CLI::App& cmd, ScenarioOverrides& overrides) {
+  // The names' column is as wide as the longest registered name (a user's algorithm can be
+  // longer than the built-ins), so every description starts in one column.
+  size_t width = 0;
+  for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
+    width = std::max(
+        width, std::strlen(controller::algorithm_name(static_cast<controller::AlgorithmId>(i))));
+  }
   std::string names;
   for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
     const auto id = static_cast<controller::AlgorithmId>(i);
-    names += fmt::format("\n  {:<11} {}", controller::algorithm_name(id),
+    names += fmt::format("\n  {:<{}}  {}", controller::algorithm_name(id), width,
                          controller::algorithm_description(id));
   }
   cmd.add_option("--algorithm", overrides.algorithm,
