@@ -23,10 +23,10 @@ struct ViewArgs {
 void write_view(const ViewArgs& args) {
   if (!args.scenarios.empty() && args.scenarios.size() != 1 &&
       args.scenarios.size() != args.runs.size()) {
-    throw CommandError(kBadInput,
-                       fmt::format("--scenario: give one for every run or one per run ({} runs, "
-                                   "{} scenarios)",
-                                   args.runs.size(), args.scenarios.size()));
+    throw CommandError(
+        kBadInput, fmt::format("--scenario: give one for all the runs or one per run ({} run(s), "
+                               "{} scenario(s))",
+                               args.runs.size(), args.scenarios.size()));
   }
   // everything is read and checked before the page is written, so bad input writes nothing
   std::vector<core::Scenario> scenarios;

@@ -734,9 +734,12 @@
       minClear = Math.min(minClear, r.clearance[i]);
       maxSpeed = Math.max(maxSpeed, r.speed[i]);
     }
-    maxClear = Math.min(maxClear, Math.max(2.5, r.safeM * 2)); // far-away people would flatten the plot
+    const clearCap = Math.max(2.5, r.safeM * 2); // far-away people would flatten the plot
+    // a cut-off curve runs flat along the top: say so, or it reads as a constant clearance
+    const clearName = maxClear > clearCap ? 'clearance, m (cut off above ' + clearCap.toFixed(1) + ')' : 'clearance, m';
+    maxClear = Math.min(maxClear, clearCap);
     const specs = [
-      { values: r.clearance, lo: minClear, hi: maxClear, color: COLORS.clearance, name: 'clearance, m', digits: 1 },
+      { values: r.clearance, lo: minClear, hi: maxClear, color: COLORS.clearance, name: clearName, digits: 1 },
       { values: r.tilt, lo: 0, hi: 50, color: COLORS.tilt, name: 'arm tilt, deg', digits: 0 },
       { values: r.speed, lo: 0, hi: maxSpeed * 1.1, color: COLORS.speed, name: 'base speed, m/s', digits: 2 },
     ];

@@ -83,6 +83,8 @@ TEST_F(CompareCli, TwoAlgorithmsGiveTheirSummariesTheirEventsAndOverlaidPanels) 
   EXPECT_NE(md.find("| min_clearance_m | m | 0.2421 | 0.2823 | +0.0402 |"), std::string::npos)
       << md;
   EXPECT_NE(md.find("| intrusions |  | 2 | 3 | +1 |"), std::string::npos) << md;
+  // units from the key's suffix: a percentage is marked as one
+  EXPECT_NE(md.find("| intimate_space_time_pct | % | "), std::string::npos) << md;
 
   // the actuator events are events.csv's rows, time for time, in each run's order
   const core::CsvTable events = table(dir_ / "c" / "compare-events.csv");

@@ -82,7 +82,8 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
   const std::filesystem::path tmp = path.string() + fmt::format(".tmp{}", ::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) {
-    throw std::runtime_error(fmt::format("cannot write {}: {}", tmp.string(), strerror(errno)));
+    // the file asked for, not the staging name beside it: that is the path the user gave
+    throw std::runtime_error(fmt::format("cannot write {}: {}", path.string(), strerror(errno)));
   }
   try {
     write_all(fd, text, tmp);

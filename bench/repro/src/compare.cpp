@@ -102,6 +102,8 @@ std::string unit_of(const std::string& key) {
   };
   if (ends("_m")) return "m";
   if (ends("_s")) return "s";
+  if (ends("_mps")) return "m/s";
+  if (ends("_pct")) return "%";
   return "";
 }
 
