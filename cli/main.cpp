@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <string>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -37,6 +38,21 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   for (const hribench::cli::CommandEntry& entry : hribench::cli::registered_commands()) {
     entry.add(app);
+  }
+  // CLI11 alone answers an unknown command with "A subcommand is required", which reads as if
+  // none had been given: name it and list the commands instead
+  if (argc >= 2 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      fmt::print(stderr, "hribench: unknown command '{}' (expected: {}); see hribench --help\n",
+                 argv[1], names);
+      return hribench::cli::kBadInput;
+    }
   }
   try {
     app.parse(argc, argv);

@@ -177,5 +177,14 @@ TEST_F(InputErrorsCli, AnOverlargeSweepIsRefusedBeforeAnythingIsWritten) {
                    "several sweeps");
 }
 
+// A mistyped command is named, with the list of commands, not "A subcommand is required".
+TEST_F(InputErrorsCli, AnUnknownCommandIsNamed) {
+  write_scenario();
+  expect_bad_option("rn s.yaml --out x", "hribench: unknown command 'rn' (expected: ");
+  const test_support::CommandResult r = run("rn s.yaml");
+  EXPECT_NE(r.err.find(", run, "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("subcommand is required"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace hribench
