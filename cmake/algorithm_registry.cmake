@@ -128,5 +128,7 @@ function(hribench_collect_algorithms root user_dirs out_dir)
   endif()
   set(HRIBENCH_ALGORITHM_SOURCES ${sources} PARENT_SCOPE)
   set(HRIBENCH_ALGORITHM_HEADERS ${headers} PARENT_SCOPE)
-  set(HRIBENCH_USER_ALGORITHM_DIRS ${abs_dirs} PARENT_SCOPE)
+  # quoted: an empty list must set the variable to "", not unset it, or the parent reads the
+  # previous configure's cached directories again and the firmware keeps a removed algorithm
+  set(HRIBENCH_USER_ALGORITHM_DIRS "${abs_dirs}" PARENT_SCOPE)
 endfunction()
