@@ -104,15 +104,15 @@ std::string report_md(const Search& s, const SearchOutcome& outcome,
   std::string md = fmt::format("# Search {}\n\n", s.study.name);
   md += fmt::format(
       "Objective: **{} {}**. Base scenario: {}. Seed {}; budget {} runs per algorithm for the "
-      "cross-entropy method (CEM: {} iterations of {} cases, elite fraction {}, smoothing {}, "
+      "cross-entropy method (CEM: {} iteration{} of {} cases, elite fraction {}, smoothing {}, "
       "least spread {} of each bound){}. Every run uses the base scenario's seed ({}). "
       "Implausible cases were never proposed: a person faster than {} m/s, a path leg "
       "through an obstacle, a start overlapping the robot, or a point outside the room "
       "[{}, {}] x [{}, {}] m.\n\n",
       s.objective.maximize ? "maximize" : "minimize", s.objective.metric,
       s.study.base.empty() ? "inline" : "`" + s.study.base + "`", s.study.seed, s.budget,
-      s.iterations(), s.population, s.elite_fraction, s.smoothing, s.min_sd,
-      s.random_baseline ? "; beside it a random search with the same budget" : "",
+      s.iterations(), s.iterations() == 1 ? "" : "s", s.population, s.elite_fraction, s.smoothing,
+      s.min_sd, s.random_baseline ? "; beside it a random search with the same budget" : "",
       s.study.scenario.seed, s.max_person_speed_mps, s.room.min.x(), s.room.max.x(), s.room.min.y(),
       s.room.max.y());
   md += "| varied | bounds |\n|---|---|\n";
