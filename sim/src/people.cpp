@@ -200,7 +200,7 @@ void step_people(const WorldModel& model, WorldState& s, int64_t dt_us) {
   // how far any other body may have come this step: the robot's move plus the fastest person
   double fastest_mps = 0.0;
   for (const HumanTrack& t : model.humans) fastest_mps = std::max(fastest_mps, t.max_speed_mps());
-  const double others_m = robot_step.norm() + fastest_mps * dt_s;
+  const double later_m = fastest_mps * dt_s, others_m = robot_step.norm() + later_m;
 
   for (size_t h = 0; h < n; ++h) {
     const HumanTrack& track = model.humans[h];
@@ -216,7 +216,10 @@ void step_people(const WorldModel& model, WorldState& s, int64_t dt_us) {
     double f = 1.0;
     if (p.free_m < 0.0) {
       f = allowed_fraction(model, s, h, p0, p1);
-      p.free_m = free_space_m(model, s, h, p0 + f * (p1 - p0), track.radius_m()) - kContactDepth_m;
+      // measured before the people after this one have moved in this step: less what they
+      // may still walk in it, so the free space holds after a long step too
+      p.free_m = free_space_m(model, s, h, p0 + f * (p1 - p0), track.radius_m()) - kContactDepth_m -
+                 later_m;
       if (p.free_m < 0.0) p.free_m = 0.0;
     }
     Vec2 next = p1;

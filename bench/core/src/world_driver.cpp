@@ -102,12 +102,6 @@ void WorldDriver::step_to(int64_t t_us) {
       faults_.on_step(state_.t_us, dt);
     }
     sim::step(model_, state_, dt);
-    if (quiet) {
-      // the people layer measures a person's free space before the people after it in
-      // the same step have moved: good to a grid step's walk, not to a long step's. The
-      // next step checks every contact afresh (it finds none: the step kept clear of them)
-      for (sim::PersonState& p : state_.people) p.free_m = 0.0;
-    }
     metrics_.on_step(state_, dt);
     if (quiet) observe_quiet_step();
     if (state_.t_us >= next_log_us_) log_row();
@@ -121,23 +115,37 @@ int64_t WorldDriver::quiet_end_us(int64_t stop_us) {
   }
   if (s.servo1_deg != s.servo1_cmd_deg || s.servo2_deg != s.servo2_cmd_deg) return 0;
 
+  return people_quiet_end_us(stop_us);
+}
+
+int64_t WorldDriver::people_quiet_end_us(int64_t stop_us) {
+  const sim::WorldState& s = state_;
   const size_t n = model_.humans.size();
-  int64_t end_us = stop_us;
-  double budget_s = static_cast<double>(stop_us - s.t_us) * 1e-6;
   // each person on one straight piece (of its path, or between two decisions): its chord
   // over the step is its path, and its speed is the piece's (zero while it waits)
+  int64_t end_us = stop_us;
+  piece_speed_mps_.resize(n);
   for (size_t h = 0; h < n; ++h) {
     const PersonPiece piece = person_piece(h);
     if (piece.end_us <= s.t_us) return 0;
     end_us = std::min(end_us, piece.end_us);
-    const double speed_mps = piece.velocity_mps.norm();
-    // each clearance may use at most half its way to the nearest threshold
-    const auto within = [&budget_s](double gap_m, double closing_mps) {
-      if (closing_mps <= 0.0) return true;
-      if (gap_m <= 0.0) return false;
-      budget_s = std::min(budget_s, 0.5 * gap_m / closing_mps);
-      return true;
-    };
+    piece_speed_mps_[h] = piece.velocity_mps.norm();
+  }
+  // each clearance may use at most half its way to the nearest threshold. Whether the
+  // world is quiet at all does not depend on the budget, and a clearance whose half-way
+  // time reaches past horizon_s cannot end the step before the pieces do (the step ends at
+  // the whole microsecond below the budget): such a clearance is passed over, in squares,
+  // without its root and division. The margins keep the skip clear of rounding
+  double budget_s = static_cast<double>(stop_us - s.t_us) * 1e-6;
+  const double horizon_s = static_cast<double>(end_us - s.t_us) * 1e-6 * (1.0 + 1e-9) + 2e-6;
+  const auto within = [&budget_s](double gap_m, double closing_mps) {
+    if (closing_mps <= 0.0) return true;
+    if (gap_m <= 0.0) return false;
+    budget_s = std::min(budget_s, 0.5 * gap_m / closing_mps);
+    return true;
+  };
+  for (size_t h = 0; h < n; ++h) {
+    const double speed_mps = piece_speed_mps_[h];
     const double r_m = model_.humans[h].radius_m();
     const double edge_m = (s.humans[h] - s.position).norm() - model_.platform.base_radius_m - r_m;
     // a gap of 0 refuses even a person who stands: until the first loop pass ends, the
@@ -147,9 +155,12 @@ int64_t WorldDriver::quiet_end_us(int64_t stop_us) {
     const double gap_m = metrics_.threshold_gap_m(edge_m, s.t_us);
     if (gap_m <= 0.0 || !within(gap_m, speed_mps)) return 0;
     for (size_t j = h + 1; j < n; ++j) {
-      const double speed_j_mps = person_piece(j).velocity_mps.norm();
-      const double pair_m = (s.humans[h] - s.humans[j]).norm() - r_m - model_.humans[j].radius_m();
-      if (!within(pair_m, speed_mps + speed_j_mps)) return 0;
+      const double closing_mps = speed_mps + piece_speed_mps_[j];
+      const double rr_m = r_m + model_.humans[j].radius_m();
+      const double far_m = 2.0 * horizon_s * closing_mps + rr_m + 1e-9;
+      if ((s.humans[h] - s.humans[j]).squaredNorm() > far_m * far_m) continue;
+      const double pair_m = (s.humans[h] - s.humans[j]).norm() - rr_m;
+      if (!within(pair_m, closing_mps)) return 0;
     }
     for (const sim::Box& box : model_.obstacles) {
       if (!within(sim::distance_to_box(box, s.humans[h]) - r_m, speed_mps)) return 0;

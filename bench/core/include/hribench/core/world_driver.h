@@ -119,6 +119,9 @@ class WorldDriver {
   /// its path, or a reactive person's between two decisions) and clear of every metric's threshold,
   /// of each other and of the boxes by twice what it can walk. 0 when the world is not quiet.
   int64_t quiet_end_us(int64_t stop_us);
+  /// The people's part of quiet_end_us (the robot at rest): the latest such time as the
+  /// people allow, 0 when they do not.
+  int64_t people_quiet_end_us(int64_t stop_us);
   /// The straight piece person h walks from now: its velocity and the last instant it
   /// holds (us; now when it ends now, INT64_MAX when it never ends). A scripted person's
   /// is the piece of its path; a reactive person's runs to the next decision.
@@ -142,6 +145,9 @@ class WorldDriver {
   std::vector<sim::Vec2> quiet_from_;  ///< People's positions at the start of a quiet step.
   int64_t clock_us_ = 0;               ///< now_us(); the world's own time is state_.t_us.
   int64_t quiet_until_us_ = -1;        ///< quiet_until_us() of the world's time; -1: unknown.
+
+  /// people_quiet_end_us's scratch: each person's piece speed, m/s.
+  std::vector<double> piece_speed_mps_;
 };
 
 }  // namespace hribench::core
