@@ -28,8 +28,9 @@ constexpr double kStopGoal_m = 0.05;
 // distance that is convex along the move (disc, box): bisection on the one crossing.
 template <class Dist>
 double first_crossing(const Vec2& p0, const Vec2& p1, double limit, Dist dist) {
-  const double g0 = dist(p0) - limit, g1 = dist(p1) - limit;
+  const double g1 = dist(p1) - limit;
   if (g1 >= 0.0) return 1.0;
+  const double g0 = dist(p0) - limit;
   if (g0 < 0.0) return g1 >= g0 ? 1.0 : 0.0;  // already deeper: only not deeper still
   double lo = 0.0, hi = 1.0;
   for (int i = 0; i < 30; ++i) {
@@ -44,7 +45,12 @@ double free_space_m(const WorldModel& model, const WorldState& s, size_t self, c
                     double r) {
   double best = (p - s.position).norm() - r - model.platform.base_radius_m;
   for (size_t j = 0; j < model.humans.size(); ++j) {
-    if (j != self) best = std::min(best, (p - s.humans[j]).norm() - r - model.humans[j].radius_m());
+    if (j == self) continue;
+    // a body whose centre is farther than best + both radii cannot lower best: no root
+    const double rr = r + model.humans[j].radius_m(), reach = best + rr;
+    const double d_sq = (p - s.humans[j]).squaredNorm();
+    if (reach > 0.0 && d_sq >= reach * reach) continue;
+    best = std::min(best, std::sqrt(d_sq) - rr);
   }
   for (const Box& box : model.obstacles) best = std::min(best, distance_to_box(box, p) - r);
   return best;
@@ -217,10 +223,12 @@ void step_people(const WorldModel& model, WorldState& s, int64_t dt_us) {
     if (p.free_m < 0.0) {
       f = allowed_fraction(model, s, h, p0, p1);
       // measured before the people after this one have moved in this step: less what they
-      // may still walk in it, so the free space holds after a long step too
-      p.free_m = free_space_m(model, s, h, p0 + f * (p1 - p0), track.radius_m()) - kContactDepth_m -
-                 later_m;
-      if (p.free_m < 0.0) p.free_m = 0.0;
+      // may still walk in it, so the free space holds after a long step too. A move cut at
+      // a contact has none (below)
+      if (f >= 1.0) {
+        p.free_m = free_space_m(model, s, h, p1, track.radius_m()) - kContactDepth_m - later_m;
+        if (p.free_m < 0.0) p.free_m = 0.0;
+      }
     }
     Vec2 next = p1;
     if (scripted) {
