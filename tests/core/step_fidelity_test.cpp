@@ -1,7 +1,8 @@
 // The adaptive world step against the fixed 1 ms reference (docs/performance.md): on every
 // shipped scenario under every algorithm, and on 200 random scripted scenarios, both give
 // the same pings, the same actuator commands at the same microseconds and the same missed
-// pings; the least clearances agree within 1 mm and the contact times within 2 ms.
+// pings; the least clearances agree within 1 mm, the contact times within 2 ms and the
+// least time to collision within 2 ms or 0.1 %.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -26,6 +27,14 @@ namespace fs = std::filesystem;
 RunOutput run_as(Scenario s, StepMode mode, bool trace = false) {
   s.step_mode = mode;
   return run_native(s, trace);
+}
+
+// How far the adaptive step's least time to collision may be from the reference's: 2 ms,
+// or 0.1 % of it when larger. A long step while a wheel spins up measures the closing
+// speed over up to 10 ms where the reference measures it over its last 1 ms (a few ms at
+// a time to collision of 8 s); at rest the two agree to rounding.
+double ttc_tolerance_s(double ttc_s) {
+  return std::max(2e-3, 1e-3 * ttc_s);
 }
 
 // Adds a failure naming `what` for each way the adaptive run left the reference.
@@ -60,6 +69,13 @@ void expect_faithful(const RunOutput& ref, const RunOutput& fast, const std::str
   EXPECT_NEAR(a.time_unsafe_s, b.time_unsafe_s, 2e-3);
   EXPECT_NEAR(a.ssm_violation_time_s, b.ssm_violation_time_s, 2e-3);
   EXPECT_NEAR(a.min_ssm_margin_m, b.min_ssm_margin_m, 1e-3);
+  // the least time to collision: the reference samples it at its 1 ms step ends, a long
+  // step finds its minimum between its ends (the closed form of a straight approach)
+  EXPECT_EQ(a.min_time_to_collision_s.has_value(), b.min_time_to_collision_s.has_value());
+  if (a.min_time_to_collision_s && b.min_time_to_collision_s) {
+    EXPECT_NEAR(*a.min_time_to_collision_s, *b.min_time_to_collision_s,
+                ttc_tolerance_s(*a.min_time_to_collision_s));
+  }
 }
 
 std::vector<fs::path> all_shipped() {

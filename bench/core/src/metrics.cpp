@@ -108,25 +108,35 @@ void Metrics::observe_motion(const sim::WorldState& state, double dt_s) {
   std::copy(state.humans.begin(), state.humans.end(), last_people_m_.begin());
 }
 
-double Metrics::threshold_gap_m(double edge_m, int64_t t_us) const {
+double Metrics::threshold_gap_m(double edge_m, int64_t t_us, double robot_max_mps) const {
   if (longest_loop_us_ < 0) return 0.0;
   double gap_m = std::abs(edge_m);  // contact
   for (const double limit_m : {kDangerM, kIntimateM, kPersonalM, kSocialM, safe_m_}) {
     gap_m = std::min(gap_m, std::abs(edge_m - limit_m));
   }
-  // margin = edge - S_p(edge), S_p rising with edge at a slope below 1: the margin moves by
-  // at most what the edge moves, so |margin| bounds the edge's way to its sign change
-  const double margin_m = edge_m - ssm_.at(0.0, reaction_time_s(t_us), edge_m).total_m;
-  return std::min(gap_m, std::abs(margin_m));
+  // margin = edge - S_p(edge), S_p rising with edge at a slope below 1: the margin moves by at most
+  // what the edge moves, so |margin| bounds the edge's way to its sign change. S_p rises with the
+  // robot's speed toward the person, so over speeds in [0, robot_max_mps] the margin lies between
+  // its values at the two ends: both must have one sign
+  const double t_r_s = reaction_time_s(t_us);
+  const double margin_m = edge_m - ssm_.at(0.0, t_r_s, edge_m).total_m;
+  if (robot_max_mps <= 0.0) return std::min(gap_m, std::abs(margin_m));
+  const double fast_m = edge_m - ssm_.at(robot_max_mps, t_r_s, edge_m).total_m;
+  if ((margin_m < 0.0) != (fast_m < 0.0)) return 0.0;
+  return std::min({gap_m, std::abs(margin_m), std::abs(fast_m)});
 }
 
-void Metrics::observe_between(double clearance_m, double arm_clearance_m, int64_t t_us) {
+double Metrics::separation_margin_m(double edge_m, double robot_toward_mps, int64_t t_us) const {
+  return edge_m - ssm_.at(robot_toward_mps, reaction_time_s(t_us), edge_m).total_m;
+}
+
+void Metrics::observe_between(double clearance_m, double arm_clearance_m, double margin_m,
+                              double ttc_s) {
   s_.min_clearance_m = std::min(s_.min_clearance_m, clearance_m);
   s_.min_arm_clearance_m = std::min(s_.min_arm_clearance_m, arm_clearance_m);
-  if (!model_.humans.empty()) {
-    // with the robot at rest every person's margin is one rising function of its clearance
-    const double margin_m = clearance_m - ssm_.at(0.0, reaction_time_s(t_us), clearance_m).total_m;
-    s_.min_ssm_margin_m = std::min(s_.min_ssm_margin_m, margin_m);
+  s_.min_ssm_margin_m = std::min(s_.min_ssm_margin_m, margin_m);
+  if (std::isfinite(ttc_s)) {
+    s_.min_time_to_collision_s = std::min(s_.min_time_to_collision_s.value_or(ttc_s), ttc_s);
   }
 }
 

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "hribench/controller/actuation.h"
 #include "hribench/controller/algorithms.h"
+#include "hribench/sim/motor_model.h"
 
 namespace hribench::core {
 namespace {
@@ -21,6 +23,66 @@ double chord_distance_m(const sim::Vec2& a, const sim::Vec2& d, const sim::Vec2&
   const double f = dd > 0.0 ? std::clamp(-q.dot(d) / dd, 0.0, 1.0) : 0.0;
   return (q + f * d).norm();
 }
+
+// Where on the chord a -> a + d the point nearest c lies, as a fraction in [0, 1].
+double chord_fraction(const sim::Vec2& a, const sim::Vec2& d, const sim::Vec2& c) {
+  const double dd = d.squaredNorm();
+  return dd > 0.0 ? std::clamp(-(a - c).dot(d) / dd, 0.0, 1.0) : 0.0;
+}
+
+// The least time to collision strictly inside a step over which a person's position
+// relative to the robot moves from q at constant velocity v (m, m/s) for dt_s, with
+// contact at a centre distance of reach_m; +inf when it has no interior minimum. As the
+// metrics define it (metrics.cpp), ttc = (D - reach) / c with D the centre distance and c
+// = -dD/dt its closing speed. With b the miss distance and u the way left to the point of
+// closest approach, D^2 = b^2 + u^2 and ttc w = (D^2 - reach D) / u for a speed w; its one
+// stationary point for b > reach is where D^3 - 2 b^2 D + reach b^2 = 0, D > b (Newton from
+// D = sqrt(2) b, which lies right of the root: the cubic is convex there).
+// The time to collision at `tau_s` before closest approach, for a relative speed squared
+// ww and a centre distance d_m there; +inf when not closing in (the metrics' kClosingMps).
+double ttc_at_s(double ww, double tau_s, double d_m, double reach_m) {
+  const double closing_mps = d_m > 0.0 ? ww * tau_s / d_m : 0.0;
+  if (closing_mps <= 1e-6) return std::numeric_limits<double>::infinity();
+  return std::max(0.0, d_m - reach_m) / closing_mps;
+}
+
+double interior_time_to_collision_s(const sim::Vec2& q, const sim::Vec2& v, double dt_s,
+                                    double grid_s, double reach_m) {
+  const double ww = v.squaredNorm();
+  if (ww <= 0.0) return std::numeric_limits<double>::infinity();
+  const double w = std::sqrt(ww);
+  const double tau0_s = -q.dot(v) / ww;  // time from the start to closest approach
+  const double b = std::abs(q.x() * v.y() - q.y() * v.x()) / w;
+  if (tau0_s <= 0.0) return std::numeric_limits<double>::infinity();
+  // the first sample the reference's grid takes on this straight piece, one grid step in:
+  // a piece that begins at a corner of a path (or when a wheel reaches its speed) may
+  // close in fastest at its start
+  double first_s = std::numeric_limits<double>::infinity();
+  if (grid_s < dt_s) {
+    const sim::Vec2 at = q + grid_s * v;
+    first_s = ttc_at_s(ww, tau0_s - grid_s, at.norm(), reach_m);
+  }
+  if (b <= reach_m) return first_s;
+  const double bb = b * b;
+  double d = std::sqrt(2.0) * b;
+  for (int i = 0; i < 40; ++i) {
+    const double h = d * d * d - 2.0 * bb * d + reach_m * bb;
+    const double step = h / (3.0 * d * d - 2.0 * bb);
+    d -= step;
+    if (step <= 1e-12 * d) break;
+  }
+  const double tau_s = std::sqrt(std::max(0.0, d * d - bb)) / w;
+  // inside the step only (its ends are sampled by the metrics' own steps)
+  if (tau_s >= tau0_s || tau_s <= tau0_s - dt_s) return first_s;
+  return std::min(first_s, ttc_at_s(ww, tau_s, std::sqrt(bb + ww * tau_s * tau_s), reach_m));
+}
+
+// The longest step, us, that keeps the path of a point moving on a smooth curve within
+// 0.1 mm of its chord (the straight motion at constant speed the step's minima assume)
+// while a wheel lags or a servo slews: the chord's deviation is at most a dt^2 / 8 for an
+// acceleration a, and the arm tip's (about 6 m/s^2 at both servos' full slew, 2.5 m/s^2
+// for the base in a full spin-up) stays under 0.1 mm over 10 ms.
+constexpr int64_t kCurvedStepUs = 10000;
 
 }  // namespace
 
@@ -60,7 +122,8 @@ void WorldDriver::advance_to(int64_t t_us) {
   if (t_us <= clock_us_) return;
   // a deferred advance: the world is quiet to t_us, so the one step sync() takes later
   // from the world's own time ends in the state the reference's steps reach (the
-  // robot's pose and arm do not move, the people are where their paths say) and charges
+  // robot stands or translates, the arm slews at its rate, the people are where their
+  // paths say) and charges
   // the metrics what they would (no threshold is crossed on the way). A traced run keeps
   // its steps, as its rows fall between
   if (adaptive_ && !trace_ && t_us <= quiet_until_us()) {
@@ -91,6 +154,8 @@ void WorldDriver::step_to(int64_t t_us) {
           next = quiet_us;
           quiet = true;
           std::copy(state_.humans.begin(), state_.humans.end(), quiet_from_.begin());
+          robot_from_ = state_.position;
+          tip_from_ = sim::arm_tip(model_, state_);
         }
       }
     }
@@ -109,21 +174,20 @@ void WorldDriver::step_to(int64_t t_us) {
       for (sim::PersonState& p : state_.people) p.free_m = 0.0;
     }
     metrics_.on_step(state_, dt);
-    if (quiet) observe_quiet_step();
+    if (quiet) observe_quiet_step(dt);
     if (state_.t_us >= next_log_us_) log_row();
   }
 }
 
 int64_t WorldDriver::quiet_end_us(int64_t stop_us) {
   const sim::WorldState& s = state_;
-  for (int i = 0; i < controller::kNumWheels; ++i) {
-    if (s.drive[i] != 0 || s.wheel_mps[i] != 0.0) return 0;
-  }
-  if (s.servo1_deg != s.servo1_cmd_deg || s.servo2_deg != s.servo2_cmd_deg) return 0;
+  const RobotMotion robot = robot_motion();
+  if (!robot.allowed) return 0;
 
   const size_t n = model_.humans.size();
-  int64_t end_us = stop_us;
-  double budget_s = static_cast<double>(stop_us - s.t_us) * 1e-6;
+  int64_t end_us = robot.max_us < stop_us - s.t_us ? s.t_us + robot.max_us : stop_us;
+  double budget_s = robot_budget_s(robot, static_cast<double>(stop_us - s.t_us) * 1e-6);
+  if (budget_s <= 0.0) return 0;
   // each person on one straight piece (of its path, or between two decisions): its chord
   // over the step is its path, and its speed is the piece's (zero while it waits)
   for (size_t h = 0; h < n; ++h) {
@@ -144,8 +208,8 @@ int64_t WorldDriver::quiet_end_us(int64_t stop_us) {
     // reaction time T_r is the time since the start, so the separation margin moves with
     // the clock itself, at no closing speed (a long step across its sign change would
     // charge the whole step to the sign at its end)
-    const double gap_m = metrics_.threshold_gap_m(edge_m, s.t_us);
-    if (gap_m <= 0.0 || !within(gap_m, speed_mps)) return 0;
+    const double gap_m = metrics_.threshold_gap_m(edge_m, s.t_us, robot.speed_mps);
+    if (gap_m <= 0.0 || !within(gap_m, speed_mps + robot.speed_mps)) return 0;
     for (size_t j = h + 1; j < n; ++j) {
       const double speed_j_mps = person_piece(j).velocity_mps.norm();
       const double pair_m = (s.humans[h] - s.humans[j]).norm() - r_m - model_.humans[j].radius_m();
@@ -178,18 +242,94 @@ WorldDriver::PersonPiece WorldDriver::person_piece(size_t h) const {
   return {piece.velocity_mps, s.t_us + std::max<int64_t>(0, left_us)};
 }
 
-void WorldDriver::observe_quiet_step() {
-  // the robot stood: each person's chord from quiet_from_ is its path over the step
+WorldDriver::RobotMotion WorldDriver::robot_motion() const {
+  const sim::WorldState& s = state_;
+  const sim::PlatformSpec& p = model_.platform;
+  RobotMotion out;
+  bool wheels_still = true;
+  for (int i = 0; i < controller::kNumWheels; ++i) {
+    wheels_still = wheels_still && s.drive[i] == 0 && s.wheel_mps[i] == 0.0;
+  }
+  const bool servos_still = s.servo1_deg == s.servo1_cmd_deg && s.servo2_deg == s.servo2_cmd_deg;
+  if (wheels_still && servos_still) return out;
+  for (const sim::HumanTrack& track : model_.humans) {
+    if (track.spec().model != sim::HumanModelKind::kScripted) return {false};
+  }
+
+  // each wheel's speed over the step lies between its speed now and its target (the lag
+  // is monotone); the base's speed is at most 2/3 of the wheels' summed magnitudes
+  // (sim::body_twist)
+  const double full_mps = sim::wheel_speed_for_top_speed(p.top_speed_mps);
+  double wheels_mps = 0.0, sum_now_mps = 0.0, sum_target_mps = 0.0;
+  bool lagging = false;
+  for (int i = 0; i < controller::kNumWheels; ++i) {
+    const double target = sim::wheel_target_mps(s.drive[i], full_mps, p.motor_deadband_pct);
+    wheels_mps += std::max(std::abs(s.wheel_mps[i]), std::abs(target));
+    lagging = lagging || s.wheel_mps[i] != target;
+    sum_now_mps += s.wheel_mps[i];
+    sum_target_mps += target;
+  }
+  // a base that may turn keeps the grid: one long step's midpoint heading leaves the
+  // reference's 1 ms midpoint steps by about v w^2 dt^3 / 24 (1e-8 m over 10 ms), enough
+  // to move a sensed range across a rounding boundary now and then (measured: two of the
+  // fidelity test's 200 random scenarios then ping differently). A translating base's
+  // long step is the reference's to rounding: its heading is constant and the lag's mean
+  // over a step is exact (world.cpp lag())
+  if (sum_now_mps != 0.0 || sum_target_mps != 0.0) return {false};
+  out.speed_mps = 2.0 / 3.0 * wheels_mps;
+  const double servo_radps =
+      servos_still ? 0.0 : 2.0 * p.servo_speed_dps * std::numbers::pi / 180.0;
+  out.tip_mps = out.speed_mps + p.arm_length_m * servo_radps;
+  if (lagging || !servos_still) out.max_us = kCurvedStepUs;
+  if (!servos_still) {
+    // end before a servo reaches its command: the tip's path bends there
+    const double left_deg = std::max(std::abs(s.servo1_cmd_deg - s.servo1_deg),
+                                     std::abs(s.servo2_cmd_deg - s.servo2_deg));
+    const double slewing_us = std::floor(left_deg / p.servo_speed_dps * 1e6);
+    out.max_us = std::min(out.max_us, static_cast<int64_t>(slewing_us) / step_us_ * step_us_);
+  }
+  return out;
+}
+
+double WorldDriver::robot_budget_s(const RobotMotion& robot, double budget_s) const {
+  if (robot.speed_mps <= 0.0) return budget_s;
+  // the base may use at most half its way to any box (the people's own rule)
+  for (const sim::Box& box : model_.obstacles) {
+    const double gap_m = sim::distance_to_box(box, state_.position) - model_.platform.base_radius_m;
+    if (gap_m <= 0.0) return 0.0;
+    budget_s = std::min(budget_s, 0.5 * gap_m / robot.speed_mps);
+  }
+  return budget_s;
+}
+
+void WorldDriver::observe_quiet_step(int64_t dt_us) {
+  // each person's chord from quiet_from_ is its path over the step, and so is the base's
+  // from robot_from_ and the tip's from tip_from_ (within what robot_motion allows): the
+  // least distance over the step is the least distance of the chord of the person's
+  // position relative to each, which moves linearly
   const sim::Vec2 tip = sim::arm_tip(model_, state_);
+  const sim::Vec2 base_d = state_.position - robot_from_, tip_d = tip - tip_from_;
+  const sim::Vec2 robot_v = base_d / (static_cast<double>(dt_us) * 1e-6);
+  const sim::Vec2 zero(0.0, 0.0);
   double clearance_m = std::numeric_limits<double>::infinity(), arm_m = clearance_m;
+  double margin_m = clearance_m, ttc_s = clearance_m;
+  const double dt_s = static_cast<double>(dt_us) * 1e-6;
+  const double grid_s = static_cast<double>(step_us_) * 1e-6;
   for (size_t h = 0; h < model_.humans.size(); ++h) {
     const sim::Vec2 a = quiet_from_[h], d = state_.humans[h] - a;
     const double r_m = model_.humans[h].radius_m();
-    clearance_m = std::min(
-        clearance_m, chord_distance_m(a, d, state_.position) - model_.platform.base_radius_m - r_m);
-    arm_m = std::min(arm_m, chord_distance_m(a, d, tip) - r_m);
+    const sim::Vec2 q = a - robot_from_, e = d - base_d;
+    const sim::Vec2 nearest = q + chord_fraction(q, e, zero) * e;
+    const double centre_m = nearest.norm();
+    const double edge_m = centre_m - model_.platform.base_radius_m - r_m;
+    clearance_m = std::min(clearance_m, edge_m);
+    const double toward_mps = centre_m > 0.0 ? robot_v.dot(nearest) / centre_m : 0.0;
+    margin_m = std::min(margin_m, metrics_.separation_margin_m(edge_m, toward_mps, state_.t_us));
+    arm_m = std::min(arm_m, chord_distance_m(a - tip_from_, d - tip_d, zero) - r_m);
+    ttc_s = std::min(ttc_s, interior_time_to_collision_s(q, e / dt_s, dt_s, grid_s,
+                                                         model_.platform.base_radius_m + r_m));
   }
-  metrics_.observe_between(clearance_m, arm_m, state_.t_us);
+  metrics_.observe_between(clearance_m, arm_m, margin_m, ttc_s);
 }
 
 sim::Ping WorldDriver::ping(int k) {

@@ -4,6 +4,7 @@
 #define HRIBENCH_CORE_METRICS_H_
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -94,13 +95,20 @@ class Metrics {
   void on_loop(int64_t duration_us);
   /// How far a person's rim-to-body clearance `edge_m` may change, m, before a metric's
   /// threshold (contact, danger, the proxemic zones, the safe distance, the sign of the
-  /// separation margin with the robot at rest) is crossed; 0 while the reaction time T_r
-  /// still grows (no loop pass ended yet). The adaptive world step stays inside it.
-  double threshold_gap_m(double edge_m, int64_t t_us) const;
-  /// The least clearance and arm clearance over a step of the adaptive world step with the
-  /// robot at rest (called after on_step for that step): a long step's own minimum, between
-  /// its ends, which sampling at the ends would miss.
-  void observe_between(double clearance_m, double arm_clearance_m, int64_t t_us);
+  /// separation margin for any robot speed toward the person in [0, robot_max_mps]) is
+  /// crossed; 0 while the reaction time T_r still grows (no loop pass ended yet) and when
+  /// the margin's sign is not the same over that speed range. The adaptive world step
+  /// stays inside it. robot_max_mps defaults to 0: the robot at rest.
+  double threshold_gap_m(double edge_m, int64_t t_us, double robot_max_mps = 0.0) const;
+  /// The separation margin, m, of a person at rim-to-body clearance `edge_m` from a robot
+  /// moving toward it at `robot_toward_mps`, at time t_us: edge - S_p (as the steps charge).
+  double separation_margin_m(double edge_m, double robot_toward_mps, int64_t t_us) const;
+  /// The least clearance, arm clearance and separation margin over a step of the adaptive
+  /// world step (called after on_step for that step): a long step's own minimum, between
+  /// its ends, which sampling at the ends would miss. A margin of +inf (nobody) is none;
+  /// so is a time to collision `ttc_s` of +inf (nobody closing in between the ends).
+  void observe_between(double clearance_m, double arm_clearance_m, double margin_m,
+                       double ttc_s = std::numeric_limits<double>::infinity());
   /// Closes open episodes at the end of the run.
   Summary finish(const sim::WorldState& state);
 

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -114,10 +115,11 @@ class WorldDriver {
   /// horizon (quiet_end_us to the end of the run), computed once per world time.
   int64_t quiet_until_us();
   /// The latest time up to stop_us (a grid point, or stop_us itself) that one step may
-  /// reach with nothing able to change an outcome on the way: the robot at rest (wheels
-  /// stopped, servos at their command), no faults, each person on one straight piece (of
-  /// its path, or a reactive person's between two decisions) and clear of every metric's threshold,
-  /// of each other and of the boxes by twice what it can walk. 0 when the world is not quiet.
+  /// reach with nothing able to change an outcome on the way: the robot at rest or moving
+  /// as robot_motion allows (its speed added to the people's closing speeds), no faults, each
+  /// person on one straight piece (of its path, or a reactive person's between two decisions) and
+  /// clear of every metric's threshold, of each other and of the boxes by twice what it can walk. 0
+  /// when the world is not quiet.
   int64_t quiet_end_us(int64_t stop_us);
   /// The straight piece person h walks from now: its velocity and the last instant it
   /// holds (us; now when it ends now, INT64_MAX when it never ends). A scripted person's
@@ -127,8 +129,30 @@ class WorldDriver {
     int64_t end_us;
   };
   PersonPiece person_piece(size_t h) const;
-  /// After a quiet step from the positions in quiet_from_: the step's own least clearances.
-  void observe_quiet_step();
+  /// What bounds a long step's robot side (robot_motion): whether one may be taken at all,
+  /// the most any point of the base and the arm tip can move per second over it, and the
+  /// longest step that keeps the base's and the tip's paths within a tenth of a millimetre
+  /// of straight lines walked at constant speed (the chords observe_quiet_step measures).
+  struct RobotMotion {
+    bool allowed = true;     ///< false: the robot moves in a way a long step cannot follow.
+    double speed_mps = 0.0;  ///< Bound on the base centre's speed over the step, m/s.
+    double tip_mps = 0.0;    ///< Bound on the arm tip's speed over the step, m/s.
+    int64_t max_us = std::numeric_limits<int64_t>::max();  ///< Longest step, us.
+  };
+  /// The robot side of quiet_end_us: the robot at rest gives speeds of 0 and no step limit;
+  /// a base that translates (wheels at or lagging toward targets that cannot turn it) or
+  /// servos that slew give the bounds above. Refused while the base may turn (a long
+  /// step's midpoint heading is not the reference's to rounding) and while a reactive
+  /// person is in the world and the robot moves (a reactive person steers by the robot's
+  /// velocity over each step, so its decisions need the reference's steps).
+  RobotMotion robot_motion() const;
+  /// `budget_s` cut to what the robot's own clearances allow: half the base's way to the
+  /// nearest box at robot.speed_mps (0 when it touches one).
+  double robot_budget_s(const RobotMotion& robot, double budget_s) const;
+  /// After a quiet step from the positions in quiet_from_, robot_from_ and tip_from_: the
+  /// step's own least clearances, from the chords of the people relative to the base and
+  /// to the tip.
+  void observe_quiet_step(int64_t dt_us);
 
   const sim::WorldModel& model_;
   sim::WorldState state_;
@@ -140,6 +164,8 @@ class WorldDriver {
   int64_t end_us_, step_us_, log_us_, next_log_us_;
   bool adaptive_;                      ///< StepMode::kAdaptive and no faults.
   std::vector<sim::Vec2> quiet_from_;  ///< People's positions at the start of a quiet step.
+  sim::Vec2 robot_from_{0.0, 0.0};     ///< The base centre at the start of a quiet step.
+  sim::Vec2 tip_from_{0.0, 0.0};       ///< The arm tip at the start of a quiet step.
   int64_t clock_us_ = 0;               ///< now_us(); the world's own time is state_.t_us.
   int64_t quiet_until_us_ = -1;        ///< quiet_until_us() of the world's time; -1: unknown.
 };
