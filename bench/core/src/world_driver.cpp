@@ -252,6 +252,10 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   }
   const bool servos_still = s.servo1_deg == s.servo1_cmd_deg && s.servo2_deg == s.servo2_cmd_deg;
   if (wheels_still && servos_still) return out;
+  // a traced run keeps the grid while the robot moves: a long step's servo angles and
+  // position equal the reference's only to rounding, and trace.csv's fixed decimals (a
+  // servo slewing 0.3 deg per grid step sits on a .x5 tie often) would show it
+  if (trace_) return {false};
   for (const sim::HumanTrack& track : model_.humans) {
     if (track.spec().model != sim::HumanModelKind::kScripted) return {false};
   }
