@@ -72,6 +72,12 @@ void start() {
   ack.config = config;
   ack.config_from_host = from_host;
   g_link.send(ack);
+  // let the ConfigAck leave before the run starts: with eight parameters it is 47 bytes,
+  // and left in the 64-byte transmit buffer it left no room for begin()'s frames, which
+  // were dropped (and the Dropped frame's cost then shifted the first pass). Draining it
+  // here starts every run with an empty buffer, whatever the algorithm's parameter count;
+  // the start-up lasts the ConfigAck's wire time longer (core::BootTiming::to_run_us)
+  Serial.flush();
 
   g_board.signal_run();
   tm::Frame start;

@@ -199,6 +199,9 @@ void idle() {
 
 void TelemetryLink::send(const controller::telemetry::Frame& frame) {
   namespace tm = controller::telemetry;
+  // the ring buffer holds one byte less than its size: a longer frame could never be sent
+  static_assert(tm::kMaxFrame <= SERIAL_TX_BUFFER_SIZE - 1,
+                "the largest telemetry frame must fit Serial's transmit buffer");
   uint8_t buf[tm::kMaxFrame];
   if (dropped_ != 0) {
     tm::Frame d;

@@ -47,13 +47,15 @@ FaultSpec serial_delay(double delay_ms) {
 
 // the start-up with a host that answers at once (the paper's algorithms: four parameters),
 // and without a Config
+const int64_t kAckUs =
+    kBootTiming.ack_us(4, config_ack_frame_bytes(controller::telemetry::default_config()));
 const int64_t kBootUs =
     kBootTiming.to_window_us +
     kBootTiming.config_us(hello_frame_bytes(),
                           config_frame_bytes(controller::telemetry::default_config())) +
-    kBootTiming.to_run_us;
-constexpr int64_t kBootNoConfigUs = kBootTiming.to_window_us + kBootTiming.window_us +
-                                    kBootTiming.window_late_us + kBootTiming.to_run_us;
+    kAckUs;
+const int64_t kBootNoConfigUs =
+    kBootTiming.to_window_us + kBootTiming.window_us + kBootTiming.window_late_us + kAckUs;
 
 TEST(BootTiming, TheStartUpExchangeTakesTheWireTimeOfItsFrames) {
   // 10 bits a byte at 115200 baud
@@ -64,7 +66,12 @@ TEST(BootTiming, TheStartUpExchangeTakesTheWireTimeOfItsFrames) {
   EXPECT_EQ(hello_frame_bytes(), 9);
   EXPECT_EQ(config_frame_bytes(controller::telemetry::default_config()), 26);
   EXPECT_EQ(kBootTiming.config_us(9, 26), 3644);
-  EXPECT_EQ(kBootUs, 4539);
+  // then the ConfigAck (27 bytes) drains before the run LED: 2343 us on the wire, 132 us
+  // plus 205 us for each of the four pairs besides; 7136 us from reset to run LED (FIL:
+  // 7135)
+  EXPECT_EQ(config_ack_frame_bytes(controller::telemetry::default_config()), 27);
+  EXPECT_EQ(kAckUs, 132 + 4 * 205 + 2343);
+  EXPECT_EQ(kBootUs, 7136);
   // an algorithm of two parameters sends a Config of 16 bytes: 10 bytes, 868 us, less
   EXPECT_EQ(kBootTiming.config_us(9, 16), 3644 - 868);
   // and one of six a Config of 36 bytes: 868 us more

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "hribench/core/mcu_fault.h"
+#include "hribench/core/robot_params.h"
 #include "hribench/core/runner.h"
 #include "hribench/core/scenario_yaml.h"
 #include "hribench/fil/fil_runner.h"
@@ -69,8 +70,9 @@ TEST(FilMcuReset, ARealResetMidApproachStopsTheBaseAndTheAlgorithmRestarts) {
     EXPECT_EQ(fil.stats.reset_causes[0], tm::kResetPowerOn);
     EXPECT_EQ(fil.stats.reset_causes[1], tm::kResetBrownOut);
     // the base's command is zero within 1 ms of the reset, and the reboot took the
-    // start-up's time (about 4.5 ms: protocol 2's Config and ConfigAck carry four parameter
-    // pairs each)
+    // start-up's time as the native model has it (about 7.1 ms for the paper's algorithms:
+    // the Config and ConfigAck carry four parameter pairs each, and the ConfigAck leaves
+    // before the run LED; core::BootTiming)
     bool stopped = false;
     for (const core::ActuatorEvent& e : fil.run.events) {
       if (e.t_us >= 2'500'000 && e.kind == core::ActuatorEvent::Kind::kBase) {
@@ -81,8 +83,25 @@ TEST(FilMcuReset, ARealResetMidApproachStopsTheBaseAndTheAlgorithmRestarts) {
       }
     }
     EXPECT_TRUE(stopped);
-    EXPECT_NEAR(fil.run.fault_active_s[0], 4.54e-3, 0.5e-3);
+    EXPECT_NEAR(fil.run.fault_active_s[0], native.fault_active_s[0], 0.1e-3);
     EXPECT_TRUE(fil.stats.config_from_host);
+  }
+}
+
+TEST(FilMcuReset, EveryAlgorithmRebootsInTheNativeModelsTimeWhateverItsParameterCount) {
+  // core::BootTiming's start-up grows with the parameter pairs (Config in, ConfigAck out
+  // before the run LED): 3 (potential-field) to 8 (ssm) pairs, each within 50 us
+  for (uint8_t i = 0; i < controller::kNumAlgorithms; ++i) {
+    const auto a = static_cast<controller::AlgorithmId>(i);
+    SCOPED_TRACE(controller::algorithm_name(a));
+    core::Scenario s =
+        approach("[{target: mcu, type: reset, at_s: 2.5}]", controller::AlgorithmId::kArmFirst);
+    core::switch_algorithm(s.robot, a);
+    const core::RunOutput native = core::run_native(s, false);
+    const FilOutput fil = run_fil(s, HRIBENCH_FIRMWARE_ELF, {.trace = false});
+    ASSERT_EQ(fil.run.fault_active_s.size(), 1u);
+    EXPECT_NEAR(fil.run.fault_active_s[0], native.fault_active_s[0], 50e-6);
+    EXPECT_EQ(fil.stats.dropped_frames, 0u);
   }
 }
 

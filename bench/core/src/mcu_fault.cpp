@@ -29,6 +29,14 @@ int config_frame_bytes(const tm::Config& config) {
   return tm::encode(f, buf);
 }
 
+int config_ack_frame_bytes(const tm::Config& config) {
+  tm::Frame f;
+  f.type = tm::Type::kConfigAck;
+  f.config = config;
+  uint8_t buf[tm::kMaxFrame];
+  return tm::encode(f, buf);
+}
+
 McuFaults::McuFaults(const Scenario& scenario, WorldDriver& world, const BootTiming& timing)
     : timing_(timing), serial_(scenario.faults, world.state()) {
   wanted_.algorithm = scenario.robot.algorithm;
@@ -83,7 +91,7 @@ Boot McuFaults::boot(int boot, int64_t reset_us) {
   out.config = out.config_from_host ? wanted_ : tm::default_config();
   out.to_run_us = timing_.to_window_us +
                   (out.config_from_host ? decoded_us : timing_.window_us + timing_.window_late_us) +
-                  timing_.to_run_us;
+                  timing_.ack_us(out.config.params.count, config_ack_frame_bytes(out.config));
   return out;
 }
 

@@ -36,11 +36,18 @@ struct BootTiming {
   /// Past the window's end when no Config came: the firmware sees the time up at its next
   /// wake-up (the 1 ms Timer0 tick), on average half a tick late.
   int64_t window_late_us = 512;
-  /// From the configuration decided to the run LED: the ConfigAck queued (the firmware
-  /// lights the LED once the frame is in the 64-byte transmit buffer, so its wire time is
-  /// not on this path: it goes out during the run's first milliseconds); the rest of the
-  /// 4539 us measured in firmware-in-the-loop with protocol 2 and the paper's algorithms.
-  int64_t to_run_us = 698;
+  /// From the configuration decided to the run LED, the part that does not grow with the
+  /// parameters: the firmware drains its transmit buffer before the run LED (the
+  /// ConfigAck's wire time, ack_us, follows), and the rest of that path is
+  /// to_run_us + per_param_us per parameter pair of the configuration in force. Fitted by
+  /// least squares on the firmware ELF in firmware-in-the-loop (a reset at 2.5 s of
+  /// scenarios/faults/reset-during-approach.yaml): 3, 4, 5 and 8 parameters
+  /// (potential-field, the paper's two, nearest-first, ssm) boot within 20 us of the fit.
+  int64_t to_run_us = 132;
+  /// The start-up's cost of each parameter pair beyond its wire time, us: its checking,
+  /// its copy into the ConfigAck and the pair's encoding (the decoding as it arrives is
+  /// in decode_us, measured with four).
+  int64_t per_param_us = 205;
 
   /// From the window's opening to a Config decoded, us, when the host answers the Hello at
   /// once: the Hello's `hello_bytes` out and the Config's `config_bytes` in, then
@@ -48,6 +55,14 @@ struct BootTiming {
   /// 3038 + 606 = 3644 us.
   constexpr int64_t config_us(int hello_bytes, int config_bytes) const {
     return (hello_bytes + config_bytes) * byte_ns / 1000 + decode_us;
+  }
+
+  /// From the configuration decided to the run LED, us, for a configuration of
+  /// `num_params` parameters whose ConfigAck is `ack_bytes` long: the ConfigAck leaves the
+  /// transmit buffer before the LED lights. For the paper's algorithms (four parameters,
+  /// ConfigAck 27 bytes) 132 + 820 + 2343 = 3295 us.
+  constexpr int64_t ack_us(int num_params, int ack_bytes) const {
+    return to_run_us + per_param_us * num_params + ack_bytes * byte_ns / 1000;
   }
 };
 
@@ -109,6 +124,9 @@ class McuFaults {
 int hello_frame_bytes();
 /// See hello_frame_bytes.
 int config_frame_bytes(const controller::telemetry::Config& config);
+/// Bytes on the wire of the ConfigAck frame acknowledging `config` (one more than its
+/// Config: the ConfigAck says where the configuration came from).
+int config_ack_frame_bytes(const controller::telemetry::Config& config);
 
 }  // namespace hribench::core
 
