@@ -55,7 +55,7 @@ uint8_t ssm_flee_sensor(const SweepRanges& s, uint8_t nearest) {
 
 void SpeedSeparation::begin(Board& board, const ParamValues& params) {
   params_ = params;
-  worst_pass_us_ = 0;
+  last_pass_us_ = 0;
   speed_pct_ = 0;
   toward_ = 0;
   arm_ = kArmUpright;
@@ -73,9 +73,12 @@ void SpeedSeparation::loop(Board& board) {
   const uint8_t k = nearest_sensor(s);
   const uint16_t d_mm = s.range_mm[k];
 
-  // T_r: the longest pass so far, or this one's sweep if it is longer already
+  // T_r: the last whole pass (a person who came in just after their sensor was pinged is
+  // seen a pass later), or this one's sweep if it is longer already. Not the longest pass
+  // of the run: that maximum would keep for good one pass that one side alone made longer
+  // (a far wall at the edge of a cone heard on one side, a 38 ms no-echo on the other)
   uint32_t t_r_us = board.now_us() - pass_start_us_;
-  if (worst_pass_us_ > t_r_us) t_r_us = worst_pass_us_;
+  if (last_pass_us_ > t_r_us) t_r_us = last_pass_us_;
   const uint32_t t_r_ms =
       (t_r_us + 500u) / 1000u + static_cast<uint32_t>(value(params_, SsmParam::kAddedReactionMs));
 
@@ -117,8 +120,7 @@ void SpeedSeparation::loop(Board& board) {
   board.report_state(speed > 0 || inside ? Phase::kSensing : Phase::kIdle,
                      speed > 0 || inside ? k : kNumSensors);
 
-  const uint32_t pass_us = board.now_us() - pass_start_us_;
-  if (pass_us > worst_pass_us_) worst_pass_us_ = pass_us;
+  last_pass_us_ = board.now_us() - pass_start_us_;
 }
 
 }  // namespace controller

@@ -43,6 +43,8 @@ using Drive = std::array<int8_t, ctl::kNumWheels>;
 
 // the world is brought up to the AVR's time at least this often
 constexpr uint64_t kLockstepCycles = 1000 * kCyclesPerUs;
+// TCCR4A's data-space address: Timer4's compare output modes (the wheels' enables)
+constexpr avr_io_addr_t kTccr4aAddr = 0xA0;
 // a firmware that has not lit its run LED by then is broken
 constexpr uint64_t kBootLimitCycles = 5 * kAvrHz;
 // --pty: longest wait for a program to open the port, s
@@ -180,6 +182,10 @@ class Harness {
       notify(pins::kMotorInB[m], &Harness::on_motor_pin, M::input_index(m, M::kInB));
       notify(pins::kMotorEnable[m], &Harness::on_motor_pin, M::input_index(m, M::kEnable));
     }
+    // an enable taken off its PWM to a steady level (drive 0 or full: the firmware clears
+    // its COM4x1 bit and sets the pin) changes no pin when the PWM output already stood at
+    // that level, and the change went unseen until the next pin edge: watch the register
+    avr_register_io_write(avr, kTccr4aAddr, &Harness::on_tccr4a_write, this);
     notify(pins::kServoPins[0], &Harness::on_servo_pin, 0);
     notify(pins::kServoPins[1], &Harness::on_servo_pin, 1);
     notify(pins::kRunLedPin, &Harness::on_run_led, 0);
@@ -447,6 +453,12 @@ class Harness {
     // registering again replaces the pending settle timer: one command per burst of changes
     avr_cycle_timer_register(h.avr_.get(), MotorDriverModel::kSettleCycles,
                              &Harness::on_motor_settled, &h);
+  }
+
+  static void on_tccr4a_write(avr_t* avr, avr_io_addr_t addr, uint8_t value, void* param) {
+    avr->data[addr] = value;  // a write hook stores the value itself
+    avr_cycle_timer_register(avr, MotorDriverModel::kSettleCycles, &Harness::on_motor_settled,
+                             param);
   }
 
   static avr_cycle_count_t on_motor_settled(avr_t* /*avr*/, avr_cycle_count_t /*when*/,

@@ -60,10 +60,6 @@ inline RefereeTolerance referee_tolerance(controller::AlgorithmId id) {
 inline const char* known_disagreement(controller::AlgorithmId id, bool noisy,
                                       std::string_view scenario) {
   const std::string_view name = controller::algorithm_name(id);
-  // on against-wall and fast-walker ssm's drives part (see docs/fil.md)
-  if (name == "ssm" && (scenario == "against-wall" || scenario == "fast-walker")) {
-    return "ssm on against-wall and fast-walker: T_r follows the longest pass";
-  }
   // one intrusion answered a pass apart: the reaction latency differs by 0.32 s
   if (name == "potential-field" && scenario == "two-people") {
     return "potential-field on two-people: reaction latency 0.61 s native, 0.28 s FIL";

@@ -6,7 +6,8 @@
 //
 //     S_p = v_h (T_r + T_s) + v_r (T_r + T_s) + C + Z_d + Z_r
 //
-// with T_r the longest loop pass measured so far (plus added_reaction_ms), T_s the stopping
+// with T_r the last loop pass measured, or this pass's sweep when longer (plus
+// added_reaction_ms), T_s the stopping
 // time, v_r the commanded speed's component toward the nearest reading (>= 0), Z_d the
 // sonar's 3 mm plus d tan 15 deg (the lateral uncertainty of a 30 deg cone), C and Z_r
 // declared. The terms follow docs/ssm.md, where the bench computes the same S_p on ground
@@ -86,9 +87,9 @@ class SpeedSeparation final : public Algorithm {
  private:
   ParamValues params_;
   uint32_t pass_start_us_ = 0;
-  uint32_t worst_pass_us_ = 0;  ///< Longest loop pass so far, us: T_r.
-  uint8_t speed_pct_ = 0;       ///< Commanded flee drive, % of full.
-  uint8_t toward_ = 0;          ///< The sensor the base drives toward while speed_pct_ > 0.
+  uint32_t last_pass_us_ = 0;  ///< The last whole loop pass, us: T_r.
+  uint8_t speed_pct_ = 0;      ///< Commanded flee drive, % of full.
+  uint8_t toward_ = 0;         ///< The sensor the base drives toward while speed_pct_ > 0.
   ArmPose arm_ = kArmUpright;
   int8_t drive_[kNumWheels] = {0, 0, 0};
 };
