@@ -1,5 +1,7 @@
 #include "hribench/controller/potential_field.h"
 
+#include "hribench/controller/sweep.h"
+
 namespace hribench {
 namespace controller {
 namespace {
@@ -14,6 +16,17 @@ int32_t clamp32(int32_t x, int32_t lo, int32_t hi) {
 
 int32_t clamp_speed(int32_t x) {
   return clamp32(x, -kMaxPlanarSpeed, kMaxPlanarSpeed);
+}
+
+// A sum of pushes whose components are both within this, mm, counts as cancelled: no base
+// motion. Two readings that push against each other (people on opposite sides) leave the
+// difference of two ranges, and each range may differ between the native and FIL sides by
+// up to a tie (kTieToleranceMm, sweep.h); a sum that small asks for under 5 mm/s, less than
+// two drive steps above the deadband, which one side would drive and the other not.
+constexpr int32_t kCancelledSumMm = 2 * kTieToleranceMm;
+
+int32_t abs32(int32_t x) {
+  return x < 0 ? -x : x;
 }
 
 // Q14 to whole units, rounded half away from zero.
@@ -86,7 +99,11 @@ void PotentialField::loop(Board& board) {
   if (!board.running()) return;
 
   // wheels: the field's velocity through the inverse kinematics
-  const int32_t fx_mm = from_q14(fx_q14), fy_mm = from_q14(fy_q14);
+  int32_t fx_mm = from_q14(fx_q14), fy_mm = from_q14(fy_q14);
+  if (abs32(fx_mm) <= kCancelledSumMm && abs32(fy_mm) <= kCancelledSumMm) {
+    fx_mm = 0;
+    fy_mm = 0;
+  }
   int8_t drive[kNumWheels] = {0, 0, 0};
   if (nearest != kNumSensors) {
     drives_for_velocity(velocity_for(fx_mm, fy_mm, influence_mm_, gain_pct_, model_.top_speed_mmps),

@@ -58,12 +58,8 @@ inline RefereeTolerance referee_tolerance(controller::AlgorithmId id) {
 /// or nullptr when it can; `noisy`: a run with sensor noise and dropout. Each entry is a
 /// known disagreement (docs/fil.md), not a tolerance.
 inline const char* known_disagreement(controller::AlgorithmId id, bool noisy,
-                                      std::string_view scenario) {
+                                      [[maybe_unused]] std::string_view scenario) {
   const std::string_view name = controller::algorithm_name(id);
-  // one intrusion answered a pass apart: the reaction latency differs by 0.32 s
-  if (name == "potential-field" && scenario == "two-people") {
-    return "potential-field on two-people: reaction latency 0.61 s native, 0.28 s FIL";
-  }
   // with noise a reading near the 500 mm threshold falls on either side of it (the
   // firmware's 4 us echo step against the exact native echo), and one hold more or less
   // shifts every later event
