@@ -81,6 +81,19 @@ const ParamText* algorithm_param_text(AlgorithmId id) {
   return nullptr;
 }
 
+AlgorithmCosts algorithm_costs(AlgorithmId id, const ParamValues& params) {
+  switch (static_cast<uint8_t>(id)) {
+#define HRIBENCH_ALGORITHM_COSTS(index, cls, name, doc) \
+  case index:                                           \
+    return cls::mega_costs(params);
+    HRIBENCH_ALGORITHMS(HRIBENCH_ALGORITHM_COSTS)
+#undef HRIBENCH_ALGORITHM_COSTS
+    default:
+      break;
+  }
+  return AlgorithmCosts();  // unreachable for a valid id
+}
+
 Algorithm& AlgorithmSet::get(AlgorithmId id) {
   switch (static_cast<uint8_t>(id)) {
 #define HRIBENCH_ALGORITHM_CASE(index, cls, name, doc) \

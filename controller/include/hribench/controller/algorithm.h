@@ -5,12 +5,15 @@
 // hribench_algorithm() line to controller/algorithms.cmake (docs/algorithms.md; an
 // algorithm outside the tree: HRIBENCH_USER_ALGORITHMS). It then runs in the simulator, in sweeps,
 // in the firmware and in firmware-in-the-loop, and its parameters are scenario keys
-// (robot.params.NAME), --param NAME=VALUE, sweep paths and Config frame entries.
+// (robot.params.NAME), --param NAME=VALUE, sweep paths and Config frame entries. An
+// algorithm whose own arithmetic takes measurable time on the Mega declares it too
+// (mega_costs below), so the simulator charges it as the firmware spends it.
 #ifndef HRIBENCH_CONTROLLER_ALGORITHM_H_
 #define HRIBENCH_CONTROLLER_ALGORITHM_H_
 
 #include <stdint.h>
 
+#include "hribench/controller/algorithm_costs.h"
 #include "hribench/controller/board.h"
 #include "hribench/controller/params.h"
 #include "hribench/controller/platform.h"
@@ -28,6 +31,12 @@ class Algorithm {
   virtual void begin(Board& board, const ParamValues& params) = 0;
   /// One pass of the main loop.
   virtual void loop(Board& board) = 0;
+
+  /// What its own arithmetic costs the Mega per pass when run with `params`
+  /// (algorithm_costs.h): none, unless the derived class declares a static function of
+  /// this name and signature, which hides this one. The registry reads it by class
+  /// (algorithm_costs() in algorithms.h); the firmware never calls it.
+  static AlgorithmCosts mega_costs(const ParamValues& /*params*/) { return AlgorithmCosts(); }
 
  protected:
   ~Algorithm() = default;

@@ -9,6 +9,7 @@
 
 #include <stdint.h>
 
+#include "hribench/controller/algorithm_costs.h"
 #include "hribench/controller/params.h"
 
 namespace hribench {
@@ -39,6 +40,11 @@ const ParamText* algorithm_param_text(AlgorithmId id);
 inline ParamValues algorithm_defaults(AlgorithmId id) {
   return default_values(algorithm_params(id));
 }
+
+/// What algorithm `id`'s own arithmetic costs the Mega per pass when run with `params`:
+/// its class's mega_costs() (algorithm.h; all 0 for one that declares none). Host use:
+/// the native board charges it; on the Mega the linker leaves it out.
+AlgorithmCosts algorithm_costs(AlgorithmId id, const ParamValues& params);
 
 /// Looks an algorithm up by name; returns false when there is none of that name.
 bool find_algorithm(const char* name, AlgorithmId* id);

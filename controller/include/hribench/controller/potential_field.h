@@ -48,6 +48,23 @@ class PotentialField final : public Algorithm {
   static ParamTable param_table() { return kPotentialFieldParams; }
   /// Their names, units and descriptions.
   static const ParamText* param_text() { return kPotentialFieldParamsText; }
+  /// Its arithmetic on the Mega (algorithm_costs.h), measured in FIL
+  /// (tests/fil/fil_costs_test.cpp, docs/timing.md "What an algorithm's arithmetic
+  /// costs"): the field's velocity (four divisions) and the inverse kinematics (seven),
+  /// then the arm's direction against the sum (six dot products), all skipped in a pass
+  /// with no reading inside influence_mm.
+  static AlgorithmCosts mega_costs(const ParamValues& params) {
+    AlgorithmCosts c;
+    c.decide_wheels_us = 610;
+    c.decide_arm_us = 670;
+    c.decide_state_us = 670;
+    c.then_us = 65;
+    const uint8_t influence = static_cast<uint8_t>(PotentialFieldParam::kInfluenceMm);
+    if (influence < params.count) {
+      c.decide_within_mm = static_cast<uint32_t>(params.value[influence]);
+    }
+    return c;
+  }
 
   /// The velocity the field asks for a repulsion sum (fx_mm, fy_mm): the formula of this
   /// file's header, each component clamped to +-kMaxPlanarSpeed. Public for the tests.

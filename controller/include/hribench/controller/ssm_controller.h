@@ -82,6 +82,19 @@ class SpeedSeparation final : public Algorithm {
   static ParamTable param_table() { return kSsmParams; }
   /// Their names, units and descriptions.
   static const ParamText* param_text() { return kSsmParamsText; }
+  /// Its arithmetic on the Mega (algorithm_costs.h), measured in FIL
+  /// (tests/fil/fil_costs_test.cpp, docs/timing.md "What an algorithm's arithmetic
+  /// costs"): its 32-bit S_p (three multiplications, four divisions), the speed's division
+  /// and the flee direction; the clock reads for T_r at the pass's start and end.
+  static AlgorithmCosts mega_costs(const ParamValues& /*params*/) {
+    AlgorithmCosts c;
+    c.pass_start_us = 25;
+    c.decide_wheels_us = 270;
+    c.decide_arm_us = 270;
+    c.decide_state_us = 236;
+    c.pass_end_us = 21;
+    return c;
+  }
 
  private:
   ParamValues params_;
