@@ -26,6 +26,25 @@ void set_residual_stats(const Eigen::VectorXd& b, const Eigen::VectorXd& r, Fit&
   f.r_squared = ss_tot > 0.0 ? 1.0 - r.squaredNorm() / ss_tot : 1.0;
 }
 
+// Why a fit's top speed (m/s) or start-up lag (ms, either sign) is no robot's, as the
+// scenario keys the fit becomes against the ranges `run` checks them with, or "" when both
+// are plausible; `units_hint` ends the message (which units the table should be in).
+std::string implausible_top_speed_or_lag(double top_speed_mps, double lag_ms,
+                                         const std::string& units_hint) {
+  // fitted numbers to 6 digits: 50000, not 50000.00000000004
+  const std::string top =
+      core::out_of_range("top_speed_mps", top_speed_mps, fmt::format("{:.6g}", top_speed_mps),
+                         core::plausible::kTopSpeedMps);
+  if (!top.empty()) return fmt::format("the fit is no robot's: {}{}", top, units_hint);
+  // a negative lag clamps to 0 in the platform, but a large one is as implausible
+  const double lag_s = std::abs(lag_ms) / 1000.0;
+  const std::string lag =
+      core::out_of_range("spin_up_tau_s (the fitted lag |t0|)", lag_s, fmt::format("{:.6g}", lag_s),
+                         core::plausible::kMotorTauS);
+  if (!lag.empty()) return fmt::format("the fit is no robot's: {}{}", lag, units_hint);
+  return {};
+}
+
 }  // namespace
 
 std::vector<SpeedSample> read_speed_table(const std::string& path) {
@@ -118,20 +137,9 @@ std::string implausible_fit(const SpeedFit& fit) {
     return fmt::format("the fitted speed is {:.5f} cm/ms: distance must grow with drive time",
                        fit.speed_cm_per_ms);
   }
-  // the scenario keys the fit becomes, against the ranges run checks them with
-  const std::string units = "; check the units (dt_ms in milliseconds, dd_cm in centimetres)";
-  // fitted numbers to 6 digits: 50000, not 50000.00000000004
-  const std::string top =
-      core::out_of_range("top_speed_mps", fit.top_speed_mps(),
-                         fmt::format("{:.6g}", fit.top_speed_mps()), core::plausible::kTopSpeedMps);
-  if (!top.empty()) return fmt::format("the fit is no robot's: {}{}", top, units);
-  // a negative lag clamps to 0 in the platform, but a large one is as implausible
-  const double lag_s = std::abs(fit.lag_ms) / 1000.0;
-  const std::string lag =
-      core::out_of_range("spin_up_tau_s (the fitted lag |t0|)", lag_s, fmt::format("{:.6g}", lag_s),
-                         core::plausible::kMotorTauS);
-  if (!lag.empty()) return fmt::format("the fit is no robot's: {}{}", lag, units);
-  return {};
+  return implausible_top_speed_or_lag(
+      fit.top_speed_mps(), fit.lag_ms,
+      "; check the units (dt_ms in milliseconds, dd_cm in centimetres)");
 }
 
 double DutyFit::distance_cm(double duty_pct, double dt_ms) const {
@@ -205,16 +213,7 @@ std::string implausible_duty_fit(const DutyFit& fit) {
                                                   fmt::format("{:.6g}", fit.deadband_pct),
                                                   core::plausible::kMotorDeadbandPct);
   if (!deadband.empty()) return fmt::format("the fit is no robot's: {}{}", deadband, units);
-  const std::string top =
-      core::out_of_range("top_speed_mps", fit.top_speed_mps(),
-                         fmt::format("{:.6g}", fit.top_speed_mps()), core::plausible::kTopSpeedMps);
-  if (!top.empty()) return fmt::format("the fit is no robot's: {}{}", top, units);
-  const double lag_s = std::abs(fit.lag_ms) / 1000.0;
-  const std::string lag =
-      core::out_of_range("spin_up_tau_s (the fitted lag |t0|)", lag_s, fmt::format("{:.6g}", lag_s),
-                         core::plausible::kMotorTauS);
-  if (!lag.empty()) return fmt::format("the fit is no robot's: {}{}", lag, units);
-  return {};
+  return implausible_top_speed_or_lag(fit.top_speed_mps(), fit.lag_ms, units);
 }
 
 nlohmann::ordered_json duty_fit_json(const DutyFit& fit) {
