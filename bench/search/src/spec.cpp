@@ -55,13 +55,6 @@ constexpr uint64_t kMaxBudget = 1'000'000;
 /// 2 m/s and walking turns into running about 2.5 m/s (the limit of plausibility).
 constexpr double kHumanSpeedLimitMps = 2.5;
 
-FileMark mark_of(const YAML::Node& n) {
-  if (!n.IsDefined()) return {};
-  const YAML::Mark m = n.Mark();
-  if (m.line < 0) return {};
-  return {m.line + 1, m.column + 1};
-}
-
 /// Why the scenario path `path` cannot be searched; nullptr when it can.
 const char* why_fixed(const std::string& path) {
   if (path == "seed") return "every run uses the base scenario's seed, so a case is reproducible";
@@ -88,8 +81,8 @@ Bound read_bound(const StrictReader& r, const YAML::Node& key, const YAML::Node&
                  double max_speed_mps) {
   Bound b;
   b.path = key.Scalar();
-  b.key_mark = mark_of(key);
-  b.value_mark = mark_of(value.IsNull() ? key : value);
+  b.key_mark = sweep::file_mark(key);
+  b.value_mark = sweep::file_mark(value.IsNull() ? key : value);
   std::string why;
   const auto steps = sweep::split_path(b.path, &why);
   if (!steps) r.fail(key, fmt::format("vary '{}': bad scenario path: {}", b.path, why));
@@ -157,9 +150,8 @@ size_t default_population(size_t budget) {
 }
 
 Search load_search_file(const std::string& path) {
-  const std::string text = core::read_yaml_file(path, "search");
-  const std::optional<YAML::Node> root = core::load_one_document(text, path, "search");
-  return parse_search(root.value_or(YAML::Node()), path, std::filesystem::path(path).parent_path());
+  return parse_search(sweep::load_study_document(path, "search"), path,
+                      std::filesystem::path(path).parent_path());
 }
 
 Search parse_search(const YAML::Node& root, const std::string& source,
@@ -167,11 +159,9 @@ Search parse_search(const YAML::Node& root, const std::string& source,
   const StrictReader r(source);
   Search s;
   s.source = source;
-  if (!root.IsDefined() || root.IsNull()) r.fail(root, "the search is empty");
-  if (!root.IsMap()) r.fail(root, fmt::format("a search must be a map, got {}", describe(root)));
-  const YamlEntries e = r.entries({root, root, kSearchWhat}, kSearchWhat, kSearchKeys);
-
-  s.study = sweep::read_study_header(r, e, root, source, base_dir, kSearchWhat);
+  sweep::StudyTop top = sweep::read_study(r, root, base_dir, "search", kSearchKeys);
+  const YamlEntries& e = top.entries;
+  s.study = std::move(top.header);
   if (const YamlEntry* v = e.find("budget"); v != nullptr) {
     s.budget = r.count(v->value, 1, kMaxBudget);
   }
@@ -246,19 +236,9 @@ Search parse_search(const YAML::Node& root, const std::string& source,
     r.fail(vary->value.where(),
            fmt::format("vary must be a non-empty map of scenario paths, got {}", describe(map)));
   }
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    const YAML::Node key = it->first;  // a copy: `it->` returns a temporary proxy
-    if (!key.IsScalar()) {
-      r.fail(key, fmt::format("a key in vary must be a scenario path, got {}", describe(key)));
-    }
-    for (const auto& earlier : s.vary) {
-      if (earlier.path == key.Scalar()) {
-        r.fail(key, fmt::format("duplicate key '{}' in vary (first at line {})", earlier.path,
-                                earlier.key_mark.line));
-      }
-    }
-    s.vary.push_back(read_bound(r, key, it->second, s.max_person_speed_mps));
-  }
+  sweep::for_each_vary_key(r, map, [&](const YAML::Node& key, const YAML::Node& value) {
+    s.vary.push_back(read_bound(r, key, value, s.max_person_speed_mps));
+  });
   check_bounds(s);
   return s;
 }

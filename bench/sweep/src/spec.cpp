@@ -29,14 +29,6 @@ constexpr uint64_t kMaxRunsPerPoint = 1'000'000;
 /// The most runs a sweep may expand to. Each run is held in memory as a scenario before the
 /// first one starts, and 10^6 runs already take hours; a larger sweep is split into several.
 constexpr uint64_t kMaxRuns = 1'000'000;
-constexpr const char* kSweepWhat = "the sweep";
-
-FileMark mark_of(const YAML::Node& n) {
-  if (!n.IsDefined()) return {};
-  const YAML::Mark m = n.Mark();
-  if (m.line < 0) return {};
-  return {m.line + 1, m.column + 1};
-}
 
 /// Why the scenario path `path` cannot be varied; nullptr when it can.
 const char* why_fixed(const std::string& path) {
@@ -64,8 +56,8 @@ void check_no_fixed_key(const StrictReader& r, const std::string& path, const YA
 VarySpec read_vary_entry(const StrictReader& r, const YAML::Node& key, const YAML::Node& value) {
   VarySpec v;
   v.path = key.Scalar();
-  v.key_mark = mark_of(key);
-  v.value_mark = mark_of(value.IsNull() ? key : value);
+  v.key_mark = file_mark(key);
+  v.value_mark = file_mark(value.IsNull() ? key : value);
   std::string why;
   if (!split_path(v.path, &why)) {
     r.fail(key, fmt::format("vary '{}': bad scenario path: {}", v.path, why));
@@ -105,7 +97,7 @@ VarySpec read_vary_entry(const StrictReader& r, const YAML::Node& key, const YAM
     for (const auto& item : spec) {
       check_no_fixed_key(r, v.path, item);
       v.grid.push_back(YAML::Clone(item));
-      v.grid_marks.push_back(mark_of(item));
+      v.grid_marks.push_back(file_mark(item));
     }
   } else if (kind->key == "uniform") {
     v.kind = VaryKind::kUniform;
@@ -208,10 +200,8 @@ std::vector<std::pair<size_t, size_t>> Sweep::comparisons() const {
 }
 
 Sweep load_sweep_file(const std::string& path) {
-  const std::string text = core::read_yaml_file(path, "sweep");
-  // a second document was ignored; it is refused as in a scenario file
-  const std::optional<YAML::Node> root = core::load_one_document(text, path, "sweep");
-  return parse_sweep(root.value_or(YAML::Node()), path, std::filesystem::path(path).parent_path());
+  return parse_sweep(load_study_document(path, "sweep"), path,
+                     std::filesystem::path(path).parent_path());
 }
 
 Sweep parse_sweep(const YAML::Node& root, const std::string& source,
@@ -219,11 +209,9 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
   const StrictReader r(source);
   Sweep sw;
   sw.source = source;
-  if (!root.IsDefined() || root.IsNull()) r.fail(root, "the sweep is empty");
-  if (!root.IsMap()) r.fail(root, fmt::format("a sweep must be a map, got {}", describe(root)));
-  const YamlEntries e = r.entries({root, root, kSweepWhat}, kSweepWhat, kSweepKeys);
-
-  sw.study = read_study_header(r, e, root, source, base_dir, kSweepWhat);
+  StudyTop top = read_study(r, root, base_dir, "sweep", kSweepKeys);
+  const YamlEntries& e = top.entries;
+  sw.study = std::move(top.header);
 
   if (const YamlEntry* b = e.find("baseline"); b != nullptr) {
     const controller::AlgorithmId id = r.algorithm(b->value);
@@ -250,19 +238,9 @@ Sweep parse_sweep(const YAML::Node& root, const std::string& source,
       r.fail(vary->value.where(),
              fmt::format("vary must be a map of scenario paths, got {}", describe(map)));
     }
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      const YAML::Node key = it->first;  // a copy: `it->` returns a temporary proxy
-      if (!key.IsScalar()) {
-        r.fail(key, fmt::format("a key in vary must be a scenario path, got {}", describe(key)));
-      }
-      for (const auto& earlier : sw.vary) {
-        if (earlier.path == key.Scalar()) {
-          r.fail(key, fmt::format("duplicate key '{}' in vary (first at line {})", earlier.path,
-                                  earlier.key_mark.line));
-        }
-      }
-      sw.vary.push_back(read_vary_entry(r, key, it->second));
-    }
+    for_each_vary_key(r, map, [&](const YAML::Node& key, const YAML::Node& value) {
+      sw.vary.push_back(read_vary_entry(r, key, value));
+    });
   }
   // a sweep over robot.params.NAME expands a base that spells every parameter that way, so
   // the base's old robot: spelling (safe_distance_m, ...) cannot clash with the varied one

@@ -2,6 +2,7 @@
 #include "hribench/sweep/study_header.h"
 
 #include <algorithm>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -11,6 +12,13 @@ namespace hribench::sweep {
 
 using core::describe;
 using core::YamlEntry;
+
+FileMark file_mark(const YAML::Node& n) {
+  if (!n.IsDefined()) return {};
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return {};
+  return {m.line + 1, m.column + 1};
+}
 
 StudyHeader read_study_header(const core::StrictReader& r, const core::YamlEntries& e,
                               const YAML::Node& root, const std::string& source,
@@ -73,6 +81,43 @@ StudyHeader read_study_header(const core::StrictReader& r, const core::YamlEntri
 
   if (const YamlEntry* s = e.find("seed"); s != nullptr) h.seed = r.count(s->value);
   return h;
+}
+
+YAML::Node load_study_document(const std::string& path, const char* kind) {
+  const std::string text = core::read_yaml_file(path, kind);
+  // a second document was ignored; it is refused as in a scenario file
+  return core::load_one_document(text, path, kind).value_or(YAML::Node());
+}
+
+StudyTop read_study(const core::StrictReader& r, const YAML::Node& root,
+                    const std::filesystem::path& base_dir, const char* kind,
+                    std::span<const std::string_view> keys) {
+  const std::string what = fmt::format("the {}", kind);
+  if (!root.IsDefined() || root.IsNull()) r.fail(root, fmt::format("{} is empty", what));
+  if (!root.IsMap()) r.fail(root, fmt::format("a {} must be a map, got {}", kind, describe(root)));
+  StudyTop top;
+  top.entries = r.entries({root, root, what}, what.c_str(), keys);
+  top.header = read_study_header(r, top.entries, root, r.source(), base_dir, what.c_str());
+  return top;
+}
+
+void for_each_vary_key(
+    const core::StrictReader& r, const YAML::Node& vary,
+    const std::function<void(const YAML::Node& key, const YAML::Node& value)>& read) {
+  std::vector<std::pair<std::string, int>> earlier;  // path, line
+  for (auto it = vary.begin(); it != vary.end(); ++it) {
+    const YAML::Node key = it->first;  // a copy: `it->` returns a temporary proxy
+    if (!key.IsScalar()) {
+      r.fail(key, fmt::format("a key in vary must be a scenario path, got {}", describe(key)));
+    }
+    for (const auto& [path, line] : earlier) {
+      if (path == key.Scalar()) {
+        r.fail(key, fmt::format("duplicate key '{}' in vary (first at line {})", path, line));
+      }
+    }
+    earlier.emplace_back(key.Scalar(), file_mark(key).line);
+    read(key, it->second);
+  }
 }
 
 }  // namespace hribench::sweep

@@ -35,12 +35,6 @@
 
 namespace hribench::sweep {
 
-/// A position in the sweep file, 1-based; 0 when unknown.
-struct FileMark {
-  int line = 0;    ///< 1-based line.
-  int column = 0;  ///< 1-based column.
-};
-
 /// How a varied path takes its values.
 enum class VaryKind {
   kGrid,     ///< {grid: [v1, v2, ...]}: one grid axis; any values the key accepts.
