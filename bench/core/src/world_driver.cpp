@@ -79,9 +79,8 @@ double interior_time_to_collision_s(const sim::Vec2& q, const sim::Vec2& v, doub
 
 // The longest step, us, that keeps the path of a point moving on a smooth curve within
 // 0.1 mm of its chord (the straight motion at constant speed the step's minima assume)
-// while a wheel lags or a servo slews: the chord's deviation is at most a dt^2 / 8 for an
-// acceleration a, and the arm tip's (about 6 m/s^2 at both servos' full slew, 2.5 m/s^2
-// for the base in a full spin-up) stays under 0.1 mm over 10 ms.
+// while a wheel lags: the chord's deviation is at most a dt^2 / 8 for an acceleration a,
+// and the base's (2.5 m/s^2 in a full spin-up) stays under 0.1 mm over 10 ms.
 constexpr int64_t kCurvedStepUs = 10000;
 
 }  // namespace
@@ -122,9 +121,8 @@ void WorldDriver::advance_to(int64_t t_us) {
   if (t_us <= clock_us_) return;
   // a deferred advance: the world is quiet to t_us, so the one step sync() takes later
   // from the world's own time ends in the state the reference's steps reach (the
-  // robot stands or translates, the arm slews at its rate, the people are where their
-  // paths say) and charges
-  // the metrics what they would (no threshold is crossed on the way). A traced run keeps
+  // robot stands or translates, the people are where their paths say) and charges the
+  // metrics what they would (no threshold is crossed on the way). A traced run keeps
   // its steps, as its rows fall between
   if (adaptive_ && !trace_ && t_us <= quiet_until_us()) {
     clock_us_ = t_us;
@@ -261,9 +259,12 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   }
   const bool servos_still = s.servo1_deg == s.servo1_cmd_deg && s.servo2_deg == s.servo2_cmd_deg;
   if (wheels_still && servos_still) return out;
-  // a traced run keeps the grid while the robot moves: a long step's servo angles and
-  // position equal the reference's only to rounding, and trace.csv's fixed decimals (a
-  // servo slewing 0.3 deg per grid step sits on a .x5 tie often) would show it
+  // a slewing arm keeps the grid: its tip's least distance to a person over a long step
+  // was found 1.26 mm from the reference's (the fidelity test's random-125, under ssm),
+  // over the 1 mm the test allows
+  if (!servos_still) return {false};
+  // a traced run keeps the grid while the robot moves: a long step's position equals the
+  // reference's only to rounding, and trace.csv's fixed decimals would show it
   if (trace_) return {false};
   for (const sim::HumanTrack& track : model_.humans) {
     if (track.spec().model != sim::HumanModelKind::kScripted) return {false};
@@ -290,17 +291,7 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   // over a step is exact (world.cpp lag())
   if (sum_now_mps != 0.0 || sum_target_mps != 0.0) return {false};
   out.speed_mps = 2.0 / 3.0 * wheels_mps;
-  const double servo_radps =
-      servos_still ? 0.0 : 2.0 * p.servo_speed_dps * std::numbers::pi / 180.0;
-  out.tip_mps = out.speed_mps + p.arm_length_m * servo_radps;
-  if (lagging || !servos_still) out.max_us = kCurvedStepUs;
-  if (!servos_still) {
-    // end before a servo reaches its command: the tip's path bends there
-    const double left_deg = std::max(std::abs(s.servo1_cmd_deg - s.servo1_deg),
-                                     std::abs(s.servo2_cmd_deg - s.servo2_deg));
-    const double slewing_us = std::floor(left_deg / p.servo_speed_dps * 1e6);
-    out.max_us = std::min(out.max_us, static_cast<int64_t>(slewing_us) / step_us_ * step_us_);
-  }
+  if (lagging) out.max_us = kCurvedStepUs;
   return out;
 }
 

@@ -130,18 +130,18 @@ class WorldDriver {
   };
   PersonPiece person_piece(size_t h) const;
   /// What bounds a long step's robot side (robot_motion): whether one may be taken at all,
-  /// the most any point of the base and the arm tip can move per second over it, and the
-  /// longest step that keeps the base's and the tip's paths within a tenth of a millimetre
-  /// of straight lines walked at constant speed (the chords observe_quiet_step measures).
+  /// the most any point of the base can move per second over it (the arm is still: a
+  /// translating base carries its tip along), and the longest step that keeps the base's
+  /// path within a tenth of a millimetre of a straight line walked at constant speed (the
+  /// chords observe_quiet_step measures).
   struct RobotMotion {
     bool allowed = true;     ///< false: the robot moves in a way a long step cannot follow.
     double speed_mps = 0.0;  ///< Bound on the base centre's speed over the step, m/s.
-    double tip_mps = 0.0;    ///< Bound on the arm tip's speed over the step, m/s.
     int64_t max_us = std::numeric_limits<int64_t>::max();  ///< Longest step, us.
   };
   /// The robot side of quiet_end_us: the robot at rest gives speeds of 0 and no step limit;
-  /// a base that translates (wheels at or lagging toward targets that cannot turn it) or
-  /// servos that slew give the bounds above. Refused while the base may turn (a long
+  /// a base that translates (wheels at or lagging toward targets that cannot turn it)
+  /// gives the bounds above. Refused while a servo slews, while the base may turn (a long
   /// step's midpoint heading is not the reference's to rounding) and while a reactive
   /// person is in the world and the robot moves (a reactive person steers by the robot's
   /// velocity over each step, so its decisions need the reference's steps).
