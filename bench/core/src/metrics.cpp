@@ -45,7 +45,8 @@ double Metrics::reaction_time_s(int64_t t_us) const {
   return seconds(longest_loop_us_ >= 0 ? longest_loop_us_ : t_us);
 }
 
-void Metrics::observe_motion(const sim::WorldState& state, double dt_s) {
+void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us) {
+  const double dt_s = seconds(dt_us);
   // velocities from successive positions: nothing here depends on how the world moves
   // people or the robot; at the start (dt 0) everything stands
   const double inv_dt = dt_s > 0.0 ? 1.0 / dt_s : 0.0;
@@ -60,7 +61,7 @@ void Metrics::observe_motion(const sim::WorldState& state, double dt_s) {
           : std::remainder(state.heading_rad - last_heading_rad_, 2.0 * std::numbers::pi) * inv_dt;
   if (moved) s_.path_length_m += (state.position - last_robot_m_).norm();
   if (dt_s > 0.0 && robot_v.norm() < kStillMps && std::abs(turn_radps) < kStillRadps) {
-    s_.time_not_moving_s += dt_s;
+    not_moving_us_ += dt_us;
   }
 
   const double t_r_s = reaction_time_s(state.t_us);
@@ -91,17 +92,17 @@ void Metrics::observe_motion(const sim::WorldState& state, double dt_s) {
   }
   ssm_margin_m_ = margin_m;
   s_.min_ssm_margin_m = std::min(s_.min_ssm_margin_m, margin_m);
-  if (margin_m < 0.0) s_.ssm_violation_time_s += dt_s;
+  if (margin_m < 0.0) ssm_violation_us_ += dt_us;
 
   // proxemic zones and danger of the nearest person, edge to edge
   if (clearance_m_ < kIntimateM) {
-    intimate_s_ += dt_s;
+    intimate_us_ += dt_us;
   } else if (clearance_m_ < kPersonalM) {
-    personal_s_ += dt_s;
+    personal_us_ += dt_us;
   } else if (clearance_m_ < kSocialM) {
-    social_s_ += dt_s;
+    social_us_ += dt_us;
   }
-  if (clearance_m_ < kDangerM) danger_s_ += dt_s;
+  if (clearance_m_ < kDangerM) danger_us_ += dt_us;
 
   last_robot_m_ = state.position;
   last_heading_rad_ = state.heading_rad;
@@ -147,15 +148,14 @@ void Metrics::on_step(const sim::WorldState& state, int64_t dt_us) {
 }
 
 void Metrics::observe(const sim::WorldState& state, int64_t dt_us) {
-  const double dt_s = seconds(dt_us);
   s_.min_clearance_m = std::min(s_.min_clearance_m, clearance_m_);
   s_.min_arm_clearance_m = std::min(s_.min_arm_clearance_m, arm_clearance_m_);
 
   // a step is charged to the state it ends in
-  observe_motion(state, dt_s);
+  observe_motion(state, dt_us);
   const bool contact = clearance_m_ <= 0.0;
   if (contact) {
-    s_.contact_time_s += dt_s;
+    contact_us_ += dt_us;
     if (!in_contact_) {
       ++s_.contacts;
       if (!s_.first_contact_s) s_.first_contact_s = seconds(state.t_us);
@@ -168,10 +168,10 @@ void Metrics::observe(const sim::WorldState& state, int64_t dt_us) {
 
   const bool unsafe = clearance_m_ < safe_m_;
   if (unsafe) {
-    s_.time_unsafe_s += dt_s;
+    unsafe_us_ += dt_us;
     const bool at_rest =
         drive_[0] == 0 && drive_[1] == 0 && drive_[2] == 0 && arm_ == controller::kArmUpright;
-    if (at_rest) s_.time_unsafe_at_rest_s += dt_s;
+    if (at_rest) unsafe_at_rest_us_ += dt_us;
     if (!in_unsafe_) {
       ++s_.intrusions;
       unsafe_since_us_ = state.t_us;
@@ -247,12 +247,17 @@ Summary Metrics::finish(const sim::WorldState& state) {
   out.base_travel_m = state.travel_m;
   if (answered_count_ > 0) out.reaction_latency_s = latency_sum_s_ / answered_count_;
   out.mean_loop_s = out.loops > 0 ? seconds(loop_sum_us_) / out.loops : 0.0;
+  out.contact_time_s = seconds(contact_us_);
+  out.time_unsafe_s = seconds(unsafe_us_);
+  out.time_unsafe_at_rest_s = seconds(unsafe_at_rest_us_);
+  out.time_not_moving_s = seconds(not_moving_us_);
+  out.ssm_violation_time_s = seconds(ssm_violation_us_);
   const double duration_s = out.duration_s;
   const auto share = [duration_s](double t_s) { return duration_s > 0.0 ? t_s / duration_s : 0.0; };
-  out.intimate_space_time_pct = 100.0 * share(intimate_s_);
-  out.personal_space_time_pct = 100.0 * share(personal_s_);
-  out.social_space_time_pct = 100.0 * share(social_s_);
-  out.danger_frequency = share(danger_s_);
+  out.intimate_space_time_pct = 100.0 * share(seconds(intimate_us_));
+  out.personal_space_time_pct = 100.0 * share(seconds(personal_us_));
+  out.social_space_time_pct = 100.0 * share(seconds(social_us_));
+  out.danger_frequency = share(seconds(danger_us_));
   for (double walked_m : walked_m_) out.avg_speed_mps.push_back(share(walked_m));
   out.ssm_reaction_time_s = reaction_time_s(state.t_us);
   return out;

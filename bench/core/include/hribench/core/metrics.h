@@ -129,7 +129,7 @@ class Metrics {
   void observe(const sim::WorldState& state, int64_t dt_us);
   /// The motion metrics and the separation check of the step that ended in `state`;
   /// sets the attribution flags of a contact starting now.
-  void observe_motion(const sim::WorldState& state, double dt_s);
+  void observe_motion(const sim::WorldState& state, int64_t dt_us);
   void response(int64_t t_us);
 
   const sim::WorldModel& model_;
@@ -156,7 +156,12 @@ class Metrics {
   double ssm_margin_m_ = 0.0;
   int64_t longest_loop_us_ = -1;                     ///< -1: no pass completed yet.
   bool robot_began_ = false, person_began_ = false;  ///< Who moved in at a contact's start.
-  double intimate_s_ = 0.0, personal_s_ = 0.0, social_s_ = 0.0, danger_s_ = 0.0;
+  // times are summed in whole microseconds and become seconds only in finish(): a sum of
+  // doubles would depend on how the run was cut into steps (the adaptive step's long steps
+  // against the reference's 1 ms ones) and print as 13.215999999998145 for 13.216 s
+  int64_t contact_us_ = 0, unsafe_us_ = 0, unsafe_at_rest_us_ = 0, not_moving_us_ = 0;
+  int64_t ssm_violation_us_ = 0;
+  int64_t intimate_us_ = 0, personal_us_ = 0, social_us_ = 0, danger_us_ = 0;
 };
 
 }  // namespace hribench::core
