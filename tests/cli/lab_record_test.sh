@@ -201,31 +201,25 @@ for ending in interrupted vanished; do
   echo "$ending: ok ($(grep -o '[0-9.]* s (stopped[^)]*)' "$d/rec.out"))"
 done
 
+# refused WHAT EXPECTED OUT -- COMMAND...: COMMAND exits with status 2, prints EXPECTED (a
+# grep pattern) on stderr and leaves nothing at OUT
+refused() {
+  local what=$1 expected=$2 out=$3 status=0
+  shift 4
+  "$@" 2>"$work/refused.err" || status=$?
+  [ $status -eq 2 ] || fail "$what: exit status $status, not 2"
+  grep -q "$expected" "$work/refused.err" || fail "$what: $(cat "$work/refused.err")"
+  [ ! -e "$out" ] || fail "$what: $out was written"
+}
+
 # a bad track file: FILE:LINE:COL, exit status 2, nothing written
 printf 't_s,body,x_m,y_m\n0,robot,0,0\n0,persn1,1,1\n' >"$work/bad.csv"
-set +e
-"$exe" replay "$work/arm-first/rec/serial.bin" --out "$work/bad" --track "$work/bad.csv" 2>"$work/bad.err"
-status=$?
-set -e
-[ $status -eq 2 ] || fail "bad track: exit status $status, not 2"
-grep -q "bad.csv:3:3: body 'persn1' is not robot or person1" "$work/bad.err" || fail "bad track: $(cat "$work/bad.err")"
-[ ! -e "$work/bad" ] || fail "bad track: $work/bad was written"
-
+refused "bad track" "bad.csv:3:3: body 'persn1' is not robot or person1" "$work/bad" -- \
+  "$exe" replay "$work/arm-first/rec/serial.bin" --out "$work/bad" --track "$work/bad.csv"
 # record checks a track file that exists before it opens the port
-set +e
-"$exe" record /dev/ttyNO_SUCH_PORT "$scenario" --track "$work/bad.csv" --out "$work/bad" 2>"$work/bad.err"
-status=$?
-set -e
-[ $status -eq 2 ] || fail "record, bad track: exit status $status, not 2"
-grep -q "bad.csv:3:3: body" "$work/bad.err" || fail "record, bad track: $(cat "$work/bad.err")"
-[ ! -e "$work/bad" ] || fail "record, bad track: $work/bad was written"
-
+refused "record, bad track" "bad.csv:3:3: body" "$work/bad" -- \
+  "$exe" record /dev/ttyNO_SUCH_PORT "$scenario" --track "$work/bad.csv" --out "$work/bad"
 # a port that does not exist: a clear message, exit status 2, nothing written
-set +e
-"$exe" record /dev/ttyNO_SUCH_PORT "$scenario" --out "$work/none" 2>"$work/none.err"
-status=$?
-set -e
-[ $status -eq 2 ] || fail "missing port: exit status $status, not 2"
-grep -q "no such port" "$work/none.err" || fail "missing port: $(cat "$work/none.err")"
-[ ! -e "$work/none" ] || fail "missing port: $work/none was written"
+refused "missing port" "no such port" "$work/none" -- \
+  "$exe" record /dev/ttyNO_SUCH_PORT "$scenario" --out "$work/none"
 echo ok
