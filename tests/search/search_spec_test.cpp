@@ -99,6 +99,10 @@ TEST(SearchSpec, BadInputIsAnErrorAtItsLineAndColumn) {
             "4:3: vary 'humans[3].radius_m': index [3");
   EXPECT_EQ(error_of(h + "vary:\n  seed: {range: [1, 2]}\n").substr(0, 35),
             "4:3: vary 'seed': cannot be varied:");
+  // a bare list: the message says what to write instead
+  EXPECT_EQ(error_of(h + "vary:\n  humans[0].radius_m: [0.1, 0.2]\n"),
+            "4:23: vary 'humans[0].radius_m' must be a map, got a list of 2; for an interval to "
+            "search, write {range: [lo, hi]}");
   EXPECT_EQ(error_of(h + "vary: {}\n"),
             "3:7: vary must be a non-empty map of scenario paths, got a map");
   EXPECT_EQ(error_of(h + "population: 500\nvary:\n  humans[0].radius_m: {range: [0.1, 0.2]}\n"),

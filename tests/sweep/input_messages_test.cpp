@@ -110,6 +110,12 @@ TEST(InputMessages, ABaselineThatIsNotOneOfTheAlgorithms) {
             "you mean 'arm-first'?");
 }
 
+TEST(InputMessages, AVaryValueGivenAsABareListSaysTheFix) {
+  EXPECT_EQ(sweep_error(std::string(kSweep) + "vary:\n  humans[0].radius_m: [0.1, 0.2]\n"),
+            "t.yaml:4:23: vary 'humans[0].radius_m' must be a map, got a list of 2; for these "
+            "values as grid points, write {grid: [...]}");
+}
+
 TEST(InputMessages, ADuplicateKey) {
   EXPECT_EQ(scenario_error(std::string(kScenario) + "seed: 1\nseed: 2\n"),
             "s.yaml:6:1: duplicate key 'seed' in the scenario (first at line 5)");

@@ -90,6 +90,12 @@ Bound read_bound(const StrictReader& r, const YAML::Node& key, const YAML::Node&
   if (const char* fixed = why_fixed(b.path)) {
     r.fail(key, fmt::format("vary '{}': cannot be varied: {}", b.path, fixed));
   }
+  // a bare list is the commonest slip (`x: [0, 1]` for `x: {range: [0, 1]}`): say the fix
+  if (value.IsSequence()) {
+    r.fail(value, fmt::format("vary '{}' must be a map, got {}; for an interval to search, "
+                              "write {{range: [lo, hi]}}",
+                              b.path, describe(value)));
+  }
   const std::string what = fmt::format("vary '{}'", b.path);
   const YamlEntries e = r.entries({value, key, what}, what.c_str(), kKindKeys);
   if (e.items.size() != 1) {

@@ -65,6 +65,12 @@ VarySpec read_vary_entry(const StrictReader& r, const YAML::Node& key, const YAM
   if (const char* why = why_fixed(v.path)) {
     r.fail(key, fmt::format("vary '{}': cannot be varied: {}", v.path, why));
   }
+  // a bare list is the commonest slip (`x: [1, 2]` for `x: {grid: [1, 2]}`): say the fix
+  if (value.IsSequence()) {
+    r.fail(value, fmt::format("vary '{}' must be a map, got {}; for these values as grid "
+                              "points, write {{grid: [...]}}",
+                              v.path, describe(value)));
+  }
   const std::string what = fmt::format("vary '{}'", v.path);
   const YamlEntries e = r.entries({value, key, what}, what.c_str(), kKindKeys);
   const YamlEntry* kind = nullptr;
