@@ -133,6 +133,15 @@ TEST_F(ReproCli, DemoWithoutGnuplotWritesDataAndScriptsAndNamesThem) {
   EXPECT_TRUE(fs::exists(dir_ / "demo" / "paper-s2-base-first" / "paths.gp"));
   EXPECT_FALSE(fs::exists(dir_ / "demo" / "paper-s2-base-first" / "paths.png"));
   EXPECT_TRUE(fs::exists(dir_ / "demo" / "theory" / "theory.csv"));
+  // summary.md links the six replay pages, relative to its folder, and each is there
+  const std::string md = test_support::read(dir_ / "demo" / "summary.md");
+  for (const char* page : {"paper-s1-arm-first/replay.html", "paper-s1-base-first/replay.html",
+                           "paper-s1-compare.html", "paper-s2-arm-first/replay.html",
+                           "paper-s2-base-first/replay.html", "paper-s2-compare.html"}) {
+    const std::string link = std::string("- [") + page + "](" + page + ")\n";
+    EXPECT_NE(md.find(link), std::string::npos) << link << md;
+    EXPECT_TRUE(fs::exists(dir_ / "demo" / page)) << page;
+  }
 }
 
 TEST_F(ReproCli, FiguresOfARunDirectoryAreTheDemosBytes) {
@@ -167,6 +176,19 @@ TEST_F(ReproCli, FiguresOfBadInputExitTwoAndWriteNothing) {
   fs::copy_file(dir_ / "r" / "summary.json", dir_ / "bad" / "summary.json");
   fs::copy_file(dir_ / "r" / "events.csv", dir_ / "bad" / "events.csv");
   test_support::write(dir_ / "bad" / "trace.csv", trace);
+  // a trace cut at a row boundary, after 1000 of its 2001 rows (t_s 0.00 to 9.99 of 20 s): a
+  // well-formed file, refused only because summary.json says the run lasted longer
+  fs::create_directories(dir_ / "cut");
+  for (const char* name : {"summary.json", "events.csv", "missed_pings.csv"}) {
+    fs::copy_file(dir_ / "r" / name, dir_ / "cut" / name);
+  }
+  const std::string whole = test_support::read(dir_ / "r" / "trace.csv");
+  size_t end = 0;
+  for (int line = 0; line < 1001; ++line) end = whole.find('\n', end) + 1;
+  test_support::write(dir_ / "cut" / "trace.csv", whole.substr(0, end));
+  const std::string cut_message =
+      "cut/trace.csv:1001:1: the trace ends at t_s 9.99, but the run lasted 20 s (summary.json "
+      "duration_s): the file is cut short";
   struct Case {
     std::string args, message;
   };
@@ -177,6 +199,9 @@ TEST_F(ReproCli, FiguresOfBadInputExitTwoAndWriteNothing) {
             "scenario 'paper-s2', but r/summary.json says the run is of 'paper-s1'"},
            {"figures nowhere --scenario '" + s1 + "' --out x", "nowhere: not a run directory"},
            {"figures r --out x", "--scenario is required"},
+           {"figures cut --scenario '" + s1 + "' --out x", cut_message},
+           {"view cut --out x", cut_message},
+           {"compare r cut --out x", cut_message},
        }) {
     const Result r = run(c.args);
     EXPECT_EQ(r.status, 2) << c.args << ": " << r.err;
@@ -184,6 +209,7 @@ TEST_F(ReproCli, FiguresOfBadInputExitTwoAndWriteNothing) {
     EXPECT_FALSE(fs::exists(dir_ / "x")) << c.args;
   }
   EXPECT_FALSE(fs::exists(dir_ / "bad" / "paths.gp"));
+  EXPECT_FALSE(fs::exists(dir_ / "cut" / "paths.gp"));
   EXPECT_FALSE(fs::exists(dir_ / "r" / "paths.gp"));
 }
 

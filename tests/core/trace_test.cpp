@@ -187,6 +187,40 @@ TEST_F(TraceFile, ATimeThatDoesNotRiseNamesItsLine) {
       (dir_ / "trace.csv").string() + ":3:1: t_s 1.23 does not come after the row before (1.23)");
 }
 
+/// Rows every 0.1 s from 0 to `last_s`.
+std::vector<TraceRow> rows_to(double last_s) {
+  std::vector<TraceRow> rows;
+  for (int64_t t_us = 0; t_us <= std::llround(last_s * 1e6); t_us += 100'000) {
+    TraceRow r = example_row();
+    r.t_us = t_us;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+/// what() of check_trace_reaches_end, "" when it accepts.
+std::string reach_error(const std::vector<TraceRow>& rows, double duration_s) {
+  try {
+    check_trace_reaches_end(rows, "t.csv", duration_s);
+  } catch (const CsvError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TraceEnd, ATraceMayEndUpToOneLogPeriodBeforeTheRun) {
+  EXPECT_EQ(reach_error(rows_to(5.0), 5.0), "");
+  // 5.05 s is no multiple of the 0.1 s period: the last row is at 5.0 s
+  EXPECT_EQ(reach_error(rows_to(5.0), 5.05), "");
+  EXPECT_EQ(reach_error(rows_to(4.9), 5.0), "");  // one period before: still whole
+  // two periods before: rows are missing; 49 rows (0 to 4.8 s), the last on line 50
+  EXPECT_EQ(reach_error(rows_to(4.8), 5.0),
+            "t.csv:50:1: the trace ends at t_s 4.80, but the run lasted 5 s (summary.json "
+            "duration_s): the file is cut short; run the scenario again for a whole trace");
+  // no duration to hold it to (a summary.json without one): nothing to check
+  EXPECT_EQ(reach_error(rows_to(1.0), std::nan("")), "");
+}
+
 TEST(TraceColumns, NameEveryColumnWithTheDecimalsItIsPrintedWith) {
   const std::vector<TraceColumn> columns = trace_columns(2);
   ASSERT_EQ(columns.size(), 25u);  // 20 fixed, two per person, the separation margin

@@ -249,4 +249,21 @@ std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path) {
   return rows;
 }
 
+void check_trace_reaches_end(const std::vector<TraceRow>& rows, const std::string& source,
+                             double duration_s) {
+  if (rows.empty() || !std::isfinite(duration_s)) return;
+  const double last_s = printed_t_s(rows.back().t_us);
+  const double period_s =
+      rows.size() > 1 ? printed_t_s(rows[1].t_us) - printed_t_s(rows[0].t_us) : 0.0;
+  // half the 0.01 s of a printed time, and a little for the subtraction
+  const double slack_s = period_s + 0.005 + 1e-9;
+  if (duration_s - last_s <= slack_s) return;
+  // the header is line 1, so the last row is line rows.size() + 1
+  throw CsvError(source, static_cast<int>(rows.size()) + 1, 1,
+                 fmt::format("the trace ends at t_s {:.2f}, but the run lasted {:g} s "
+                             "(summary.json duration_s): the file is cut short; run the "
+                             "scenario again for a whole trace",
+                             last_s, duration_s));
+}
+
 }  // namespace hribench::core

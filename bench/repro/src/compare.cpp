@@ -263,6 +263,8 @@ CompareRun read_compare_run(const std::filesystem::path& dir, const std::string&
                             "cannot be read (is this a run directory of a traced run?)");
   }
   run.figure.trace = core::read_trace_csv(trace_path);
+  core::check_trace_reaches_end(run.figure.trace, trace_path.string(),
+                                summary_number(run.summary, "duration_s"));
   if (run.figure.trace.size() < 2) {
     throw core::RunDirError(trace_path.string(), 0, 0, "the figures need two rows or more");
   }

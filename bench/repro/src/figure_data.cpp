@@ -74,9 +74,10 @@ std::pair<int, int> line_column(const std::string& text, size_t offset) {
   return {line, column};
 }
 
-// The summary.json values the figures use. A summary.json is not a table, but its errors
-// take the same "FILE:LINE:COL: MESSAGE" form, so they are raised as core::CsvError.
-void read_summary(const std::filesystem::path& path, FigureRun& run) {
+// The summary.json values the figures use; returns its duration_s (NaN when it has none),
+// which the trace must reach. A summary.json is not a table, but its errors take the same
+// "FILE:LINE:COL: MESSAGE" form, so they are raised as core::CsvError.
+double read_summary(const std::filesystem::path& path, FigureRun& run) {
   const std::string source = path.string();
   const std::optional<std::string> text = io::read_file(path);
   if (!text) throw core::CsvError(source, 0, 0, "cannot read the file");
@@ -111,6 +112,9 @@ void read_summary(const std::filesystem::path& path, FigureRun& run) {
     field("contacts", run.contacts);
   }
   if (j.is_object() && j.contains("pose")) field("pose", run.pose);
+  const auto duration = j.is_object() ? j.find("duration_s") : j.end();
+  return duration != j.end() && duration->is_number() ? duration->get<double>()
+                                                      : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace
@@ -133,8 +137,9 @@ FigureRun figure_run(const core::RunOutput& run) {
 
 FigureRun read_figure_run(const std::filesystem::path& run_dir) {
   FigureRun f;
-  f.trace = core::read_trace_csv(run_dir / "trace.csv");
-  read_summary(run_dir / "summary.json", f);
+  const std::filesystem::path trace = run_dir / "trace.csv";
+  f.trace = core::read_trace_csv(trace);
+  core::check_trace_reaches_end(f.trace, trace.string(), read_summary(run_dir / "summary.json", f));
   // a recording without a track leaves every person field empty
   f.people_known = std::any_of(f.trace.begin(), f.trace.end(), [](const core::TraceRow& r) {
     return std::any_of(r.people_m.begin(), r.people_m.end(),

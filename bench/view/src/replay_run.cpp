@@ -61,10 +61,16 @@ std::string read_text(const std::filesystem::path& path) {
 }
 
 /// trace.csv, read by the one reader (core::read_trace_csv), as one encoded column per
-/// name. Sets the number of people and the first row-to-row period, s (0 with one row).
-json load_trace(const std::filesystem::path& path, int* num_people, double* period_s) {
+/// name, refused when it ends before the run (summary.json's duration_s). Sets the number of
+/// people and the first row-to-row period, s (0 with one row).
+json load_trace(const std::filesystem::path& path, const json& summary, int* num_people,
+                double* period_s) {
   const std::vector<core::TraceRow> rows = core::read_trace_csv(path);
   if (rows.empty()) throw core::CsvError(path.string(), 0, 0, "the trace has no rows");
+  const auto duration = summary.find("duration_s");
+  if (duration != summary.end() && duration->is_number()) {
+    core::check_trace_reaches_end(rows, path.string(), duration->get<double>());
+  }
   *num_people = static_cast<int>(rows.front().people_m.size());
   if (*num_people == 0) {
     throw core::CsvError(path.string(), 1, 0, "no person in the trace (columns h1_x_m, h1_y_m)");
@@ -179,7 +185,7 @@ json load_replay_run(const std::filesystem::path& dir, const core::Scenario* sce
   const json summary = load_summary(dir / "summary.json");
   int num_people = 0;
   double period_s = 0.0;
-  json trace = load_trace(dir / "trace.csv", &num_people, &period_s);
+  json trace = load_trace(dir / "trace.csv", summary, &num_people, &period_s);
   json events = load_events(dir / "events.csv");
   json missed_pings = load_missed_pings(dir / "missed_pings.csv");
   const std::string name = summary_text(summary, "scenario");

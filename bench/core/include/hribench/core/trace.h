@@ -86,6 +86,14 @@ TraceRow as_printed(const TraceRow& row);
 /// field is not a number or a time does not come after the one before.
 std::vector<TraceRow> read_trace_csv(const std::filesystem::path& path);
 
+/// Refuses the rows of a trace.csv (read from `source`) that end before the run did: a file
+/// cut at a row boundary reads as a shorter run, which figures and replay pages would show
+/// as if it were the whole one. `duration_s` is the run's length (summary.json's); the last
+/// row may lie up to one log period (the rows' own spacing) and the printing's 0.005 s
+/// before it. Throws CsvError "FILE:LINE:1: ..." at the last row otherwise.
+void check_trace_reaches_end(const std::vector<TraceRow>& rows, const std::string& source,
+                             double duration_s);
+
 }  // namespace hribench::core
 
 #endif  // HRIBENCH_CORE_TRACE_H_
