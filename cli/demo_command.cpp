@@ -63,20 +63,24 @@ void demo(const DemoArgs& args) {
   const std::vector<controller::AlgorithmId> algorithms = {controller::AlgorithmId::kArmFirst,
                                                            controller::AlgorithmId::kBaseFirst};
   const bool gnuplot = plot::gnuplot_available();
-  const repro::DemoResult result = repro::run_demo(scenarios, algorithms, args.out);
   // the replay pages: one per run, and one per scenario playing its algorithms side by side
-  // (here and not in repro, which does not depend on view)
-  std::vector<std::filesystem::path> replays;
-  for (size_t s = 0; s < scenarios.size(); ++s) {
-    std::vector<std::filesystem::path> dirs;
-    for (size_t a = 0; a < algorithms.size(); ++a) {
-      const repro::DemoRun& run = result.runs[s * algorithms.size() + a];
-      replays.push_back(view::write_run_replay(run.dir, scenarios[s]));
-      dirs.push_back(run.dir);
+  // (here and not in repro, which does not depend on view); summary.md links them
+  const auto write_replays = [&](const repro::DemoResult& demo) {
+    std::vector<std::filesystem::path> pages;
+    for (size_t s = 0; s < scenarios.size(); ++s) {
+      std::vector<std::filesystem::path> dirs;
+      for (size_t a = 0; a < algorithms.size(); ++a) {
+        const repro::DemoRun& run = demo.runs[s * algorithms.size() + a];
+        pages.push_back(view::write_run_replay(run.dir, scenarios[s]));
+        dirs.push_back(run.dir);
+      }
+      pages.push_back(std::filesystem::path(args.out) / (scenarios[s].name + "-compare.html"));
+      view::write_comparison_replay(pages.back(), dirs, scenarios[s]);
     }
-    replays.push_back(std::filesystem::path(args.out) / (scenarios[s].name + "-compare.html"));
-    view::write_comparison_replay(replays.back(), dirs, scenarios[s]);
-  }
+    return pages;
+  };
+  const repro::DemoResult result =
+      repro::run_demo(scenarios, algorithms, args.out, {}, write_replays);
 
   fmt::print("{}\n", result.summary_table);
   fmt::print("Wrote, under {}:\n", args.out);
@@ -86,7 +90,7 @@ void demo(const DemoArgs& args) {
     print_figures(r.figures, "    ");
   }
   print_figures(result.comparisons, "  ");
-  for (const std::filesystem::path& page : replays) {
+  for (const std::filesystem::path& page : result.pages) {
     fmt::print("  {}: replay, open it in a browser\n", page.string());
   }
   double worst_cm = 0.0;

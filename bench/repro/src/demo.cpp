@@ -40,7 +40,8 @@ std::string summary_table_markdown(const std::vector<DemoRun>& runs) {
 
 DemoResult run_demo(const std::vector<core::Scenario>& scenarios,
                     const std::vector<controller::AlgorithmId>& algorithms,
-                    const std::filesystem::path& out_dir, const RunFigureOptions& options) {
+                    const std::filesystem::path& out_dir, const RunFigureOptions& options,
+                    const DemoPageWriter& write_pages) {
   DemoResult result;
   std::filesystem::create_directories(out_dir);
   for (const core::Scenario& base : scenarios) {
@@ -84,7 +85,9 @@ DemoResult run_demo(const std::vector<core::Scenario>& scenarios,
   // the paper says its results were close to theory: head-on approaches beside the model
   result.theory = write_theory_comparison(out_dir / "theory", robot);
 
-  // summary.md: the table, then where each figure is
+  if (write_pages) result.pages = write_pages(result);
+
+  // summary.md: the table, then where each figure and page is
   result.summary_table = summary_table_markdown(result.runs);
   std::string md =
       "# hribench demo: the paper's two experiments under both algorithms\n\n"
@@ -120,6 +123,16 @@ DemoResult run_demo(const std::vector<core::Scenario>& scenarios,
   md +=
       "\nEach figure has its gnuplot script (`.gp`) and data beside it; "
       "`gnuplot NAME.gp` in its folder redraws it.\n";
+  if (!result.pages.empty()) {
+    md +=
+        "\n## Replay pages\n\n"
+        "Open them in a browser: a run's `replay.html` plays that run back, "
+        "`SCENARIO-compare.html` plays both algorithms side by side.\n\n";
+    for (const std::filesystem::path& page : result.pages) {
+      const std::string link = std::filesystem::proximate(page, out_dir).generic_string();
+      md += fmt::format("- [{0}]({0})\n", link);
+    }
+  }
   result.summary_md = out_dir / "summary.md";
   io::write_file_atomic(result.summary_md, md);
   return result;
