@@ -164,6 +164,11 @@ std::string paths_panel(const RunPlot& p, const Box2& box, const std::string& ke
   return s;
 }
 
+// The legend of panel (b) on its own: one row below the time axis, its box a line and a half
+// taller than its text, so that it keeps clear of the axis label above it.
+constexpr const char* kClearanceKey =
+    "set key below horizontal maxcols 3 width -2 samplen 2 height 1.5 font ',10'";
+
 // Panel (b): clearance over time with the safe distance and contacts.
 std::string clearance_panel(const RunPlot& p, double t_end, double lo, double hi,
                             const std::string& key, bool xlabel) {
@@ -294,7 +299,7 @@ std::vector<plot::FigureFiles> draw_run_figures(const std::filesystem::path& run
                               step_tics(options.step_s, p.duration_s) +
                               fmt::format("set x2label 'step' offset 0,-0.5\n") +
                               clearance_panel(p, p.duration_s, p.clearance_lo_m, p.clearance_hi_m,
-                                              "set key below horizontal width -1 font ',10'", true),
+                                              kClearanceKey, true),
                           plot::FigureSize{640, 420, 11}));
   }
 
