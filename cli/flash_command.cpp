@@ -1,7 +1,8 @@
 // hribench flash [--port PORT] [--elf FILE] [--dry-run]
 //
 // Uploads the firmware ELF to the Mega 2560 through its bootloader with avrdude
-// (docs/lab.md). Without --port it takes the one /dev/ttyACM* or /dev/ttyUSB* there is.
+// (docs/lab.md). Without --port it takes the one /dev/ttyACM* or /dev/ttyUSB* there is; a
+// dry run only prints the avrdude line, and needs no board for it.
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -43,9 +44,21 @@ fs::path default_elf() {
          "hribench-firmware.elf";
 }
 
-fs::path choose_port(const std::string& given) {
+/// What a dry run prints in place of a port it cannot choose.
+constexpr const char* kPortPlaceholder = "PORT";
+
+/// The port to upload through: `given`, else the one serial port there is. A dry run needs
+/// no board: without one port to take, it says why on stderr and puts PORT in the line.
+fs::path choose_port(const std::string& given, bool dry_run) {
   if (!given.empty()) return given;
   const std::vector<fs::path> ports = lab::find_serial_ports();
+  if (dry_run && ports.size() != 1) {
+    fmt::print(stderr, "hribench: {}; the line says {} in its place (give --port PORT)\n",
+               ports.empty() ? "no serial port found (looked for /dev/ttyACM* and /dev/ttyUSB*)"
+                             : "several serial ports",
+               kPortPlaceholder);
+    return kPortPlaceholder;
+  }
   if (ports.empty()) {
     throw CommandError(kFlashFailed,
                        "no serial port found (looked for /dev/ttyACM* and /dev/ttyUSB*): plug "
@@ -76,7 +89,7 @@ void flash(const FlashArgs& args) {
                     "ELF") != 0) {
     throw core::InputError(elf.string(), 0, 0, "not an ELF file (give the firmware's .elf)");
   }
-  const fs::path port = choose_port(args.port);
+  const fs::path port = choose_port(args.port, args.dry_run);
   const std::vector<std::string> arguments = lab::avrdude_arguments(port, elf);
   std::vector<std::string> line = {"avrdude"};
   line.insert(line.end(), arguments.begin(), arguments.end());
@@ -127,7 +140,10 @@ void add_flash_command(CLI::App& app) {
                   "Firmware ELF (default: firmware/mega2560/hribench-firmware.elf beside this "
                   "binary, which the build writes)")
       ->check(kNonEmpty);
-  cmd->add_flag("--dry-run", args->dry_run, "Print the avrdude command line and run nothing");
+  cmd->add_flag("--dry-run", args->dry_run,
+                "Print the avrdude command line flash would run, and run nothing: no board, "
+                "port or avrdude needed (without --port and one port to take, the line says "
+                "PORT)");
   cmd->add_option("--timeout", args->timeout_s,
                   "Stop avrdude if it has not finished after this many seconds (default 120; "
                   "an upload takes about 10 s)")

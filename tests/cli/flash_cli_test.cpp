@@ -86,6 +86,27 @@ TEST_F(FlashCli, DryRunPrintsTheExactAvrdudeLine) {
             "flash:w:fw.elf:e\n");
 }
 
+TEST_F(FlashCli, ADryRunNeedsNoPort) {
+  // the one port of this machine when it has exactly one, else PORT with a note why
+  const Result r = run("flash --dry-run --elf fw.elf");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string head = "avrdude -p atmega2560 -c wiring -b 115200 -D -P ";
+  const std::string tail = " -U flash:w:fw.elf:e\n";
+  ASSERT_EQ(r.out.substr(0, head.size()), head) << r.out;
+  ASSERT_GE(r.out.size(), head.size() + tail.size()) << r.out;
+  EXPECT_EQ(r.out.substr(r.out.size() - tail.size()), tail) << r.out;
+  const std::string port = r.out.substr(head.size(), r.out.size() - head.size() - tail.size());
+  const std::vector<fs::path> ports = lab::find_serial_ports();
+  if (ports.size() == 1) {
+    EXPECT_EQ(port, ports.front().string());
+    EXPECT_EQ(r.err, "");
+  } else {
+    EXPECT_EQ(port, "PORT");
+    EXPECT_NE(r.err.find("the line says PORT in its place (give --port PORT)"), std::string::npos)
+        << r.err;
+  }
+}
+
 TEST_F(FlashCli, AMissingOrForeignElfIsBadInputNamingTheFile) {
   Result r = run("flash --dry-run --port /dev/ttyACM3 --elf none.elf");
   EXPECT_EQ(r.status, 2);
