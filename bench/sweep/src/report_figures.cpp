@@ -24,6 +24,10 @@ namespace {
 constexpr uint64_t kFigureSalt = 0xf16a'5eed'0000'0003ULL;
 /// Bins of a figure against a `uniform` parameter.
 constexpr size_t kUniformBins = 5;
+/// The most grid values a figure names under its ticks. More do not fit under a 640 px
+/// figure even rotated (the league's 24 start points ran into one another): the ticks
+/// number them from 1 instead, and the report lists what each number stands for.
+constexpr size_t kMaxNamedTicks = 8;
 
 /// A metric plotted against each varied parameter, with its y axis label (with units).
 struct FigureMetric {
@@ -100,6 +104,10 @@ struct Axis {
   bool numeric = true;              ///< x positions are the values themselves.
   std::vector<double> x;            ///< One per group.
   std::vector<std::string> labels;  ///< One per group.
+  /// The ticks number the groups from 1 (a grid of more than kMaxNamedTicks values that
+  /// are not numbers); `values` says what each number stands for.
+  bool indexed = false;
+  std::vector<std::string> values;  ///< Each group's value as results.csv holds it, when indexed.
   std::string why_not;              ///< When not usable.
 };
 
@@ -118,6 +126,10 @@ Axis axis_for(const Sweep& sweep, size_t j) {
     }
     if (!a.numeric) {
       for (size_t g = 0; g < a.x.size(); ++g) a.x[g] = static_cast<double>(g);
+      a.indexed = v.grid.size() > kMaxNamedTicks;
+      if (a.indexed) {
+        for (const YAML::Node& value : v.grid) a.values.push_back(value_cell(value));
+      }
     }
   } else if (v.kind == VaryKind::kUniform) {
     a.usable = v.hi > v.lo;
@@ -191,9 +203,11 @@ std::string draw_metric_figure(const std::filesystem::path& dir, const Sweep& sw
   std::string body = "set termoption noenhanced\n";
   body += fmt::format("set title \"{}: {}\\n(error bars: 95% {} interval)\"\n", sweep.study.name,
                       title, is_rate ? "Wilson" : "bootstrap");
-  body += fmt::format(
-      "set xlabel \"{}{}{}\"\n", v.path, unit_of(v.path),
-      v.kind == VaryKind::kUniform ? fmt::format(", drawn uniformly; {} bins", kUniformBins) : "");
+  body += fmt::format("set xlabel \"{}{}{}\"\n", v.path, unit_of(v.path),
+                      v.kind == VaryKind::kUniform
+                          ? fmt::format(", drawn uniformly; {} bins", kUniformBins)
+                      : axis.indexed ? ": grid value number (report.md lists them)"
+                                     : "");
   body += fmt::format("set ylabel \"{}\"\n", km.label);
   body += "set key below horizontal\nset grid\nset datafile missing 'NaN'\n";
   body += "set datafile separator '\\t'\n";
@@ -203,7 +217,13 @@ std::string draw_metric_figure(const std::filesystem::path& dir, const Sweep& sw
   body += fmt::format("set xrange [{}:{}]\n", shortest_cell(std::min(lo, hi) - pad),
                       shortest_cell(std::max(lo, hi) + pad));
   body += "set offsets 0, 0, graph 0.05, graph 0.05\n";
-  if (!axis.numeric) {
+  if (axis.indexed) {
+    body += "set xtics (";
+    for (size_t g = 0; g < groups; ++g) {
+      body += fmt::format("{}\"{}\" {}", g ? ", " : "", g + 1, shortest_cell(axis.x[g]));
+    }
+    body += ")\n";
+  } else if (!axis.numeric) {
     // the ticks once, at the groups' centres: one xtic() per series drew every label once
     // per algorithm, each at its series' offset
     body += "set xtics (";
@@ -244,14 +264,14 @@ std::vector<ReportFigure> draw_sweep_figures(const std::filesystem::path& dir, c
   for (size_t j = 0; j < sweep.vary.size(); ++j) {
     const Axis axis = axis_for(sweep, j);
     if (!axis.usable) {
-      figures.push_back({sweep.vary[j].path, "", "", axis.why_not});
+      figures.push_back({sweep.vary[j].path, "", "", axis.why_not, {}});
       continue;
     }
     for (size_t f = 0; f < std::size(kFigureMetrics); ++f) {
       const FigureMetric& km = kFigureMetrics[f];
       const std::string stem =
           draw_metric_figure(dir, sweep, t, j, axis, km, kFigureTitles[f], figure_index++);
-      figures.push_back({sweep.vary[j].path, stem, km.label, ""});
+      figures.push_back({sweep.vary[j].path, stem, km.label, "", axis.values});
     }
   }
   return figures;

@@ -242,10 +242,20 @@ std::string figures_section(const std::vector<ReportFigure>& figures) {
       "## Figures\n\nEach point pools every run at that value of the parameter (over the "
       "other parameters); error bars are 95% intervals. The gnuplot scripts and their data "
       "are in figures/ (redraw with `gnuplot NAME.gp` there).\n\n";
+  const std::string* keyed = nullptr;  // the parameter whose numbering is listed already
   for (const auto& f : figures) {
     if (f.stem.empty()) {
       md += fmt::format("- `{}` is not plotted: {}.\n", f.vary_path, f.why_not);
     } else {
+      if (!f.tick_values.empty() && (keyed == nullptr || *keyed != f.vary_path)) {
+        md += fmt::format("The figures against `{}` number its {} grid values:", f.vary_path,
+                          f.tick_values.size());
+        for (size_t g = 0; g < f.tick_values.size(); ++g) {
+          md += fmt::format("{} {} = `{}`", g ? "," : "", g + 1, f.tick_values[g]);
+        }
+        md += ".\n\n";
+        keyed = &f.vary_path;
+      }
       md += fmt::format("![{} against {}]({}.png)\n\n", f.label, f.vary_path, f.stem);
     }
   }

@@ -18,6 +18,9 @@ struct ReportFigure {
   std::string stem;       ///< "figures/NAME" (NAME.png beside the report); empty: not drawn.
   std::string label;      ///< The metric's axis label, when drawn.
   std::string why_not;    ///< Why the parameter is not plotted, when not drawn.
+  /// The grid values the x axis numbers 1, 2, ... (as results.csv holds them) when there
+  /// are too many to name under the ticks; empty when the ticks name the values.
+  std::vector<std::string> tick_values;
 };
 
 // Each section ends in a blank line; one that does not apply to the sweep is empty.
