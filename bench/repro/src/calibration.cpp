@@ -350,7 +350,7 @@ set size 1, 0.36
 unset title
 set format x '%g'
 set xlabel 'drive time Δt (ms)'
-set ylabel 'residual (cm)'
+set ylabel 'measured − fit (cm)'
 set yrange [-{rmax}:{rmax}]
 set ytics {rstep}
 set key off
