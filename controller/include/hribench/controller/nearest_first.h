@@ -21,16 +21,17 @@ namespace controller {
 
 /// nearest-first's parameters: the paper's four (same defaults and ranges, docs/algorithms.md)
 /// and the order of the two responses.
-#define HRIBENCH_NEAREST_FIRST_PARAMS(X)                                                 \
-  X(kSafeDistanceMm, "safe_distance_mm", "mm", 500, 20, 4000, nullptr,                   \
-    "a reading below it is an intrusion the algorithm answers (paper: 50 cm)")           \
-  X(kArmHoldMs, "arm_hold_ms", "ms", 200, 0, 60000, nullptr,                             \
-    "wait after a new arm pose before re-measuring (as the paper algorithms)")           \
-  X(kBaseHoldMs, "base_hold_ms", "ms", 500, 0, 60000, nullptr,                           \
-    "how long a base move drives before re-measuring (as the paper algorithms)")         \
-  X(kArmMapping, "arm_mapping", "", 0, 0, 1, "geometric|paper",                          \
-    "stimulated sensor to arm pose: geometric (tilt straight away) or paper (Table II)") \
-  X(kOrder, "order", "", 0, 0, 1, "arm-first|base-first",                                \
+#define HRIBENCH_NEAREST_FIRST_PARAMS(X)                                             \
+  X(kSafeDistanceMm, "safe_distance_mm", "mm", 500, 20, 4000, nullptr,               \
+    "a reading below it is an intrusion the algorithm answers (paper: 50 cm)")       \
+  X(kArmHoldMs, "arm_hold_ms", "ms", 200, 0, 60000, nullptr,                         \
+    "wait after a new arm pose before re-measuring (as the paper algorithms)")       \
+  X(kBaseHoldMs, "base_hold_ms", "ms", 500, 0, 60000, nullptr,                       \
+    "how long a base move drives before re-measuring (as the paper algorithms)")     \
+  X(kArmMapping, "arm_mapping", "", 0, 0, 1, "geometric|paper",                      \
+    "the arm pose for the sensor that read the intrusion: geometric (tilt straight " \
+    "away) or paper (Table II)")                                                     \
+  X(kOrder, "order", "", 0, 0, 1, "arm-first|base-first",                            \
     "which actuator answers first: the arm (as Algorithm 1) or the base (Algorithm 2)")
 HRIBENCH_DECLARE_PARAMS(NearestFirstParam, kNearestFirstParams, HRIBENCH_NEAREST_FIRST_PARAMS)
 

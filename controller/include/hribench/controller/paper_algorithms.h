@@ -32,8 +32,8 @@ namespace controller {
     "how long a base move drives before re-measuring: the motors reach 99.8% of top speed " \
     "after 6 tau = 0.47 s")                                                                 \
   X(kArmMapping, "arm_mapping", "", 0, 0, 1, "geometric|paper",                             \
-    "stimulated sensor to arm pose: geometric (tilt straight away) or paper (Table II "     \
-    "verbatim)")
+    "the arm pose for the sensor that read the intrusion: geometric (tilt straight away) "  \
+    "or paper (Table II verbatim)")
 HRIBENCH_DECLARE_PARAMS(PaperParam, kPaperParams, HRIBENCH_PAPER_PARAMS)
 
 /// The paper parameters as typed fields, read from values of kPaperParams.
