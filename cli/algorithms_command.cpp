@@ -1,6 +1,7 @@
 // hribench algorithms [--json]
 //
-// Lists every built-in algorithm with its declared parameters (controller/params.h): name,
+// Lists every algorithm of the build with what it drives (threshold or continuous commands,
+// Algorithm::continuous_drive) and its declared parameters (controller/params.h): name,
 // unit, default, valid range and description, the same table scenario files
 // (robot.params.NAME), --param, sweeps and the firmware's Config frame read.
 #include <algorithm>
@@ -17,6 +18,11 @@
 
 namespace hribench::cli {
 namespace {
+
+/// "threshold" (each wheel 0 or full drive) or "continuous" (any drive): what `id` declares.
+const char* drives_text(controller::AlgorithmId id) {
+  return controller::algorithm_continuous(id) ? "continuous" : "threshold";
+}
 
 struct AlgorithmsArgs {
   bool json = false;
@@ -53,6 +59,7 @@ std::string listing_text() {
     const auto id = static_cast<controller::AlgorithmId>(i);
     out += fmt::format("{}: {}\n", controller::algorithm_name(id),
                        controller::algorithm_description(id));
+    out += fmt::format("  drives: {}\n", drives_text(id));
     const auto params = core::algorithm_param_info(id);
     if (params.empty()) out += "  (no parameters)\n";
     for (const auto& p : params) {
@@ -74,6 +81,7 @@ nlohmann::ordered_json listing_json() {
     nlohmann::ordered_json a;
     a["name"] = controller::algorithm_name(id);
     a["description"] = controller::algorithm_description(id);
+    a["drives"] = drives_text(id);
     a["params"] = nlohmann::ordered_json::array();
     for (const auto& p : core::algorithm_param_info(id)) {
       nlohmann::ordered_json j;
@@ -94,8 +102,9 @@ nlohmann::ordered_json listing_json() {
 void add_algorithms_command(CLI::App& app) {
   auto args = std::make_shared<AlgorithmsArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "algorithms", "List the algorithms and their parameters (name, unit, default, range)");
-  cmd->add_flag("--json", args->json, "Print JSON: a list of {name, description, params}");
+      "algorithms",
+      "List the algorithms, what they drive and their parameters (name, unit, default, range)");
+  cmd->add_flag("--json", args->json, "Print JSON: a list of {name, description, drives, params}");
   cmd->callback([args] {
     const std::string text = args->json ? listing_json().dump(2) + "\n" : listing_text();
     std::fputs(text.c_str(), stdout);

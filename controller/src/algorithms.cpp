@@ -94,6 +94,19 @@ AlgorithmCosts algorithm_costs(AlgorithmId id, const ParamValues& params) {
   return AlgorithmCosts();  // unreachable for a valid id
 }
 
+bool algorithm_continuous(AlgorithmId id) {
+  switch (static_cast<uint8_t>(id)) {
+#define HRIBENCH_ALGORITHM_CONTINUOUS(index, cls, name, doc) \
+  case index:                                                \
+    return cls::continuous_drive();
+    HRIBENCH_ALGORITHMS(HRIBENCH_ALGORITHM_CONTINUOUS)
+#undef HRIBENCH_ALGORITHM_CONTINUOUS
+    default:
+      break;
+  }
+  return false;  // unreachable for a valid id
+}
+
 Algorithm& AlgorithmSet::get(AlgorithmId id) {
   switch (static_cast<uint8_t>(id)) {
 #define HRIBENCH_ALGORITHM_CASE(index, cls, name, doc) \

@@ -34,6 +34,11 @@ class BackOff final : public hribench::controller::Algorithm {
   static hribench::controller::ParamTable param_table() { return kBackOffParams; }
   /// Their names, units and descriptions.
   static const hribench::controller::ParamText* param_text() { return kBackOffParamsText; }
+  // It drives 0 or full drive, chosen by a threshold, so it declares neither mega_costs()
+  // nor continuous_drive() and inherits Algorithm's: no arithmetic to charge, and threshold
+  // commands, which the native/FIL referee holds exactly. An algorithm that works its drives
+  // out from ranges adds `static constexpr bool continuous_drive() { return true; }`
+  // (docs/algorithms.md, "What it drives").
 
  private:
   /// Stops the wheels if they are not already.

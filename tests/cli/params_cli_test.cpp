@@ -40,6 +40,11 @@ TEST_F(ParamsCli, AlgorithmsListsEveryAlgorithmWithItsParameters) {
   EXPECT_THAT(r.out, HasSubstr("base-first: Algorithm 2"));
   EXPECT_THAT(r.out, ContainsRegex("safe_distance_mm +default 500 +\\[20, 4000\\] mm"));
   EXPECT_THAT(r.out, ContainsRegex("arm_mapping +default geometric +geometric \\| paper"));
+  // what each drives, as it declares (Algorithm::continuous_drive)
+  EXPECT_THAT(r.out, HasSubstr("nearest-first: sweep all six, answer the nearest intrusion\n"
+                               "  drives: threshold\n"));
+  EXPECT_THAT(r.out, ContainsRegex("\nssm: [^\n]*\n  drives: continuous\n"));
+  EXPECT_THAT(r.out, ContainsRegex("\npotential-field: [^\n]*\n  drives: continuous\n"));
 }
 
 TEST_F(ParamsCli, AlgorithmsColumnsFitTheLongestName) {
@@ -81,6 +86,10 @@ TEST_F(ParamsCli, AlgorithmsJsonHoldsTheSameTable) {
   ASSERT_EQ(j.size(), 5u);  // the paper's two first, then nearest-first, ssm, potential-field
   EXPECT_EQ(j[0]["name"], "arm-first");
   EXPECT_EQ(j[1]["name"], "base-first");
+  EXPECT_EQ(j[0]["drives"], "threshold");
+  EXPECT_EQ(j[2]["drives"], "threshold");   // nearest-first
+  EXPECT_EQ(j[3]["drives"], "continuous");  // ssm
+  EXPECT_EQ(j[4]["drives"], "continuous");  // potential-field
   const auto& p = j[0]["params"];
   ASSERT_EQ(p.size(), 4u);
   EXPECT_EQ(p[0]["name"], "safe_distance_mm");

@@ -72,7 +72,7 @@ TEST_P(FaultReferee, NativeAndFirmwareInTheLoopAgree) {
   for (uint8_t a = 0; a < controller::kNumAlgorithms; ++a) {
     const auto id = static_cast<controller::AlgorithmId>(a);
     // the exact comparison below is for the threshold algorithms (referee_tolerance.h)
-    if (is_continuous(id)) continue;
+    if (controller::algorithm_continuous(id)) continue;
     core::Scenario s = faulted(GetParam());
     s.robot.algorithm = id;
     SCOPED_TRACE(controller::algorithm_name(s.robot.algorithm));

@@ -4,10 +4,10 @@
 //
 // The paper's two and nearest-first command only 0 and full drive: for them the native
 // and FIL runs must give the very same commands in the same order. A continuous
-// (variable-speed) algorithm computes its drive from ranges, and the two sides' ranges
-// differ by up to about a millimetre (the firmware times the echo in 4 us steps): a drive
-// may then round one way natively and the other in FIL. For such an algorithm the
-// commands are held to within kContinuousDriveStep per wheel, event by event, and the
+// (variable-speed) algorithm, one that declares Algorithm::continuous_drive(), computes its drive
+// from ranges, and the two sides' ranges differ by up to about a millimetre (the firmware times the
+// echo in 4 us steps): a drive may then round one way natively and the other in FIL. For such an
+// algorithm the commands are held to within kContinuousDriveStep per wheel, event by event, and the
 // minimum clearance to within 1 cm. Their event counts may differ (a drive that rounds to
 // a new value on one side only is an extra event there), so a continuous algorithm's
 // commands are compared as functions of time: sampled every kDriveSampleUs, the two sides'
@@ -42,15 +42,10 @@ struct RefereeTolerance {
   double clearance_m = 0.02;  ///< Minimum clearance.
 };
 
-/// The built-in algorithms that command continuous drives, by name.
-inline bool is_continuous(controller::AlgorithmId id) {
-  const std::string_view name = controller::algorithm_name(id);
-  return name == "ssm" || name == "potential-field";
-}
-
-/// The tolerance for `id`: exact for the threshold algorithms, continuous otherwise.
+/// The tolerance for `id`: exact for the threshold algorithms, continuous for those that
+/// declare continuous drives (Algorithm::continuous_drive, read through the registry).
 inline RefereeTolerance referee_tolerance(controller::AlgorithmId id) {
-  if (is_continuous(id)) return {true, kContinuousDriveStep, 0.01};
+  if (controller::algorithm_continuous(id)) return {true, kContinuousDriveStep, 0.01};
   return {};
 }
 
@@ -60,10 +55,11 @@ inline RefereeTolerance referee_tolerance(controller::AlgorithmId id) {
 inline const char* known_disagreement(controller::AlgorithmId id, bool noisy,
                                       [[maybe_unused]] std::string_view scenario) {
   const std::string_view name = controller::algorithm_name(id);
-  // with noise a reading near the 500 mm threshold falls on either side of it (the
-  // firmware's 4 us echo step against the exact native echo), and one hold more or less
-  // shifts every later event
-  if (name == "nearest-first" && noisy) return "nearest-first with noise: threshold crossing";
+  // not a threshold or a tie (docs/fil.md, "Why nearest-first disagrees with noise"): the
+  // native model charges a silent ping about 7 us more than the firmware spends and an
+  // echo about 11 us less, so by 16 s the two clocks are 2.3 ms apart, and sensor 0 pings
+  // just after a person enters its cone natively (489 mm) and just before in FIL (nothing)
+  if (name == "nearest-first" && noisy) return "nearest-first with noise: 2.3 ms clock drift";
   return nullptr;
 }
 

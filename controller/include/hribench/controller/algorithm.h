@@ -7,7 +7,8 @@
 // in the firmware and in firmware-in-the-loop, and its parameters are scenario keys
 // (robot.params.NAME), --param NAME=VALUE, sweep paths and Config frame entries. An
 // algorithm whose own arithmetic takes measurable time on the Mega declares it too
-// (mega_costs below), so the simulator charges it as the firmware spends it.
+// (mega_costs below), so the simulator charges it as the firmware spends it, and one that
+// computes its drives from ranges says so (continuous_drive below).
 #ifndef HRIBENCH_CONTROLLER_ALGORITHM_H_
 #define HRIBENCH_CONTROLLER_ALGORITHM_H_
 
@@ -37,6 +38,15 @@ class Algorithm {
   /// this name and signature, which hides this one. The registry reads it by class
   /// (algorithm_costs() in algorithms.h); the firmware never calls it.
   static AlgorithmCosts mega_costs(const ParamValues& /*params*/) { return AlgorithmCosts(); }
+
+  /// Whether it commands continuous drives (any value in [-kFullDrive, kFullDrive], worked
+  /// out from ranges) rather than threshold commands (0 or full drive, chosen by comparing a
+  /// reading with a threshold): false, unless the derived class declares a static function
+  /// of this name returning true, which hides this one. It decides how closely the
+  /// native/FIL referee holds the algorithm (docs/fil.md, "Tolerance for continuous
+  /// algorithms") and what `hribench algorithms` says it drives. The registry reads it by
+  /// class (algorithm_continuous() in algorithms.h); the firmware never calls it.
+  static constexpr bool continuous_drive() { return false; }
 
  protected:
   ~Algorithm() = default;

@@ -46,6 +46,11 @@ inline ParamValues algorithm_defaults(AlgorithmId id) {
 /// the native board charges it; on the Mega the linker leaves it out.
 AlgorithmCosts algorithm_costs(AlgorithmId id, const ParamValues& params);
 
+/// Whether algorithm `id` commands continuous drives rather than threshold commands: its
+/// class's continuous_drive() (algorithm.h; false for one that declares none). Host use:
+/// the referee's tolerance and `hribench algorithms`; on the Mega the linker leaves it out.
+bool algorithm_continuous(AlgorithmId id);
+
 /// Looks an algorithm up by name; returns false when there is none of that name.
 bool find_algorithm(const char* name, AlgorithmId* id);
 

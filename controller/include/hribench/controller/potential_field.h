@@ -65,6 +65,8 @@ class PotentialField final : public Algorithm {
     }
     return c;
   }
+  /// It commands continuous drives: the field's velocity through the inverse kinematics.
+  static constexpr bool continuous_drive() { return true; }
 
   /// The velocity the field asks for a repulsion sum (fx_mm, fy_mm): the formula of this
   /// file's header, each component clamped to +-kMaxPlanarSpeed. Public for the tests.

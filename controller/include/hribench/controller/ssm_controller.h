@@ -96,6 +96,8 @@ class SpeedSeparation final : public Algorithm {
     c.pass_end_us = 21;
     return c;
   }
+  /// It commands continuous drives: a speed scaled to the margin.
+  static constexpr bool continuous_drive() { return true; }
 
  private:
   ParamValues params_;

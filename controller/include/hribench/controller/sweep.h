@@ -2,10 +2,11 @@
 // algorithms that look at every sensor before they act (nearest-first, ssm).
 //
 // Tie-breaking is defined here, in the controller, so that the native simulator and the
-// firmware in the loop cannot pick different sensors: their echo times differ by a few
-// microseconds (the firmware times the echo line in 4 us steps, the simulator's echo is
-// exact), which is under a millimetre of range. Two readings within kTieToleranceMm of the
-// smallest one are a tie, and a tie goes to the lowest sensor index.
+// firmware in the loop do not pick different sensors for a sub-millimetre difference: the
+// firmware times the echo line in 0.5 us ticks of Timer5, but an edge that arrives while
+// another interrupt runs waits for it, so its echo differs from the simulator's exact one
+// by up to about 18 us (3 mm; measured in FIL, docs/fil.md). Two readings within
+// kTieToleranceMm of the smallest one are a tie, and a tie goes to the lowest sensor index.
 #ifndef HRIBENCH_CONTROLLER_SWEEP_H_
 #define HRIBENCH_CONTROLLER_SWEEP_H_
 
@@ -18,8 +19,9 @@ namespace hribench {
 namespace controller {
 
 /// Readings within this many mm of the smallest reading tie with it: 5 mm is 29 us of echo,
-/// seven times the firmware's 4 us timing step, and under the sonar's 3 mm resolution plus
-/// its noise, so no difference the two sides cannot share decides the choice.
+/// above the firmware's usual few us of edge delay, and between the sonar's 3 mm steps (a
+/// difference of one step is a tie, of two is not). Two edges delayed the most, one each
+/// way, could still move a difference across it; the referee has not met that case.
 constexpr uint16_t kTieToleranceMm = 5;
 
 /// Range given to a sensor that heard nothing (no echo, or a dropout): the HC-SR04's rated
