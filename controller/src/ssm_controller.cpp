@@ -107,7 +107,15 @@ void SpeedSeparation::loop(Board& board) {
       ssm_speed_pct(margin_mm, static_cast<uint16_t>(value(params_, SsmParam::kSlowBandMm)));
 
   // base: toward the freest sensor facing away, at the scaled speed
-  const uint8_t toward = speed > 0 ? ssm_flee_sensor(s, k) : toward_;
+  // A flee already under way keeps its heading while that still faces away from the
+  // nearest reading (nearest + 2, 3 or 4): a person between two cones reads about equally
+  // on both, the nearest flips between them at the tie tolerance, and re-choosing every
+  // pass turned the base 60 deg back and forth on a sub-mm difference the native and FIL
+  // sides do not share (against-wall). The heading is chosen afresh from standing, or
+  // when the nearest reading comes to lie ahead of it.
+  const uint8_t ahead = static_cast<uint8_t>((toward_ + kNumSensors - k) % kNumSensors);
+  const bool keep = speed_pct_ > 0 && ahead >= 2 && ahead <= 4;
+  const uint8_t toward = speed == 0 || keep ? toward_ : ssm_flee_sensor(s, k);
   // over the deadband: the drive that makes the wheels turn at `speed` % of full
   const uint8_t magnitude =
       ssm_drive_pct(speed, static_cast<uint8_t>(value(params_, SsmParam::kDeadbandPct)));
