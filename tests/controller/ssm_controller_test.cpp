@@ -159,6 +159,32 @@ TEST(Ssm, DrivingTowardTheNearestReadingCountsInSP) {
                              with(full_sweep(), {wheels_of(kAwayFromSensor[3], 77), "arm 90 90"})));
 }
 
+TEST(Ssm, AFleeKeepsItsHeadingWhileItFacesAwayFromTheNearest) {
+  // fleeing from sensor 1 straight toward sensor 4; then the person reads nearest on
+  // sensor 2 (index 1), the heading (index 3) is 2 sensors on from it: still away, kept,
+  // where a fresh choice would have turned toward sensor 5 (index 4)
+  AlgorithmSet set;
+  Algorithm& a = set.get(test_support::algorithm_named("ssm"));
+  RangeBoard board;
+  a.begin(board, default_values(kSsmParams));
+  board.set_range(0, 300);
+  a.loop(board);
+  EXPECT_THAT(board.log, testing::Contains(wheels_of(kAwayFromSensor[0], 100)));
+  board.set_range(0, 0);
+  board.set_range(1, 300);
+  board.log.clear();
+  a.loop(board);
+  EXPECT_THAT(board.log, ElementsAreArray(with(full_sweep(), {arm_away_from(1)})));
+  // the nearest on sensor 4 (index 3), right ahead: the heading is chosen afresh, away
+  board.set_range(1, 0);
+  board.set_range(3, 300);
+  board.log.clear();
+  a.loop(board);
+  EXPECT_THAT(
+      board.log,
+      ElementsAreArray(with(full_sweep(), {wheels_of(kAwayFromSensor[3], 100), arm_away_from(3)})));
+}
+
 TEST(SsmDrive, TheFleeSpeedIsCommandedOverTheDeadband) {
   // D + (100 - D) speed / 100, rounded; 0 stays 0 and full stays full
   EXPECT_EQ(ssm_drive_pct(0, 20), 0);
