@@ -313,11 +313,11 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
   // position relative to each, which moves linearly
   const sim::Vec2 tip = sim::arm_tip(model_, state_);
   const sim::Vec2 base_d = state_.position - robot_from_, tip_d = tip - tip_from_;
-  const sim::Vec2 robot_v = base_d / (static_cast<double>(dt_us) * 1e-6);
+  const double dt_s = static_cast<double>(dt_us) * 1e-6;
+  const sim::Vec2 robot_v = base_d / dt_s;
   const sim::Vec2 zero(0.0, 0.0);
   double clearance_m = std::numeric_limits<double>::infinity(), arm_m = clearance_m;
   double margin_m = clearance_m, ttc_s = clearance_m;
-  const double dt_s = static_cast<double>(dt_us) * 1e-6;
   const double grid_s = static_cast<double>(step_us_) * 1e-6;
   for (size_t h = 0; h < model_.humans.size(); ++h) {
     const sim::Vec2 a = quiet_from_[h], d = state_.humans[h] - a;
