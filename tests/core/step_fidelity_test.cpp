@@ -198,15 +198,23 @@ TEST(StepFidelity, ReactivePeopleAreWhereTheReferencePutsThemToTheBit) {
   }
 }
 
+// A scenario of `duration_s` with one person (radius 0.2 m) starting 3 m ahead of the
+// robot and walking `path` (standing there when it is empty).
+Scenario one_person(const std::string& name, double duration_s, std::vector<sim::Leg> path) {
+  Scenario s;
+  s.name = name;
+  s.duration_s = duration_s;
+  sim::HumanSpec h;
+  h.start = {3.0, 0.0};
+  h.path = std::move(path);
+  s.humans.push_back(h);
+  return s;
+}
+
 TEST(StepFidelity, AQuietRunTakesFarFewerSteps) {
   // a person waiting 3 m away for the whole run: nothing can change, so the adaptive run
   // reaches the same summary; the speed itself is benchmarked (benchmarks/), not timed here
-  Scenario s;
-  s.name = "still";
-  s.duration_s = 30.0;
-  sim::HumanSpec h;
-  h.start = {3.0, 0.0};
-  s.humans.push_back(h);
+  const Scenario s = one_person("still", 30.0, {});
   const RunOutput ref = run_as(s, StepMode::kReference), fast = run_as(s, StepMode::kAdaptive);
   expect_faithful(ref, fast, "still");
   EXPECT_NEAR(ref.summary.min_clearance_m, 3.0 - 0.2 - s.platform.base_radius_m, 1e-9);
@@ -217,16 +225,10 @@ TEST(StepFidelity, AQuietAdvanceMovesTheClockAndTheWorldFollowsWhenRead) {
   // the person walks past 3 m away at 1 m/s: the world is quiet, so an untraced adaptive
   // run moves only its clock, and the world is there (the person where its path is at
   // 1.5 s) once read
-  Scenario s;
-  s.name = "deferred";
-  s.duration_s = 10.0;
-  sim::HumanSpec h;
-  h.start = {3.0, 0.0};
   sim::Leg leg;
   leg.target = {3.0, 2.0};
   leg.speed_mps = 1.0;
-  h.path.push_back(leg);
-  s.humans.push_back(h);
+  Scenario s = one_person("deferred", 10.0, {leg});
   s.step_mode = StepMode::kAdaptive;
   const sim::WorldModel model = s.world_model();
   WorldDriver world(s, model, false);
