@@ -43,19 +43,26 @@ double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
 
 }  // namespace
 
+BeamDirections beam_directions(const Beam& beam) {
+  return {unit(beam.heading_rad), unit(beam.heading_rad - beam.half_angle_rad),
+          unit(beam.heading_rad + beam.half_angle_rad), std::cos(beam.half_angle_rad)};
+}
+
 std::optional<double> range_to_disc(const Beam& beam, const Vec2& c, double r) {
+  return range_to_disc(beam, beam_directions(beam), c, r);
+}
+
+std::optional<double> range_to_disc(const Beam& beam, const BeamDirections& dirs, const Vec2& c,
+                                    double r) {
   const Vec2 w = c - beam.origin;
   const double d = w.norm();
   if (d <= r) return 0.0;
-  const Vec2 axis = unit(beam.heading_rad);
   // the disc's nearest point lies along w: inside the cone when w is
-  if (w.dot(axis) >= d * std::cos(beam.half_angle_rad)) return d - r;
+  if (w.dot(dirs.axis) >= d * dirs.cos_half) return d - r;
   // otherwise the nearest point of disc-and-cone is where an edge ray enters the disc
   std::optional<double> best;
-  for (double side : {-1.0, 1.0}) {
-    if (auto t = ray_disc_entry(w, unit(beam.heading_rad + side * beam.half_angle_rad), r)) {
-      best = best ? std::min(*best, *t) : *t;
-    }
+  for (const Vec2* edge : {&dirs.low_edge, &dirs.high_edge}) {
+    if (auto t = ray_disc_entry(w, *edge, r)) best = best ? std::min(*best, *t) : *t;
   }
   return best;
 }

@@ -174,18 +174,32 @@ Vec2 arm_tip(const WorldModel& model, const WorldState& state) {
   return state.position + to_world(state, state.heading_rad, m.tip_body_m);
 }
 
+// Sensor k's beam directions, through the memo.
+const BeamDirections& beam_directions(const WorldModel& model, const WorldState& state, int k) {
+  WorldState::Memo& m = state.memo;
+  const double bearing = controller::kSensorBearingDeg[k] * kDegToRad + state.heading_rad;
+  const double half = 0.5 * model.sonar.cone_deg * kDegToRad;
+  if (m.beam_bearing_rad[k] != bearing || m.beam_half_rad[k] != half) {
+    m.beam_bearing_rad[k] = bearing;
+    m.beam_half_rad[k] = half;
+    m.beam[k] = beam_directions(Beam{{0.0, 0.0}, bearing, half});
+  }
+  return m.beam[k];
+}
+
 Beam sensor_beam(const WorldModel& model, const WorldState& state, int k) {
   const double bearing = controller::kSensorBearingDeg[k] * kDegToRad + state.heading_rad;
-  return {state.position + model.sonar.ring_radius_m * unit(bearing), bearing,
-          0.5 * model.sonar.cone_deg * kDegToRad};
+  return {state.position + model.sonar.ring_radius_m * beam_directions(model, state, k).axis,
+          bearing, 0.5 * model.sonar.cone_deg * kDegToRad};
 }
 
 Ping ping(const WorldModel& model, WorldState& state, int k) {
   const SonarSpec& sp = model.sonar;
   const Beam beam = sensor_beam(model, state, k);
+  const BeamDirections& dirs = beam_directions(model, state, k);
   Ping out;
   for (size_t h = 0; h < model.humans.size(); ++h) {
-    const auto r = range_to_disc(beam, state.humans[h], model.humans[h].radius_m());
+    const auto r = range_to_disc(beam, dirs, state.humans[h], model.humans[h].radius_m());
     if (r && (!out.human_range_m || *r < *out.human_range_m)) out.human_range_m = r;
   }
   out.true_range_m = out.human_range_m;
@@ -197,10 +211,15 @@ Ping ping(const WorldModel& model, WorldState& state, int k) {
   // imperfections: always three draws, see the header
   const double u_drop = uniform01(state.rng);
   const double u1 = uniform01(state.rng), u2 = uniform01(state.rng);
-  const double gauss = std::sqrt(-2.0 * std::log1p(-u1)) * std::cos(2.0 * std::numbers::pi * u2);
 
   if (out.true_range_m && *out.true_range_m <= sp.max_range_m && u_drop >= sp.dropout_prob) {
-    double r = std::max(*out.true_range_m, sp.min_range_m) + sp.noise_sd_m * gauss;
+    double r = std::max(*out.true_range_m, sp.min_range_m);
+    // without noise the draw would add exactly 0 (it is finite: u1 < 1), so it is skipped
+    if (sp.noise_sd_m != 0.0) {
+      const double gauss =
+          std::sqrt(-2.0 * std::log1p(-u1)) * std::cos(2.0 * std::numbers::pi * u2);
+      r += sp.noise_sd_m * gauss;
+    }
     r = std::clamp(r, sp.min_range_m, sp.max_range_m);
     r = std::round(r / sp.resolution_m) * sp.resolution_m;
     out.range_m = r;

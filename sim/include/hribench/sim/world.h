@@ -60,6 +60,11 @@ struct WorldState {
     double servo1_deg = -1.0, servo2_deg = -1.0;
     Vec2 tip_body_m{0.0, 0.0};
     double heading_rad = NAN, cos_heading = 1.0, sin_heading = 0.0;
+    /// Each sensor's beam directions (sim::ping), keyed by its bearing and half angle,
+    /// rad: a standing robot's pings need no trigonometry.
+    std::array<double, controller::kNumSensors> beam_bearing_rad{NAN, NAN, NAN, NAN, NAN, NAN};
+    std::array<double, controller::kNumSensors> beam_half_rad{NAN, NAN, NAN, NAN, NAN, NAN};
+    std::array<BeamDirections, controller::kNumSensors> beam{};
   };
   mutable Memo memo;
 };
