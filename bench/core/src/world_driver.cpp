@@ -147,7 +147,8 @@ void WorldDriver::step_to(int64_t t_us) {
       // a traced run keeps its rows' instants; an untraced one has no use for them
       const int64_t stop_us = trace_ ? std::min(t_us, next_log_us_) : t_us;
       if (stop_us > next) {
-        const int64_t quiet_us = quiet_end_us(stop_us);
+        // the quiet horizon a deferred advance was taken on holds for this state still
+        const int64_t quiet_us = quiet_until_us_ >= stop_us ? stop_us : quiet_end_us(stop_us);
         if (quiet_us > next) {
           next = quiet_us;
           quiet = true;
@@ -165,6 +166,7 @@ void WorldDriver::step_to(int64_t t_us) {
       faults_.on_step(state_.t_us, dt);
     }
     sim::step(model_, state_, dt);
+    quiet_until_us_ = -1;
     metrics_.on_step(state_, dt);
     if (quiet) observe_quiet_step(dt);
     if (state_.t_us >= next_log_us_) log_row();
