@@ -71,6 +71,26 @@ TEST(Sonar, SpeedOfSoundAtTwentyDegrees) {
   EXPECT_NEAR(speed_of_sound_mps(0.0), 331.3, 1e-12);
 }
 
+TEST(Sonar, GivenDirectionsGiveTheSameRangeToTheBit) {
+  // the directions a ping works out once (beam_directions) against range_to_disc's own:
+  // discs on the axis, near the edges (seen only through an edge ray) and outside
+  const Beam beam{{0.3, -0.1}, 1.1, 15.0 * kDeg};
+  const BeamDirections dirs = beam_directions(beam);
+  int seen = 0;
+  for (int i = 0; i < 72; ++i) {
+    for (const double d : {0.5, 1.3}) {
+      const Vec2 c = beam.origin + d * unit(beam.heading_rad + (i - 36) * kDeg);
+      const auto plain = range_to_disc(beam, c, 0.2), given = range_to_disc(beam, dirs, c, 0.2);
+      ASSERT_EQ(plain.has_value(), given.has_value()) << i;
+      if (plain) {
+        EXPECT_EQ(*plain, *given) << i;
+        ++seen;
+      }
+    }
+  }
+  EXPECT_GT(seen, 20);
+}
+
 // A world with a robot at the origin and people placed in front of sensor 1 (30 deg).
 struct SonarWorld : ::testing::Test {
   WorldModel model;
@@ -111,6 +131,24 @@ TEST_F(SonarWorld, BeyondFourMetresThereIsNoEchoAndTheModuleHoldsThirtyEightMill
   EXPECT_FALSE(p.range_m);
   EXPECT_EQ(p.echo_us, 38000);
   EXPECT_EQ(controller::echo_to_range_mm(38000), 0);
+}
+
+TEST_F(SonarWorld, APingAfterTheRobotTurnedSeesWhereTheNewHeadingLooks) {
+  // the beams' directions are memoised per sensor: a ping after the heading changed must
+  // read what a fresh state at that heading reads, and sensor 1 no longer sees the person
+  add_person(in_front_of_sensor1(1.0, 0.2), 0.2);
+  WorldState s = make_state(model, 1);
+  ASSERT_TRUE(ping(model, s, 0).range_m);
+  s.heading_rad = 40 * kDeg;
+  WorldState fresh = make_state(model, 1);
+  fresh.heading_rad = 40 * kDeg;
+  (void)ping(model, fresh, 0);  // the same draws taken
+  for (int k = 0; k < 6; ++k) {
+    const Ping a = ping(model, s, k), b = ping(model, fresh, k);
+    EXPECT_EQ(a.range_m, b.range_m) << "sensor " << k + 1;
+    EXPECT_EQ(a.human_range_m, b.human_range_m) << "sensor " << k + 1;
+  }
+  EXPECT_FALSE(ping(model, s, 0).range_m);
 }
 
 TEST_F(SonarWorld, OtherSensorsDoNotSeeAPersonInFrontOfSensorOne) {
