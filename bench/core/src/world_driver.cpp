@@ -147,7 +147,8 @@ void WorldDriver::step_to(int64_t t_us) {
       // a traced run keeps its rows' instants; an untraced one has no use for them
       const int64_t stop_us = trace_ ? std::min(t_us, next_log_us_) : t_us;
       if (stop_us > next) {
-        const int64_t quiet_us = quiet_end_us(stop_us);
+        // the quiet horizon a deferred advance was taken on holds for this state still
+        const int64_t quiet_us = quiet_until_us_ >= stop_us ? stop_us : quiet_end_us(stop_us);
         if (quiet_us > next) {
           next = quiet_us;
           quiet = true;
@@ -165,6 +166,7 @@ void WorldDriver::step_to(int64_t t_us) {
       faults_.on_step(state_.t_us, dt);
     }
     sim::step(model_, state_, dt);
+    quiet_until_us_ = -1;
     metrics_.on_step(state_, dt);
     if (quiet) observe_quiet_step(dt);
     if (state_.t_us >= next_log_us_) log_row();
@@ -319,11 +321,11 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
   // position relative to each, which moves linearly
   const sim::Vec2 tip = sim::arm_tip(model_, state_);
   const sim::Vec2 base_d = state_.position - robot_from_, tip_d = tip - tip_from_;
-  const sim::Vec2 robot_v = base_d / (static_cast<double>(dt_us) * 1e-6);
+  const double dt_s = static_cast<double>(dt_us) * 1e-6;
+  const sim::Vec2 robot_v = base_d / dt_s;
   const sim::Vec2 zero(0.0, 0.0);
   double clearance_m = std::numeric_limits<double>::infinity(), arm_m = clearance_m;
   double margin_m = clearance_m, ttc_s = clearance_m;
-  const double dt_s = static_cast<double>(dt_us) * 1e-6;
   const double grid_s = static_cast<double>(step_us_) * 1e-6;
   for (size_t h = 0; h < model_.humans.size(); ++h) {
     const sim::Vec2 a = quiet_from_[h], d = state_.humans[h] - a;
