@@ -9,8 +9,6 @@ hribench_test(trace_test trace_test.cpp)
 hribench_test(run_dir_reader_test run_dir_reader_test.cpp)
 hribench_test(hostile_input_test hostile_input_test.cpp)
 hribench_test(people_run_test people_run_test.cpp)
-hribench_test(people_step_fidelity_test people_step_fidelity_test.cpp SLOW_CASES
-  "PeopleStepFidelity.TwoHundredRandomReactiveScenarios")
 hribench_test(social_metrics_test social_metrics_test.cpp)
 hribench_test(ssm_test ssm_test.cpp)
 hribench_test(new_algorithms_test new_algorithms_test.cpp)

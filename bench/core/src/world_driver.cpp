@@ -268,6 +268,9 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   // a traced run keeps the grid while the robot moves: a long step's position equals the
   // reference's only to rounding, and trace.csv's fixed decimals would show it
   if (trace_) return {false};
+  for (const sim::HumanTrack& track : model_.humans) {
+    if (track.spec().model != sim::HumanModelKind::kScripted) return {false};
+  }
 
   // each wheel's speed over the step lies between its speed now and its target (the lag
   // is monotone); the base's speed is at most 2/3 of the wheels' summed magnitudes
@@ -289,15 +292,6 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   // long step is the reference's to rounding: its heading is constant and the lag's mean
   // over a step is exact (world.cpp lag())
   if (sum_now_mps != 0.0 || sum_target_mps != 0.0) return {false};
-  // among reactive people a lagging wheel keeps the grid: with 10 ms steps while a wheel
-  // lags, 3 of 200 random reactive scenarios left the reference (pings 0.35 ms apart, a
-  // least time to collision 6.5 ms off); at constant wheel speeds all passed
-  // (tests/core/people_step_fidelity_test.cpp)
-  if (lagging) {
-    for (const sim::HumanTrack& track : model_.humans) {
-      if (track.spec().model != sim::HumanModelKind::kScripted) return {false};
-    }
-  }
   out.speed_mps = 2.0 / 3.0 * wheels_mps;
   if (lagging) out.max_us = kCurvedStepUs;
   return out;
