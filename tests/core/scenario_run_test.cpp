@@ -171,9 +171,39 @@ TEST(ScenarioRun, SummarySaysTheRunWasNative) {
 }
 
 TEST(ScenarioRun, TraceAndNoTraceScoreTheSame) {
-  Scenario s = base_scenario(kArmFirst, 10.0);
+  // under either world step: writing the trace must not change how the world is stepped
+  for (const StepMode mode : {StepMode::kReference, StepMode::kAdaptive}) {
+    for (auto algorithm : {kArmFirst, kBaseFirst}) {
+      Scenario s = base_scenario(algorithm, 10.0);
+      s.humans.push_back(walker(2.5, 0.6));
+      s.step_mode = mode;
+      const RunOutput traced = run_native(s, true), untraced = run_native(s, false);
+      EXPECT_EQ(summary_json(traced).dump(), summary_json(untraced).dump());
+      EXPECT_EQ(traced.events.size(), untraced.events.size());
+    }
+  }
+}
+
+TEST(ScenarioRun, AdaptiveTraceHasTheReferenceRows) {
+  // the rows a long step passes over are read off it: one row per log period as on the
+  // grid, each within a millimetre of the reference's (the fidelity bound of the step)
+  Scenario s = base_scenario(kBaseFirst, 10.0);
   s.humans.push_back(walker(2.5, 0.6));
-  EXPECT_EQ(summary_json(run_native(s, true)).dump(), summary_json(run_native(s, false)).dump());
+  s.step_mode = StepMode::kReference;
+  const RunOutput ref = run_native(s, true);
+  s.step_mode = StepMode::kAdaptive;
+  const RunOutput fast = run_native(s, true);
+  ASSERT_EQ(ref.trace.size(), fast.trace.size());
+  ASSERT_EQ(ref.trace.size(), 1001u);  // 0 to 10 s every 10 ms
+  for (size_t i = 0; i < ref.trace.size(); ++i) {
+    const TraceRow &a = ref.trace[i], &b = fast.trace[i];
+    ASSERT_EQ(a.t_us, b.t_us);
+    EXPECT_LT((a.position_m - b.position_m).norm(), 1e-3) << "row " << i;
+    EXPECT_LT((a.people_m[0] - b.people_m[0]).norm(), 1e-3) << "row " << i;
+    EXPECT_NEAR(a.clearance_m, b.clearance_m, 1e-3) << "row " << i;
+    EXPECT_EQ(a.servo1_deg, b.servo1_deg) << "row " << i;
+    EXPECT_EQ(a.reading_m, b.reading_m) << "row " << i;
+  }
 }
 
 TEST(ScenarioRun, RobotBackedAgainstAWallMovesAwayFromItAndNeverEntersIt) {

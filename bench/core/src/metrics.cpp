@@ -130,6 +130,18 @@ double Metrics::separation_margin_m(double edge_m, double robot_toward_mps, int6
   return edge_m - ssm_.at(robot_toward_mps, reaction_time_s(t_us), edge_m).total_m;
 }
 
+double Metrics::separation_margin_m(const sim::WorldState& state, sim::Vec2 robot_v) const {
+  double margin_m = std::numeric_limits<double>::infinity();
+  for (size_t h = 0; h < model_.humans.size(); ++h) {
+    const sim::Vec2 d = state.humans[h] - state.position;
+    const double centre_m = d.norm();
+    const double edge_m = centre_m - model_.platform.base_radius_m - model_.humans[h].radius_m();
+    const sim::Vec2 u = centre_m > 0.0 ? sim::Vec2(d / centre_m) : sim::Vec2(0.0, 0.0);
+    margin_m = std::min(margin_m, separation_margin_m(edge_m, robot_v.dot(u), state.t_us));
+  }
+  return margin_m;
+}
+
 void Metrics::observe_between(double clearance_m, double arm_clearance_m, double margin_m,
                               double ttc_s) {
   s_.min_clearance_m = std::min(s_.min_clearance_m, clearance_m);

@@ -100,9 +100,33 @@ WorldDriver::WorldDriver(const Scenario& scenario, const sim::WorldModel& model,
   log_row();
 }
 
+void WorldDriver::set_reading(int k, std::optional<double> range_m) {
+  apply_readings_before(state_.t_us + 1);
+  // a deferred world writes the rows up to the clock later: they keep the reading they
+  // had, as the reference's rows, written as the world passed them, do
+  if (trace_ && state_.t_us < clock_us_) {
+    pending_readings_.push_back({clock_us_, k, range_m});
+  } else {
+    readings_[k] = range_m;
+  }
+}
+
+void WorldDriver::apply_readings_before(int64_t row_us) {
+  size_t kept = 0;
+  for (const PendingReading& r : pending_readings_) {
+    if (r.t_us < row_us) {
+      readings_[r.sensor] = r.range_m;
+    } else {
+      pending_readings_[kept++] = r;
+    }
+  }
+  pending_readings_.resize(kept);
+}
+
 void WorldDriver::log_row() {
   while (next_log_us_ <= state_.t_us) {
     if (trace_ && next_log_us_ == state_.t_us) {
+      apply_readings_before(state_.t_us);
       rows_.push_back(make_trace_row(model_, state_, readings_, metrics_.clearance_m(),
                                      metrics_.arm_clearance_m()));
       // with nobody in the world (or a recorded run without a track) the margin is
@@ -116,15 +140,35 @@ void WorldDriver::log_row() {
   }
 }
 
+void WorldDriver::log_rows_within(const sim::WorldState& from) {
+  // a row's state is the one a quiet step of its own length from the long step's start
+  // reaches, as the untraced run's long step would pass through it; the margin takes the
+  // robot's mean velocity since the start, as a step of that length charges it. Nothing
+  // here feeds back into the run: the rows are read off, never stepped on
+  while (next_log_us_ < state_.t_us) {
+    apply_readings_before(next_log_us_);
+    const int64_t dt_us = next_log_us_ - from.t_us;
+    sim::WorldState at = from;
+    sim::step(model_, at, dt_us);
+    rows_.push_back(make_trace_row(model_, at, readings_, sim::clearance_m(model_, at),
+                                   sim::arm_clearance_m(model_, at)));
+    const sim::Vec2 robot_v = (at.position - from.position) / (static_cast<double>(dt_us) * 1e-6);
+    if (const double m = metrics_.separation_margin_m(at, robot_v); std::isfinite(m)) {
+      rows_.back().ssm_margin_m = m;
+    }
+    next_log_us_ += log_us_;
+  }
+}
+
 void WorldDriver::advance_to(int64_t t_us) {
   t_us = std::min(t_us, end_us_);
   if (t_us <= clock_us_) return;
   // a deferred advance: the world is quiet to t_us, so the one step sync() takes later
   // from the world's own time ends in the state the reference's steps reach (the
   // robot stands or translates, the people are where their paths say) and charges the
-  // metrics what they would (no threshold is crossed on the way). A traced run keeps
-  // its steps, as its rows fall between
-  if (adaptive_ && !trace_ && t_us <= quiet_until_us()) {
+  // metrics what they would (no threshold is crossed on the way). A traced run defers
+  // the same way: the rows that fall inside are read off the long step (log_rows_within)
+  if (adaptive_ && t_us <= quiet_until_us()) {
     clock_us_ = t_us;
     return;
   }
@@ -144,18 +188,16 @@ void WorldDriver::step_to(int64_t t_us) {
     int64_t next = std::min({t_us, grid, next_log_us_});
     bool quiet = false;
     if (adaptive_ && next < t_us) {
-      // a traced run keeps its rows' instants; an untraced one has no use for them
-      const int64_t stop_us = trace_ ? std::min(t_us, next_log_us_) : t_us;
-      if (stop_us > next) {
-        // the quiet horizon a deferred advance was taken on holds for this state still
-        const int64_t quiet_us = quiet_until_us_ >= stop_us ? stop_us : quiet_end_us(stop_us);
-        if (quiet_us > next) {
-          next = quiet_us;
-          quiet = true;
-          std::copy(state_.humans.begin(), state_.humans.end(), quiet_from_.begin());
-          robot_from_ = state_.position;
-          tip_from_ = sim::arm_tip(model_, state_);
-        }
+      // the quiet horizon a deferred advance was taken on holds for this state still. A
+      // traced run steps as an untraced one does, so that writing the trace changes no
+      // result: its rows' instants do not cut the steps
+      const int64_t quiet_us = quiet_until_us_ >= t_us ? t_us : quiet_end_us(t_us);
+      if (quiet_us > next) {
+        next = quiet_us;
+        quiet = true;
+        std::copy(state_.humans.begin(), state_.humans.end(), quiet_from_.begin());
+        robot_from_ = state_.position;
+        tip_from_ = sim::arm_tip(model_, state_);
       }
     }
     const int64_t dt = next - state_.t_us;
@@ -165,10 +207,14 @@ void WorldDriver::step_to(int64_t t_us) {
       if (faults_.has_actuator_faults()) faults_.apply_actuators(state_);
       faults_.on_step(state_.t_us, dt);
     }
+    // a traced long step over row instants keeps its start to read the rows off
+    const bool rows_within = trace_ && quiet && next_log_us_ < next;
+    if (rows_within) step_from_ = state_;
     sim::step(model_, state_, dt);
     quiet_until_us_ = -1;
     metrics_.on_step(state_, dt);
     if (quiet) observe_quiet_step(dt);
+    if (rows_within) log_rows_within(step_from_);
     if (state_.t_us >= next_log_us_) log_row();
   }
 }
@@ -265,9 +311,6 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   // was found 1.26 mm from the reference's (the fidelity test's random-125, under ssm),
   // over the 1 mm the test allows
   if (!servos_still) return {false};
-  // a traced run keeps the grid while the robot moves: a long step's position equals the
-  // reference's only to rounding, and trace.csv's fixed decimals would show it
-  if (trace_) return {false};
   for (const sim::HumanTrack& track : model_.humans) {
     if (track.spec().model != sim::HumanModelKind::kScripted) return {false};
   }

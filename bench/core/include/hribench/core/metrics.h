@@ -103,6 +103,9 @@ class Metrics {
   /// The separation margin, m, of a person at rim-to-body clearance `edge_m` from a robot
   /// moving toward it at `robot_toward_mps`, at time t_us: edge - S_p (as the steps charge).
   double separation_margin_m(double edge_m, double robot_toward_mps, int64_t t_us) const;
+  /// The least separation margin, m, over the people of `state` with the robot moving at
+  /// `robot_v` (m/s, world frame), as a step ending in `state` charges it; +inf with nobody.
+  double separation_margin_m(const sim::WorldState& state, sim::Vec2 robot_v) const;
   /// The least clearance, arm clearance and separation margin over a step of the adaptive
   /// world step (called after on_step for that step): a long step's own minimum, between
   /// its ends, which sampling at the ends would miss. A margin of +inf (nobody) is none;

@@ -91,8 +91,9 @@ class WorldDriver {
   /// both ping through here.
   sim::Ping ping(int k);
 
-  /// Sets the latest reading of sensor k (nullopt: no echo), as logged in trace.csv.
-  void set_reading(int k, std::optional<double> range_m) { readings_[k] = range_m; }
+  /// Sets the latest reading of sensor k (nullopt: no echo) as of now_us(), as logged in
+  /// trace.csv from the next row after now on.
+  void set_reading(int k, std::optional<double> range_m);
 
   /// Commands the wheels and tells the metrics.
   void command_wheels(const int8_t drive[controller::kNumWheels]);
@@ -103,7 +104,14 @@ class WorldDriver {
   RunOutput finish(const Scenario& scenario);
 
  private:
+  /// Writes the trace row due at the world's time (traced runs) and moves the next
+  /// row's instant past it.
   void log_row();
+  /// Writes the rows due strictly inside the quiet step that just ended, which began in
+  /// `from`: each from a step of the same kind from `from` to the row's instant.
+  void log_rows_within(const sim::WorldState& from);
+  /// Takes into readings_ the readings set before `row_us` that a deferred world held back.
+  void apply_readings_before(int64_t row_us);
   /// Steps the world from its own time to t_us (the stepping advance_to describes).
   void step_to(int64_t t_us);
   /// Brings a deferred world to the clock: one quiet step to clock_us_.
@@ -164,7 +172,16 @@ class WorldDriver {
   FaultState faults_;
   bool trace_;
   std::vector<TraceRow> rows_;
+  sim::WorldState step_from_;  ///< A traced long step's start (log_rows_within's input).
   std::array<std::optional<double>, controller::kNumSensors> readings_{};
+  /// A reading set while the world was deferred behind the clock: the rows the world
+  /// writes on its way to t_us must not show it yet.
+  struct PendingReading {
+    int64_t t_us;
+    int sensor;
+    std::optional<double> range_m;
+  };
+  std::vector<PendingReading> pending_readings_;  ///< In time order.
   int64_t end_us_, step_us_, log_us_, next_log_us_;
   bool adaptive_;                      ///< StepMode::kAdaptive and no faults.
   std::vector<sim::Vec2> quiet_from_;  ///< People's positions at the start of a quiet step.
