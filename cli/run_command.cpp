@@ -46,10 +46,12 @@ void add_run_command(CLI::App& app) {
       ->check(kNonEmpty);
   CLI::Option* reference = cmd->add_flag(
       "--reference-step", args->reference_step,
-      "Step the world on the fixed 1 ms grid throughout: the reference (the default today)");
-  cmd->add_flag("--adaptive-step", args->adaptive_step,
-                "Step the world in long steps where nothing can change an outcome, on the 1 ms "
-                "grid elsewhere: same events, clearances within 1 mm (docs/performance.md)")
+      "Step the world on the fixed 1 ms grid throughout: the reference the adaptive step is "
+      "tested against");
+  cmd->add_flag(
+         "--adaptive-step", args->adaptive_step,
+         "Step the world in long steps where nothing can change an outcome, on the 1 ms "
+         "grid elsewhere: same events, clearances within 1 mm (docs/performance.md); the default")
       ->excludes(reference);
   cmd->callback([args] { run(*args); });
 }

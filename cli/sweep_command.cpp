@@ -125,11 +125,13 @@ void add_sweep_command(CLI::App& app) {
       ->excludes(no_report);
   CLI::Option* reference = cmd->add_flag("--reference-step", args->reference_step,
                                          "Step every run's world on the fixed 1 ms grid "
-                                         "throughout: the reference (the default today)");
+                                         "throughout: the reference the adaptive step is tested "
+                                         "against");
   cmd->add_flag(
          "--adaptive-step", args->adaptive_step,
          "Step every run's world in long steps where nothing can change an outcome, on the 1 ms "
-         "grid elsewhere: same events, clearances within 1 mm (docs/performance.md)")
+         "grid elsewhere: same events, clearances within 1 mm (docs/performance.md); the "
+         "default")
       ->excludes(reference);
   cmd->callback([args] { run(*args); });
 }

@@ -1,7 +1,8 @@
 #!/bin/sh
 # `hribench run --adaptive-step` as a user runs it: on two shipped scenarios the run
-# directory keeps the output contract, and its events.csv and trace.csv are byte for byte
-# the default's (--reference-step); both flags at once are refused with exit status 2.
+# directory keeps the output contract, its events.csv and trace.csv are byte for byte
+# the reference's (--reference-step), and a run without either flag is the adaptive one
+# (the default); both flags at once are refused with exit status 2.
 # usage: adaptive_step_test.sh HRIBENCH SCENARIO_DIR CHECK_OUTPUTS WORK_DIR
 set -eu
 hribench=$1 scenarios=$2 checker=$3 work=$4
@@ -10,6 +11,9 @@ status=0
 for name in paper-s1 two-people; do
   "$hribench" run "$scenarios/$name.yaml" --reference-step --out "$work/$name-ref" >/dev/null
   "$hribench" run "$scenarios/$name.yaml" --adaptive-step --out "$work/$name-fast" >/dev/null
+  "$hribench" run "$scenarios/$name.yaml" --out "$work/$name-default" >/dev/null
+  cmp -s "$work/$name-fast/summary.json" "$work/$name-default/summary.json" ||
+    { echo "$name: the default is not the adaptive step"; status=1; }
   for f in events.csv trace.csv missed_pings.csv; do
     cmp -s "$work/$name-ref/$f" "$work/$name-fast/$f" || { echo "$name: $f differs"; status=1; }
   done

@@ -47,7 +47,8 @@ struct MetricsSpec {
 };
 
 /// How the world is stepped between the board's calls (docs/performance.md). Not a
-/// scenario key: a choice of the run (`--reference-step` on run and sweep).
+/// scenario key: a choice of the run (`--reference-step` on run and sweep; adaptive by
+/// default).
 enum class StepMode {
   /// Long steps while the robot rests and scripted people are clear of every metric's
   /// threshold and of each other; the fixed grid wherever an outcome can change.
@@ -71,7 +72,7 @@ struct Scenario {
   MetricsSpec metrics;                 ///< metrics: how runs are scored.
   std::vector<FaultSpec> faults;       ///< faults: hardware faults and their windows (none).
   std::string source;                  ///< File the scenario came from ("" when built in code).
-  StepMode step_mode = StepMode::kReference;  ///< How the run steps the world (not from YAML).
+  StepMode step_mode = StepMode::kAdaptive;  ///< How the run steps the world (not from YAML).
   /// people_rate_hz: how often reactive people (social-force, orca) choose a new velocity,
   /// Hz; 20 by default, between pedsim_ros's 25 Hz update rate and CrowdNav's 4 Hz
   /// (time_step 0.25 s). Between decisions they walk straight (docs/people.md).
