@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "hribench/sim/world.h"
 #include "people_internal.h"
@@ -84,9 +85,48 @@ void fill_view(const WorldModel& model, WorldState& s) {
   }
 }
 
+// The social force between every two people of whom at least one walks by the social
+// force model, each pair evaluated once: the force on j from i is the exact negation of the
+// force on i from j (every term of the interaction changes sign with d and v_i - v_j, and
+// theta, |D| and the exponentials do not: IEEE arithmetic is symmetric under negation, so
+// this holds to the bit, up to the sign of a component that cancels to zero, which no sum
+// with anything else can tell). Empty when nobody uses it.
+void fill_social_forces(const WorldModel& model, const WorldState& s, std::vector<Vec2>& out) {
+  const size_t n = model.humans.size();
+  out.clear();
+  size_t social = 0;
+  for (const HumanTrack& t : model.humans) {
+    if (t.spec().model == HumanModelKind::kSocialForce) ++social;
+  }
+  if (social < 2) return;  // one person alone computes its own forces as cheaply
+  out.assign(n * n, Vec2(0.0, 0.0));
+  for (size_t i = 0; i < n; ++i) {
+    const bool i_social = model.humans[i].spec().model == HumanModelKind::kSocialForce;
+    for (size_t j = i + 1; j < n; ++j) {
+      if (!i_social && model.humans[j].spec().model != HumanModelKind::kSocialForce) continue;
+      const Body& a = s.people_view[i];
+      const Body& b = s.people_view[j];
+      const Vec2 f =
+          social_force_between(a.position_m, a.velocity_mps, b.position_m, b.velocity_mps);
+      out[i * n + j] = f;
+      out[j * n + i] = -f;
+    }
+  }
+}
+
+// Whether the person's behaviour reads its heading (the field of view it notices the robot
+// in): the others need no atan2 per decision.
+bool reads_heading(const HumanSpec& spec) {
+  return spec.behavior != Behavior::kRegular && spec.behavior != Behavior::kImpassive;
+}
+
 void decide(const WorldModel& model, WorldState& s, double period_s) {
   fill_view(model, s);
+  // per-thread scratch: a decision allocates nothing once it has grown
+  thread_local std::vector<Vec2> social_forces;
+  fill_social_forces(model, s, social_forces);
   Surroundings around;
+  around.social_forces = social_forces;
   around.robot = {s.position, s.robot_velocity_mps, model.platform.base_radius_m};
   around.robot_heading_rad = s.heading_rad;
   around.people = s.people_view;
@@ -96,8 +136,9 @@ void decide(const WorldModel& model, WorldState& s, double period_s) {
     const HumanModel* mind = human_model(model.humans[h].spec().model);
     if (mind == nullptr) continue;
     PersonState& p = s.people[h];
-    // a person faces where it walks, and keeps its facing while standing
-    if (p.velocity_mps.squaredNorm() > 1e-4) {
+    // a person faces where it walks, and keeps its facing while standing (kept only for the
+    // behaviours that look: nothing else reads it)
+    if (reads_heading(model.humans[h].spec()) && p.velocity_mps.squaredNorm() > 1e-4) {
       p.heading_rad = std::atan2(p.velocity_mps.y(), p.velocity_mps.x());
     }
     around.self = h;

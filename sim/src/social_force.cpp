@@ -70,11 +70,14 @@ class SocialForce final : public HumanModel {
       }
     }
     Vec2 force = kGoalFactor * (preferred - v) / kRelaxation_s;
-    // other people
-    for (size_t j = 0; j < around.people.size(); ++j) {
-      if (j != around.self) {
-        force += social_force(pos, v, around.people[j].position_m, around.people[j].velocity_mps);
-      }
+    // other people (taken from the decision's table when it has one: the same numbers)
+    const size_t n = around.people.size();
+    const bool table = around.social_forces.size() == n * n;
+    for (size_t j = 0; j < n; ++j) {
+      if (j == around.self) continue;
+      force +=
+          table ? around.social_forces[around.self * n + j]
+                : social_force(pos, v, around.people[j].position_m, around.people[j].velocity_mps);
     }
     // the robot, as this person perceives it
     if (fx.robot_factor > 0.0) {

@@ -23,9 +23,11 @@ inline constexpr double kContactDepth_m = 0.001;
 /// Everything of one person that changes during a run, besides the position (which is
 /// WorldState::humans[i], for the sonar, the metrics and the trace).
 struct PersonState {
-  Vec2 velocity_mps{0.0, 0.0};     ///< Velocity over the last step, m/s.
-  Vec2 command_mps{0.0, 0.0};      ///< Reactive models: the velocity the model chose last.
-  double heading_rad = 0.0;        ///< Facing: the walking direction, held when standing.
+  Vec2 velocity_mps{0.0, 0.0};  ///< Velocity over the last step, m/s.
+  Vec2 command_mps{0.0, 0.0};   ///< Reactive models: the velocity the model chose last.
+  /// Facing: the walking direction, held when standing; followed at each decision only for
+  /// the behaviours that read it (all but regular and impassive), rad.
+  double heading_rad = 0.0;
   size_t goal = 0;                 ///< Index of the current leg in HumanSpec::path.
   int64_t path_us = 0;             ///< Scripted: time along the path; reactive: time in a wait.
   double free_m = 0.0;             ///< Distance it may still move before contacts are checked.
@@ -60,6 +62,10 @@ struct Surroundings {
   size_t self = 0;                 ///< This person's index in `people`.
   std::span<const Box> obstacles;  ///< Walls and boxes.
   int64_t t_us = 0;                ///< Now.
+  /// Optional: the social force on person i from person j (people[i], people[j] as
+  /// social_force_between takes them) at [i * people.size() + j], m/s^2, for the rows of the
+  /// social-force people; empty when the model is to compute them itself.
+  std::span<const Vec2> social_forces;
 };
 
 /// A person's mind: from its own state, its goal and its surroundings, the velocity it
