@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -73,11 +74,13 @@ Frames fil_frames(const core::Scenario& s) {
   return out;
 }
 
-// "Ping", "Wheels", ...: a frame's kind as a segment names it
+// a frame's kind as a segment names it: "ping" (a ping that heard nothing), "echo" (a ping
+// that heard an echo: the firmware converts it to a range, FirmwareCosts::ping_finish_echo_us),
+// "wheels", "arm", "state", "loop"
 const char* kind(const tm::Frame& f) {
   switch (f.type) {
     case tm::Type::kPing:
-      return "ping";
+      return f.echo_us == tm::kEchoNone ? "ping" : "echo";
     case tm::Type::kWheels:
       return "wheels";
     case tm::Type::kArm:
@@ -147,22 +150,31 @@ Residuals residuals(const core::Scenario& s, const core::AlgorithmCosts& costs, 
   return r;
 }
 
-void print(const std::string& title, const Residuals& r) {
-  std::printf("%s: %d of %d passes with the same calls\n", title.c_str(), r.matched, r.passes);
-  for (const auto& [name, v] : r.by_segment) {
-    double sum = 0;
-    for (int64_t x : v) sum += static_cast<double>(x);
-    std::printf("  %-14s n %5zu  mean %8.1f  min %6lld  max %6lld us\n", name.c_str(), v.size(),
-                sum / static_cast<double>(v.size()),
-                static_cast<long long>(*std::min_element(v.begin(), v.end())),
-                static_cast<long long>(*std::max_element(v.begin(), v.end())));
-  }
-}
-
 double mean(const std::vector<int64_t>& v) {
   double sum = 0;
   for (int64_t x : v) sum += static_cast<double>(x);
   return sum / static_cast<double>(v.size());
+}
+
+// sample standard deviation, us (0 for fewer than two)
+double spread(const std::vector<int64_t>& v) {
+  if (v.size() < 2) return 0;
+  const double m = mean(v);
+  double sum = 0;
+  for (int64_t x : v) sum += (static_cast<double>(x) - m) * (static_cast<double>(x) - m);
+  return std::sqrt(sum / static_cast<double>(v.size() - 1));
+}
+
+void print_segment(const std::string& name, const std::vector<int64_t>& v) {
+  std::printf("  %-14s n %5zu  mean %8.1f  sd %6.1f  min %6lld  max %6lld us\n", name.c_str(),
+              v.size(), mean(v), spread(v),
+              static_cast<long long>(*std::min_element(v.begin(), v.end())),
+              static_cast<long long>(*std::max_element(v.begin(), v.end())));
+}
+
+void print(const std::string& title, const Residuals& r) {
+  std::printf("%s: %d of %d passes with the same calls\n", title.c_str(), r.matched, r.passes);
+  for (const auto& [name, v] : r.by_segment) print_segment(name, v);
 }
 
 core::Scenario scenario(const char* file, uint8_t algorithm) {
@@ -172,26 +184,82 @@ core::Scenario scenario(const char* file, uint8_t algorithm) {
   return s;
 }
 
+// the FIL frames of `file` under algorithm `a`, run once per test binary
+const Frames& fil_frames_of(const char* file, uint8_t a) {
+  static std::map<std::pair<std::string, uint8_t>, Frames> cache;
+  const auto key = std::make_pair(std::string(file), a);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, fil_frames(scenario(file, a))).first;
+  return it->second;
+}
+
+// the residuals of `file` under algorithm `a` with the shipped costs
+Residuals shipped_residuals(const char* file, uint8_t a) {
+  const core::Scenario s = scenario(file, a);
+  return residuals(s, core::algorithm_costs(s.robot.algorithm, s.params()), fil_frames_of(file, a));
+}
+
 // The largest mean residual of a segment the model may leave, us: the per-call costs are
 // means over the paper's algorithms, whose own segments sit up to 33 us either side
 constexpr double kMaxMeanResidualUs = 50.0;
 
+// The largest mean residual of a ping-to-ping segment, us, for each kind of ping on its own
+// (no echo: ping_finish_us; an echo: ping_finish_echo_us). A ping runs ~70 times a
+// 16 s run and its error adds up on the native clock: 7 us too many on a silent ping and 11
+// too few on an echo left the clocks 2.3 ms apart at 16 s (docs/fil.md). The firmware's own
+// spread is a few us (which interrupts fire meanwhile), so a mean holds to 3 us.
+constexpr double kMaxPingResidualUs = 3.0;
+
+TEST(FirmwareCosts, SilentAndEchoPingFinishesAreEachChargedWithinThreeMicroseconds) {
+  // pooled over every algorithm and both scenarios, for the docs
+  std::map<std::string, std::vector<int64_t>> pooled;
+  for (const char* file : {"standing-person", "paper-s1"}) {
+    for (uint8_t a = 0; a < controller::kNumAlgorithms; ++a) {
+      const std::string title = std::string(file) + " " +
+                                controller::algorithm_name(static_cast<controller::AlgorithmId>(a));
+      SCOPED_TRACE(title);
+      const Residuals r = shipped_residuals(file, a);
+      for (const char* name : {"ping>ping", "echo>ping"}) {
+        const auto it = r.by_segment.find(name);
+        if (it == r.by_segment.end() || it->second.size() < 10) continue;
+        EXPECT_LE(std::abs(mean(it->second)), kMaxPingResidualUs) << name;
+        pooled[name].insert(pooled[name].end(), it->second.begin(), it->second.end());
+      }
+    }
+  }
+  std::printf("every algorithm, standing-person and paper-s1:\n");
+  for (const auto& [name, v] : pooled) print_segment(name, v);
+  // both kinds were measured, each on enough pings to mean something
+  ASSERT_TRUE(pooled.count("ping>ping") && pooled.count("echo>ping"));
+  EXPECT_GE(pooled.at("ping>ping").size(), 100u);
+  EXPECT_GE(pooled.at("echo>ping").size(), 100u);
+}
+
 TEST(FirmwareCosts, EverySegmentOfEveryAlgorithmIsChargedWithinFiftyMicroseconds) {
+  // each algorithm's segments pooled over both scenarios: what its mega_costs() are fitted to
+  std::map<uint8_t, std::map<std::string, std::vector<int64_t>>> pooled;
   for (const char* file : {"standing-person", "paper-s1"}) {
     for (uint8_t a = 0; a < controller::kNumAlgorithms; ++a) {
       const core::Scenario s = scenario(file, a);
       const std::string title =
           std::string(file) + " " + controller::algorithm_name(s.robot.algorithm);
       SCOPED_TRACE(title);
-      const Residuals r =
-          residuals(s, core::algorithm_costs(s.robot.algorithm, s.params()), fil_frames(s));
+      const Residuals r = shipped_residuals(file, a);
       print(title, r);  // the measurement itself, for docs/timing.md
+      for (const auto& [name, v] : r.by_segment) {
+        pooled[a][name].insert(pooled[a][name].end(), v.begin(), v.end());
+      }
       EXPECT_GE(r.matched, r.passes * 9 / 10);
       for (const auto& [name, v] : r.by_segment) {
         if (v.size() < 10) continue;
         EXPECT_LE(std::abs(mean(v)), kMaxMeanResidualUs) << name;
       }
     }
+  }
+  for (const auto& [a, segments] : pooled) {
+    std::printf("%s, standing-person and paper-s1:\n",
+                controller::algorithm_name(static_cast<controller::AlgorithmId>(a)));
+    for (const auto& [name, v] : segments) print_segment(name, v);
   }
 }
 
@@ -201,10 +269,19 @@ TEST(FirmwareCosts, WithoutAlgorithmCostsTheDecisionIsMissingNatively) {
   for (const char* name : {"ssm", "potential-field"}) {
     const core::Scenario s =
         scenario("paper-s1", static_cast<uint8_t>(test_support::algorithm_named(name)));
-    const Residuals r = residuals(s, core::AlgorithmCosts{}, fil_frames(s));
+    const Residuals r =
+        residuals(s, core::AlgorithmCosts{},
+                  fil_frames_of("paper-s1", static_cast<uint8_t>(s.robot.algorithm)));
     SCOPED_TRACE(name);
-    ASSERT_TRUE(r.by_segment.count("ping>wheels"));
-    EXPECT_GT(mean(r.by_segment.at("ping>wheels")), 200.0);
+    // the sweep's last ping heard nothing ("ping") or an echo ("echo")
+    std::vector<int64_t> decide;
+    for (const char* segment : {"ping>wheels", "echo>wheels"}) {
+      const auto it = r.by_segment.find(segment);
+      if (it != r.by_segment.end())
+        decide.insert(decide.end(), it->second.begin(), it->second.end());
+    }
+    ASSERT_FALSE(decide.empty());
+    EXPECT_GT(mean(decide), 200.0);
   }
 }
 

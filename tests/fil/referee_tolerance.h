@@ -56,10 +56,11 @@ inline const char* known_disagreement(controller::AlgorithmId id, bool noisy,
                                       [[maybe_unused]] std::string_view scenario) {
   const std::string_view name = controller::algorithm_name(id);
   // not a threshold or a tie (docs/fil.md, "Why nearest-first disagrees with noise"): the
-  // native model charges a silent ping about 7 us more than the firmware spends and an
-  // echo about 11 us less, so by 16 s the two clocks are 2.3 ms apart, and sensor 0 pings
-  // just after a person enters its cone natively (489 mm) and just before in FIL (nothing)
-  if (name == "nearest-first" && noisy) return "nearest-first with noise: 2.3 ms clock drift";
+  // native clock drifted against the firmware's (ping finishes 7 us too long silent, 11 us
+  // too short with an echo: 2.3 ms at 16 s). With the ping finishes recalibrated (232 / 274
+  // us) events 0-11 agree, and events 12 and 13 are still a sweep (229-240 ms) apart
+  if (name == "nearest-first" && noisy)
+    return "nearest-first with noise: events 12-13 a sweep apart";
   return nullptr;
 }
 

@@ -26,6 +26,7 @@ uint32_t NativeBoard::ping_echo_us(uint8_t sensor) {
   if (down_) return 0;
   world_.set_reading(sensor, p.range_m);
   advance(p.range_m ? costs_.ping_finish_echo_us : costs_.ping_finish_us);
+  if (p.range_m && algorithm_.echo_us > 0) advance(algorithm_.echo_us);
   if (down_) return 0;
   // a new sweep's decision is still to come; what the algorithm reads decides whether it
   // computes one (AlgorithmCosts::decide_within_mm)

@@ -23,7 +23,10 @@ namespace controller {
 /// it moves; a report_state right after the sweep means potential-field made no new
 /// command, and its arm direction is in that charge too).
 struct AlgorithmCosts {
-  uint32_t pass_start_us = 0;     ///< From loop()'s start to its first call.
+  uint32_t pass_start_us = 0;  ///< From loop()'s start to its first call.
+  /// After each ping that heard an echo, before the next call: the algorithm's own use of
+  /// the reading beyond the range conversion (FirmwareCosts::ping_finish_echo_us).
+  uint32_t echo_us = 0;
   uint32_t decide_wheels_us = 0;  ///< Last ping to a set_wheels.
   uint32_t decide_arm_us = 0;     ///< Last ping to a set_arm.
   uint32_t decide_state_us = 0;   ///< Last ping to a report_state.

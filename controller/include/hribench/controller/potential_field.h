@@ -55,9 +55,15 @@ class PotentialField final : public Algorithm {
   /// with no reading inside influence_mm.
   static AlgorithmCosts mega_costs(const ParamValues& params) {
     AlgorithmCosts c;
+    // fitted against FirmwareCosts' ping finishes of 232 / 274 us (fil_costs_test,
+    // standing-person and paper-s1; mean left, spread): after an echo 130 pings, -0.3 us,
+    // sd 6 us (11 us more than the other algorithms' echo: its reading against the
+    // influence distance); ping to set_wheels 89 passes, +0.6 us, sd 20 us; ping to
+    // report_state 48 passes, +4.4 us, sd 25 us
+    c.echo_us = 11;
     c.decide_wheels_us = 610;
     c.decide_arm_us = 670;
-    c.decide_state_us = 670;
+    c.decide_state_us = 698;
     c.then_us = 65;
     const uint8_t influence = static_cast<uint8_t>(PotentialFieldParam::kInfluenceMm);
     if (influence < params.count) {

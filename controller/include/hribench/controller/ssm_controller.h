@@ -90,9 +90,13 @@ class SpeedSeparation final : public Algorithm {
   static AlgorithmCosts mega_costs(const ParamValues& /*params*/) {
     AlgorithmCosts c;
     c.pass_start_us = 25;
-    c.decide_wheels_us = 270;
-    c.decide_arm_us = 270;
-    c.decide_state_us = 236;
+    // fitted against FirmwareCosts' ping finishes of 232 / 274 us (fil_costs_test,
+    // standing-person and paper-s1; mean left, spread of the passes): ping to set_wheels
+    // 76 passes, -0.2 us, sd 19 us; ping to report_state 60 passes, +0.2 us, sd 29 us
+    // (whether the pass works out a flee direction)
+    c.decide_wheels_us = 275;
+    c.decide_arm_us = 275;
+    c.decide_state_us = 255;
     c.pass_end_us = 21;
     return c;
   }

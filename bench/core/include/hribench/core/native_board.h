@@ -26,16 +26,24 @@ namespace hribench::core {
 /// charges them to simulated time so native and firmware runs keep the same loop period
 /// and the same instants of actuation. All in us.
 struct FirmwareCosts {
-  int64_t ping_setup_us = 25;         ///< From the call to the trigger's rising edge.
-  int64_t ping_finish_us = 238;       ///< From the echo's fall to the return: no echo.
-  int64_t ping_finish_echo_us = 263;  ///< The same with an echo (range conversion).
-  int64_t wheels_setup_us = 95;       ///< set_wheels: up to the direction-pin write.
-  int64_t wheels_us = 236;            ///< set_wheels: after it (the Wheels frame).
-  int64_t arm_setup_us = 43;          ///< set_arm: up to the new pulse widths.
-  int64_t arm_us = 218;               ///< set_arm: after them (the Arm frame).
-  int64_t state_setup_us = 20;        ///< report_state: before the State frame.
-  int64_t state_us = 215;             ///< report_state: the State frame.
-  int64_t loop_us = 190;              ///< Between two loop() passes: the Loop frame.
+  int64_t ping_setup_us = 25;  ///< From the call to the trigger's rising edge.
+  /// From the echo's fall to the return: no echo. Measured on the ping-to-ping segments
+  /// after a silent ping (tests/fil/fil_costs_test.cpp, every algorithm on standing-person
+  /// and paper-s1, 2,013 pings): FIL 6.4 us shorter than the 238 charged before (each
+  /// algorithm's mean 5.4 - 7.4 us); with 232 the mean left is -0.4 us, sd 3.6 us.
+  int64_t ping_finish_us = 232;
+  /// The same after an echo (the range conversion). Measured the same way, 491 pings: FIL
+  /// 10.6 us longer than the 263 charged before (each threshold algorithm's and ssm's mean
+  /// 8.7 - 12.0 us; potential-field's 11 us more are its own, AlgorithmCosts::echo_us); with
+  /// 274 the mean left is -0.5 us, sd 4.8 us.
+  int64_t ping_finish_echo_us = 274;
+  int64_t wheels_setup_us = 95;  ///< set_wheels: up to the direction-pin write.
+  int64_t wheels_us = 236;       ///< set_wheels: after it (the Wheels frame).
+  int64_t arm_setup_us = 43;     ///< set_arm: up to the new pulse widths.
+  int64_t arm_us = 218;          ///< set_arm: after them (the Arm frame).
+  int64_t state_setup_us = 20;   ///< report_state: before the State frame.
+  int64_t state_us = 215;        ///< report_state: the State frame.
+  int64_t loop_us = 190;         ///< Between two loop() passes: the Loop frame.
   /// Servo frame, us: Timer1 at 50 Hz, started with the run LED (world t = 0), so frames
   /// start at whole multiples of it. Default: the firmware's, controller::kServoFrameUs.
   int64_t servo_frame_us = controller::kServoFrameUs;
