@@ -9,6 +9,10 @@ hribench_test(trace_test trace_test.cpp)
 hribench_test(run_dir_reader_test run_dir_reader_test.cpp)
 hribench_test(hostile_input_test hostile_input_test.cpp)
 hribench_test(people_run_test people_run_test.cpp)
+hribench_test(people_step_fidelity_test people_step_fidelity_test.cpp SLOW_CASES
+  "PeopleStepFidelity.TwoHundredRandomReactiveScenarios")
+# the crowd it shares with the people benchmark
+target_include_directories(people_step_fidelity_test PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 hribench_test(social_metrics_test social_metrics_test.cpp)
 hribench_test(ssm_test ssm_test.cpp)
 hribench_test(new_algorithms_test new_algorithms_test.cpp)

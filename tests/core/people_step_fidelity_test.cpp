@@ -7,97 +7,29 @@
 // scenarios under every algorithm, both steps give the same pings, loops, actuator
 // commands at the same microseconds and missed pings; the least clearances agree within
 // 1 mm, the timed metrics within 2 ms and every person's mean speed within 1 mm/s.
-#include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "core/step_fidelity.h"
+#include "crowd_scenario.h"
 #include "hribench/core/runner.h"
 
 namespace hribench::core {
 namespace {
 
-RunOutput run_as(Scenario s, StepMode mode) {
-  s.step_mode = mode;
-  return run_native(s, false);
-}
-
-// Adds a failure naming `what` for each way the adaptive run left the reference.
-void expect_faithful(const RunOutput& ref, const RunOutput& fast, const std::string& what) {
-  SCOPED_TRACE(what);
-  const Summary &a = ref.summary, &b = fast.summary;
-  EXPECT_EQ(a.pings, b.pings);
-  EXPECT_EQ(a.loops, b.loops);
-  ASSERT_EQ(ref.events.size(), fast.events.size());
-  for (size_t i = 0; i < ref.events.size(); ++i) {
-    const ActuatorEvent &x = ref.events[i], &y = fast.events[i];
-    EXPECT_EQ(x.t_us, y.t_us) << "event " << i;
-    EXPECT_EQ(x.kind, y.kind) << "event " << i;
-    EXPECT_EQ(x.arm, y.arm) << "event " << i;
-    EXPECT_EQ(0, std::memcmp(x.drive, y.drive, sizeof x.drive)) << "event " << i;
-  }
-  ASSERT_EQ(ref.missed_pings.size(), fast.missed_pings.size());
-  for (size_t i = 0; i < ref.missed_pings.size(); ++i) {
-    EXPECT_EQ(ref.missed_pings[i].t_us, fast.missed_pings[i].t_us);
-    EXPECT_EQ(ref.missed_pings[i].sensor, fast.missed_pings[i].sensor);
-  }
-  EXPECT_NEAR(a.min_clearance_m, b.min_clearance_m, 1e-3);
-  EXPECT_NEAR(a.min_arm_clearance_m, b.min_arm_clearance_m, 1e-3);
-  EXPECT_EQ(a.contacts, b.contacts);
-  EXPECT_NEAR(a.contact_time_s, b.contact_time_s, 2e-3);
-  EXPECT_EQ(a.intrusions, b.intrusions);
-  EXPECT_NEAR(a.time_unsafe_s, b.time_unsafe_s, 2e-3);
-  EXPECT_NEAR(a.ssm_violation_time_s, b.ssm_violation_time_s, 2e-3);
-  EXPECT_NEAR(a.min_ssm_margin_m, b.min_ssm_margin_m, 1e-3);
-  EXPECT_EQ(a.min_time_to_collision_s.has_value(), b.min_time_to_collision_s.has_value());
-  if (a.min_time_to_collision_s && b.min_time_to_collision_s) {
-    EXPECT_NEAR(*a.min_time_to_collision_s, *b.min_time_to_collision_s,
-                std::max(2e-3, 1e-3 * *a.min_time_to_collision_s));
-  }
-  EXPECT_NEAR(a.path_length_m, b.path_length_m, 1e-3);
-  ASSERT_EQ(a.avg_speed_mps.size(), b.avg_speed_mps.size());
-  for (size_t h = 0; h < a.avg_speed_mps.size(); ++h) {
-    EXPECT_NEAR(a.avg_speed_mps[h], b.avg_speed_mps[h], 1e-3) << "person " << h;
-  }
-}
-
-// n people walking back and forth across a 10 m x 6 m room in lanes through the robot,
-// neighbours opposite ways (benchmarks/people_benchmark.cpp's crowd).
-Scenario crowd(int n, sim::HumanModelKind model, controller::AlgorithmId algorithm) {
-  Scenario s;
-  s.name = "crowd";
-  s.duration_s = 60.0;
-  s.robot.algorithm = algorithm;
-  for (int i = 0; i < n; ++i) {
-    sim::HumanSpec h;
-    const double y = -2.5 + 5.0 * (i + 0.5) / n, x = i % 2 == 0 ? -4.5 : 4.5;
-    h.start = {x, y};
-    h.model = model;
-    h.desired_speed_mps = model == sim::HumanModelKind::kOrca ? 1.0 : 1.2;
-    sim::Leg there, back;
-    there.target = {-x, y};
-    back.target = {x, y};
-    for (int k = 0; k < 4; ++k) {
-      h.path.push_back(there);
-      h.path.push_back(back);
-    }
-    s.humans.push_back(h);
-  }
-  s.obstacles.push_back({{-6.0, 3.0}, {6.0, 3.2}});
-  s.obstacles.push_back({{-6.0, -3.2}, {6.0, -3.0}});
-  return s;
-}
+using step_fidelity::expect_faithful;
+using step_fidelity::run_as;
 
 TEST(PeopleStepFidelity, CrowdsThroughTheMovingRobot) {
   for (const auto model : {sim::HumanModelKind::kSocialForce, sim::HumanModelKind::kOrca}) {
     for (const auto id :
          {controller::AlgorithmId::kBaseFirst, controller::AlgorithmId::kArmFirst}) {
       for (const int n : {1, 6}) {
-        const Scenario s = crowd(n, model, id);
+        const Scenario s = crowd_scenario(n, model, false, id);
         expect_faithful(run_as(s, StepMode::kReference), run_as(s, StepMode::kAdaptive),
                         std::to_string(n) +
                             (model == sim::HumanModelKind::kOrca ? " orca " : " sf ") +

@@ -5,7 +5,6 @@
 // least time to collision within 2 ms or 0.1 %.
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -13,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/step_fidelity.h"
 #include "hribench/core/robot_params.h"
 #include "hribench/core/runner.h"
 #include "hribench/core/scenario_yaml.h"
@@ -24,59 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-RunOutput run_as(Scenario s, StepMode mode, bool trace = false) {
-  s.step_mode = mode;
-  return run_native(s, trace);
-}
-
-// How far the adaptive step's least time to collision may be from the reference's: 2 ms,
-// or 0.1 % of it when larger. A long step while a wheel spins up measures the closing
-// speed over up to 10 ms where the reference measures it over its last 1 ms (a few ms at
-// a time to collision of 8 s); at rest the two agree to rounding.
-double ttc_tolerance_s(double ttc_s) {
-  return std::max(2e-3, 1e-3 * ttc_s);
-}
-
-// Adds a failure naming `what` for each way the adaptive run left the reference.
-void expect_faithful(const RunOutput& ref, const RunOutput& fast, const std::string& what) {
-  SCOPED_TRACE(what);
-  const Summary &a = ref.summary, &b = fast.summary;
-  EXPECT_EQ(a.pings, b.pings);
-  EXPECT_EQ(a.loops, b.loops);
-  ASSERT_EQ(ref.events.size(), fast.events.size());
-  for (size_t i = 0; i < ref.events.size(); ++i) {
-    const ActuatorEvent &x = ref.events[i], &y = fast.events[i];
-    EXPECT_EQ(x.t_us, y.t_us) << "event " << i;
-    EXPECT_EQ(x.kind, y.kind) << "event " << i;
-    EXPECT_EQ(x.arm, y.arm) << "event " << i;
-    EXPECT_EQ(0, std::memcmp(x.drive, y.drive, sizeof x.drive)) << "event " << i;
-  }
-  ASSERT_EQ(ref.missed_pings.size(), fast.missed_pings.size());
-  for (size_t i = 0; i < ref.missed_pings.size(); ++i) {
-    EXPECT_EQ(ref.missed_pings[i].t_us, fast.missed_pings[i].t_us);
-    EXPECT_EQ(ref.missed_pings[i].sensor, fast.missed_pings[i].sensor);
-    EXPECT_EQ(ref.missed_pings[i].reported_range_m, fast.missed_pings[i].reported_range_m);
-  }
-  EXPECT_NEAR(a.min_clearance_m, b.min_clearance_m, 1e-3);
-  EXPECT_NEAR(a.min_arm_clearance_m, b.min_arm_clearance_m, 1e-3);
-  EXPECT_EQ(a.contacts, b.contacts);
-  EXPECT_NEAR(a.contact_time_s, b.contact_time_s, 2e-3);
-  EXPECT_EQ(a.first_contact_s.has_value(), b.first_contact_s.has_value());
-  if (a.first_contact_s && b.first_contact_s) {
-    EXPECT_NEAR(*a.first_contact_s, *b.first_contact_s, 2e-3);
-  }
-  EXPECT_EQ(a.intrusions, b.intrusions);
-  EXPECT_NEAR(a.time_unsafe_s, b.time_unsafe_s, 2e-3);
-  EXPECT_NEAR(a.ssm_violation_time_s, b.ssm_violation_time_s, 2e-3);
-  EXPECT_NEAR(a.min_ssm_margin_m, b.min_ssm_margin_m, 1e-3);
-  // the least time to collision: the reference samples it at its 1 ms step ends, a long
-  // step finds its minimum between its ends (the closed form of a straight approach)
-  EXPECT_EQ(a.min_time_to_collision_s.has_value(), b.min_time_to_collision_s.has_value());
-  if (a.min_time_to_collision_s && b.min_time_to_collision_s) {
-    EXPECT_NEAR(*a.min_time_to_collision_s, *b.min_time_to_collision_s,
-                ttc_tolerance_s(*a.min_time_to_collision_s));
-  }
-}
+using step_fidelity::expect_faithful;
+using step_fidelity::run_as;
 
 std::vector<fs::path> all_shipped() {
   std::vector<fs::path> out;
