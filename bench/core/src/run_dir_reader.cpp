@@ -64,4 +64,27 @@ std::vector<EventRow> read_events_csv(const std::filesystem::path& path) {
   return events;
 }
 
+RunDirFiles read_run_dir(const std::filesystem::path& dir) {
+  if (!std::filesystem::is_directory(dir)) {
+    throw RunDirError(
+        dir.string(), 0, 0,
+        std::filesystem::exists(dir) ? "not a run directory" : "no such run directory");
+  }
+  RunDirFiles files;
+  files.summary = read_summary_json(dir / "summary.json");
+  const std::filesystem::path trace_path = dir / "trace.csv";
+  // an untraced run writes no trace.csv; say so rather than only that a file is missing
+  if (!std::filesystem::exists(trace_path)) {
+    throw RunDirError(trace_path.string(), 0, 0,
+                      "cannot be read (is this a run directory of a traced run?)");
+  }
+  files.trace = read_trace_csv(trace_path);
+  const auto duration = files.summary.find("duration_s");
+  if (duration != files.summary.end() && duration->is_number()) {
+    check_trace_reaches_end(files.trace, trace_path.string(), duration->get<double>());
+  }
+  files.events = read_events_csv(dir / "events.csv");
+  return files;
+}
+
 }  // namespace hribench::core

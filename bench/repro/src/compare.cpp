@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 
 #include "compare_panels.h"
-#include "hribench/core/csv.h"
 #include "hribench/core/trace.h"
 #include "hribench/io/files.h"
 
@@ -241,34 +240,23 @@ std::string events_csv(const std::vector<CompareRun>& runs,
 }  // namespace
 
 CompareRun read_compare_run(const std::filesystem::path& dir, const std::string& label) {
-  if (!std::filesystem::is_directory(dir)) {
-    throw core::RunDirError(
-        dir.string(), 0, 0,
-        std::filesystem::exists(dir) ? "not a run directory" : "no such run directory");
-  }
+  core::RunDirFiles files = core::read_run_dir(dir);
   CompareRun run;
   run.dir = dir;
   run.label = label;
-  const std::filesystem::path summary_path = dir / "summary.json";
-  run.summary = core::read_summary_json(summary_path);
+  run.summary = std::move(files.summary);
   for (const char* key : {"scenario", "algorithm"}) {
     if (summary_string(run.summary, key).empty()) {
-      throw core::RunDirError(summary_path.string(), 0, 0,
+      throw core::RunDirError((dir / "summary.json").string(), 0, 0,
                               fmt::format("no \"{}\" (a string) in it", key));
     }
   }
-  const std::filesystem::path trace_path = dir / "trace.csv";
-  if (!std::filesystem::exists(trace_path)) {
-    throw core::RunDirError(trace_path.string(), 0, 0,
-                            "cannot be read (is this a run directory of a traced run?)");
-  }
-  run.figure.trace = core::read_trace_csv(trace_path);
-  core::check_trace_reaches_end(run.figure.trace, trace_path.string(),
-                                summary_number(run.summary, "duration_s"));
+  run.figure.trace = std::move(files.trace);
   if (run.figure.trace.size() < 2) {
-    throw core::RunDirError(trace_path.string(), 0, 0, "the figures need two rows or more");
+    throw core::RunDirError((dir / "trace.csv").string(), 0, 0,
+                            "the figures need two rows or more");
   }
-  run.events = core::read_events_csv(dir / "events.csv");
+  run.events = std::move(files.events);
 
   FigureRun& f = run.figure;
   f.scenario = summary_string(run.summary, "scenario");

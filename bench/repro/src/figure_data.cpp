@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hribench/controller/platform.h"
-#include "hribench/core/csv.h"
+#include "hribench/core/run_dir_reader.h"
 #include "hribench/io/files.h"
 #include "run_view.h"
 
@@ -60,50 +60,23 @@ std::string step_rows(const std::string& body, const TraceView& v, const std::ve
   return out;
 }
 
-// 1-based line and column of byte `offset` of `text`.
-std::pair<int, int> line_column(const std::string& text, size_t offset) {
-  int line = 1, column = 1;
-  for (size_t i = 0; i < std::min(offset, text.size()); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
-// The summary.json values the figures use; returns its duration_s (NaN when it has none),
-// which the trace must reach. A summary.json is not a table, but its errors take the same
-// "FILE:LINE:COL: MESSAGE" form, so they are raised as core::CsvError.
-double read_summary(const std::filesystem::path& path, FigureRun& run) {
-  const std::string source = path.string();
-  const std::optional<std::string> text = io::read_file(path);
-  if (!text) throw core::CsvError(source, 0, 0, "cannot read the file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(*text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const auto [line, column] = line_column(*text, e.byte > 0 ? e.byte - 1 : 0);
-    throw core::CsvError(source, line, column, "not valid JSON");
-  }
+// The summary.json values the figures use (each required, of its type; a recording without
+// a track leaves min_clearance_m and contacts null), into `run`.
+void take_summary(const nlohmann::ordered_json& j, const std::string& source, FigureRun& run) {
   auto field = [&](const char* key, auto& value) {
-    const auto it = j.is_object() ? j.find(key) : j.end();
-    if (it == j.end()) throw core::CsvError(source, 0, 0, fmt::format("no key \"{}\"", key));
+    const auto it = j.find(key);
+    if (it == j.end()) throw core::RunDirError(source, 0, 0, fmt::format("no key \"{}\"", key));
     try {
       it->get_to(value);
-    } catch (const nlohmann::json::exception&) {
-      throw core::CsvError(source, 0, 0, fmt::format("key \"{}\" has the wrong type", key));
+    } catch (const nlohmann::ordered_json::exception&) {
+      throw core::RunDirError(source, 0, 0, fmt::format("key \"{}\" has the wrong type", key));
     }
   };
   field("scenario", run.scenario);
   field("algorithm", run.algorithm);
   field("safe_distance_m", run.safe_distance_m);
-  // a recording without a track cannot know these: null
-  const bool unknown = j.is_object() && j.contains("min_clearance_m") &&
-                       j["min_clearance_m"].is_null() && j.contains("contacts") &&
-                       j["contacts"].is_null();
+  const bool unknown = j.contains("min_clearance_m") && j["min_clearance_m"].is_null() &&
+                       j.contains("contacts") && j["contacts"].is_null();
   if (unknown) {
     run.min_clearance_m = std::numeric_limits<double>::quiet_NaN();
     run.contacts = 0;
@@ -111,10 +84,7 @@ double read_summary(const std::filesystem::path& path, FigureRun& run) {
     field("min_clearance_m", run.min_clearance_m);
     field("contacts", run.contacts);
   }
-  if (j.is_object() && j.contains("pose")) field("pose", run.pose);
-  const auto duration = j.is_object() ? j.find("duration_s") : j.end();
-  return duration != j.end() && duration->is_number() ? duration->get<double>()
-                                                      : std::numeric_limits<double>::quiet_NaN();
+  if (j.contains("pose")) field("pose", run.pose);
 }
 
 }  // namespace
@@ -136,19 +106,17 @@ FigureRun figure_run(const core::RunOutput& run) {
 }
 
 FigureRun read_figure_run(const std::filesystem::path& run_dir) {
+  core::RunDirFiles files = core::read_run_dir(run_dir);
   FigureRun f;
-  const std::filesystem::path trace = run_dir / "trace.csv";
-  f.trace = core::read_trace_csv(trace);
-  core::check_trace_reaches_end(f.trace, trace.string(), read_summary(run_dir / "summary.json", f));
+  take_summary(files.summary, (run_dir / "summary.json").string(), f);
+  f.trace = std::move(files.trace);
   // a recording without a track leaves every person field empty
   f.people_known = std::any_of(f.trace.begin(), f.trace.end(), [](const core::TraceRow& r) {
     return std::any_of(r.people_m.begin(), r.people_m.end(),
                        [](const sim::Vec2& h) { return !std::isnan(h.x()); });
   });
   // events.csv prints times to the microsecond, which is what a run keeps
-  const core::CsvTable events = core::read_csv_file((run_dir / "events.csv").string());
-  const size_t t = events.require("t_s");
-  if (!events.rows.empty()) f.first_reaction_us = std::llround(events.number(0, t) * 1e6);
+  if (!files.events.empty()) f.first_reaction_us = std::llround(files.events.front().t_s * 1e6);
   return f;
 }
 

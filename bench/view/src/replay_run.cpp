@@ -60,17 +60,11 @@ std::string read_text(const std::filesystem::path& path) {
   return *text;
 }
 
-/// trace.csv, read by the one reader (core::read_trace_csv), as one encoded column per
-/// name, refused when it ends before the run (summary.json's duration_s). Sets the number of
-/// people and the first row-to-row period, s (0 with one row).
-json load_trace(const std::filesystem::path& path, const json& summary, int* num_people,
-                double* period_s) {
-  const std::vector<core::TraceRow> rows = core::read_trace_csv(path);
+/// The rows of trace.csv (read and checked by core::read_run_dir) as one encoded column per
+/// name. Sets the number of people and the first row-to-row period, s (0 with one row).
+json encode_trace(const std::vector<core::TraceRow>& rows, const std::filesystem::path& path,
+                  int* num_people, double* period_s) {
   if (rows.empty()) throw core::CsvError(path.string(), 0, 0, "the trace has no rows");
-  const auto duration = summary.find("duration_s");
-  if (duration != summary.end() && duration->is_number()) {
-    core::check_trace_reaches_end(rows, path.string(), duration->get<double>());
-  }
   *num_people = static_cast<int>(rows.front().people_m.size());
   if (*num_people == 0) {
     throw core::CsvError(path.string(), 1, 0, "no person in the trace (columns h1_x_m, h1_y_m)");
@@ -85,19 +79,13 @@ json load_trace(const std::filesystem::path& path, const json& summary, int* num
   return trace;
 }
 
-/// events.csv as [{t_s, actuator, command}], read by core::read_events_csv.
-json load_events(const std::filesystem::path& path) {
+/// events.csv's rows as [{t_s, actuator, command}].
+json encode_events(const std::vector<core::EventRow>& rows) {
   json events = json::array();
-  for (const core::EventRow& e : core::read_events_csv(path)) {
+  for (const core::EventRow& e : rows) {
     events.push_back({{"t_s", e.t_s}, {"actuator", e.actuator}, {"command", e.command}});
   }
   return events;
-}
-
-/// summary.json, read by core::read_summary_json (a syntax error names its line and
-/// column), with its keys sorted as the page has always held them.
-json load_summary(const std::filesystem::path& path) {
-  return json(core::read_summary_json(path));
 }
 
 std::string summary_text(const json& summary, const char* key) {
@@ -179,14 +167,13 @@ json load_missed_pings(const std::filesystem::path& path) {
 }  // namespace
 
 json load_replay_run(const std::filesystem::path& dir, const core::Scenario* scenario) {
-  if (!std::filesystem::is_directory(dir)) {
-    throw ViewError(dir.string(), 0, 0, "not a run directory");
-  }
-  const json summary = load_summary(dir / "summary.json");
+  core::RunDirFiles files = core::read_run_dir(dir);
+  // the page has always held summary.json's keys sorted
+  const json summary(files.summary);
   int num_people = 0;
   double period_s = 0.0;
-  json trace = load_trace(dir / "trace.csv", summary, &num_people, &period_s);
-  json events = load_events(dir / "events.csv");
+  json trace = encode_trace(files.trace, dir / "trace.csv", &num_people, &period_s);
+  json events = encode_events(files.events);
   json missed_pings = load_missed_pings(dir / "missed_pings.csv");
   const std::string name = summary_text(summary, "scenario");
   if (scenario) {

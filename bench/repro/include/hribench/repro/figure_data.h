@@ -53,11 +53,12 @@ struct FigureRun {
 /// traced).
 FigureRun figure_run(const core::RunOutput& run);
 
-/// The figures' view of a run directory: DIR/trace.csv (core::read_trace_csv),
+/// The figures' view of a run directory, read by core::read_run_dir: DIR/trace.csv,
 /// DIR/summary.json (scenario, algorithm, safe_distance_m, min_clearance_m and contacts,
 /// which a recording without a track leaves null, and a recording's pose) and
-/// DIR/events.csv (the first row's t_s). Throws core::CsvError, "FILE:LINE:COL: ...", for a
-/// file that is missing or cannot be read as such.
+/// DIR/events.csv (the first row's t_s). Throws core::InputError, "FILE[:LINE:COL]: ...",
+/// for a file that is missing or cannot be read as such, a trace cut short of the run, or a
+/// summary.json without one of those keys.
 FigureRun read_figure_run(const std::filesystem::path& run_dir);
 
 /// The data files of one run's figures, written beside its trace.csv.

@@ -34,9 +34,10 @@ class ViewError : public core::InputError {
 /// distance is summary.json's. Sensor bearings and wheel directions are the platform tables
 /// (controller/platform.h, sim/kinematics.h) either way.
 ///
-/// Throws core::CsvError for a malformed CSV, core::RunDirError for a missing or malformed
-/// summary.json or events.csv (read by core/run_dir_reader.h), and ViewError for a missing
-/// directory or a scenario that does not fit the run (other people, other name).
+/// The run directory is read by core::read_run_dir (core/run_dir_reader.h). Throws
+/// core::CsvError for a malformed CSV or a trace cut short of the run, core::RunDirError for a
+/// missing directory or a missing or malformed summary.json, trace.csv or events.csv, and
+/// ViewError for a scenario that does not fit the run (other people, other name).
 nlohmann::json load_replay_run(const std::filesystem::path& dir, const core::Scenario* scenario);
 
 /// The page for `runs` (each from load_replay_run), side by side in the given order.
