@@ -22,6 +22,7 @@
 #include "hribench/io/files.h"
 #include "hribench/search/cem.h"
 #include "hribench/sweep/results.h"
+#include "hribench/sweep/resume_dir.h"
 #include "hribench/sweep/stats.h"
 
 namespace hribench::search {
@@ -385,41 +386,20 @@ SearchOutcome run_search(const Search& search, const SearchOptions& options) {
   out.total_runs = total_runs(search);
   const std::filesystem::path& dir = options.out_dir;
   const std::filesystem::path runs = dir / "runs.csv";
-  const std::filesystem::path expanded = dir / "search.expanded.yaml";
-  const std::string expanded_text = search_expanded_yaml(search);
 
   // an existing DIR must hold this very search; its finished rows are kept
   std::map<size_t, KnownRow> known;
-  bool fresh = true;
-  if (std::filesystem::exists(expanded)) {
-    if (io::read_file(expanded) != expanded_text) {
-      throw sweep::ResultsError(expanded.string(), 0,
-                                "this directory holds another search or hribench version; "
-                                "choose another --out, or delete the directory to start over");
-    }
-    if (std::filesystem::exists(runs)) {
-      const std::string text = io::read_file(runs).value_or("");
-      size_t good = 0;
-      bool torn = false;
-      known = parse_runs(text, runs.string(), search, &good, &torn);
-      if (good > 0) {
-        fresh = false;
-        if (torn) {
-          std::filesystem::resize_file(runs, good);
-          out.torn_row_dropped = true;
-        }
-      }
-    }
-  } else if (std::filesystem::exists(runs)) {
-    throw sweep::ResultsError(runs.string(), 0,
-                              "a runs.csv without search.expanded.yaml beside it: not a search "
-                              "directory this command wrote; choose another --out");
-  }
-  std::filesystem::create_directories(dir);
-  if (!std::filesystem::exists(expanded)) {
-    io::write_file_atomic(expanded, expanded_text, io::Durability::kSynced);
-  }
-  if (fresh) io::write_file_atomic(runs, header_line(search), io::Durability::kSynced);
+  const sweep::ResumeDir resume{
+      dir,        "search.expanded.yaml", search_expanded_yaml(search),
+      "runs.csv", header_line(search),    "another search or hribench version",
+      "search"};
+  out.torn_row_dropped = sweep::open_resume_dir(resume, [&](const std::filesystem::path& path) {
+    const std::string text = io::read_file(path).value_or("");
+    sweep::RowsFileState found;
+    // a file without a whole header holds no rows either
+    known = parse_runs(text, path.string(), search, &found.good_bytes, &found.torn_tail);
+    return found;
+  });
 
   io::AppendFile file(runs);  // synced and closed also when a run throws
   const auto start = Clock::now();

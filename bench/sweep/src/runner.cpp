@@ -16,6 +16,7 @@
 #include "hribench/io/append_file.h"
 #include "hribench/io/files.h"
 #include "hribench/sweep/report.h"
+#include "hribench/sweep/resume_dir.h"
 
 namespace hribench::sweep {
 namespace {
@@ -141,51 +142,30 @@ SweepOutcome run_sweep(const Sweep& sweep, const std::vector<Replicate>& replica
   outcome.jobs = resolve_jobs(options.jobs);
   const std::filesystem::path& dir = options.out_dir;
   const std::filesystem::path results = dir / "results.csv";
-  const std::filesystem::path expanded = dir / "sweep.expanded.yaml";
-  const std::string expanded_text = sweep_expanded_yaml(sweep, options.shard);
   const std::vector<size_t> ids = shard_runs(sweep, options.shard);
   outcome.shard_runs = ids.size();
 
   // an existing DIR must hold this very sweep and shard; its finished rows are kept
   std::vector<ResultRow> rows;
-  bool fresh = true;
-  if (std::filesystem::exists(expanded)) {
-    if (io::read_file(expanded) != expanded_text) {
-      throw ResultsError(expanded.string(), 0,
-                         "this directory holds another sweep, shard or hribench version; "
-                         "choose another --out, or delete the directory to start over");
-    }
-    if (std::filesystem::exists(results)) {
-      ResultsFile found = read_results_file(results, sweep, /*allow_torn_tail=*/true);
-      const size_t first = ids.empty() ? 0 : ids.front();
-      const size_t end = ids.empty() ? 0 : ids.back() + 1;
-      for (const auto& r : found.rows) {
-        if (r.run_id < first || r.run_id >= end) {
-          throw ResultsError(results.string(), 0,
-                             fmt::format("run {} is not in shard {}/{}", r.run_id,
-                                         options.shard.index, options.shard.count));
-        }
-      }
-      if (found.good_bytes == 0) {
-        fresh = true;  // not even a whole header: start the file again
-      } else {
-        fresh = false;
-        if (found.torn_tail) {
-          std::filesystem::resize_file(results, found.good_bytes);
-          outcome.torn_row_dropped = true;
-        }
-        rows = std::move(found.rows);
+  const ResumeDir resume{
+      dir,           "sweep.expanded.yaml",       sweep_expanded_yaml(sweep, options.shard),
+      "results.csv", results_csv_text(sweep, {}), "another sweep, shard or hribench version",
+      "sweep"};
+  outcome.torn_row_dropped = open_resume_dir(resume, [&](const std::filesystem::path& results) {
+    ResultsFile found = read_results_file(results, sweep, /*allow_torn_tail=*/true);
+    const size_t first = ids.empty() ? 0 : ids.front();
+    const size_t end = ids.empty() ? 0 : ids.back() + 1;
+    for (const auto& r : found.rows) {
+      if (r.run_id < first || r.run_id >= end) {
+        throw ResultsError(results.string(), 0,
+                           fmt::format("run {} is not in shard {}/{}", r.run_id,
+                                       options.shard.index, options.shard.count));
       }
     }
-  } else if (std::filesystem::exists(results)) {
-    throw ResultsError(results.string(), 0,
-                       "a results.csv without sweep.expanded.yaml beside it: not a sweep "
-                       "directory this command wrote; choose another --out");
-  }
-  std::filesystem::create_directories(dir);
-  if (!std::filesystem::exists(expanded))
-    io::write_file_atomic(expanded, expanded_text, io::Durability::kSynced);
-  if (fresh) io::write_file_atomic(results, results_csv_text(sweep, {}), io::Durability::kSynced);
+    // a file without a whole header holds no rows either
+    rows = std::move(found.rows);
+    return RowsFileState{found.good_bytes, found.torn_tail};
+  });
   outcome.resumed = rows.size();
 
   // what is left, in run order
