@@ -174,8 +174,18 @@ Vec2 arm_tip(const WorldModel& model, const WorldState& state) {
   return state.position + to_world(state, state.heading_rad, m.tip_body_m);
 }
 
-// Sensor k's beam directions, through the memo.
-const BeamDirections& beam_directions(const WorldModel& model, const WorldState& state, int k) {
+namespace {
+
+namespace {
+
+// Sensor k's beam and its directions (through the memo), its bearing worked out once: ping
+// needs both, and looking each up apart did the bearing and the memo's test twice a ping.
+struct SensorBeam {
+  Beam beam;
+  const BeamDirections& dirs;  ///< state.memo.beam[k]: valid until the memo is next written.
+};
+
+SensorBeam sensor_beam_and_directions(const WorldModel& model, const WorldState& state, int k) {
   WorldState::Memo& m = state.memo;
   const double bearing = controller::kSensorBearingDeg[k] * kDegToRad + state.heading_rad;
   const double half = 0.5 * model.sonar.cone_deg * kDegToRad;
@@ -184,19 +194,22 @@ const BeamDirections& beam_directions(const WorldModel& model, const WorldState&
     m.beam_half_rad[k] = half;
     m.beam[k] = beam_directions(Beam{{0.0, 0.0}, bearing, half});
   }
-  return m.beam[k];
+  return {{state.position + model.sonar.ring_radius_m * m.beam[k].axis, bearing, half}, m.beam[k]};
 }
 
+}  // namespace
+
+}  // namespace
+
 Beam sensor_beam(const WorldModel& model, const WorldState& state, int k) {
-  const double bearing = controller::kSensorBearingDeg[k] * kDegToRad + state.heading_rad;
-  return {state.position + model.sonar.ring_radius_m * beam_directions(model, state, k).axis,
-          bearing, 0.5 * model.sonar.cone_deg * kDegToRad};
+  return sensor_beam_and_directions(model, state, k).beam;
 }
 
 Ping ping(const WorldModel& model, WorldState& state, int k) {
   const SonarSpec& sp = model.sonar;
-  const Beam beam = sensor_beam(model, state, k);
-  const BeamDirections& dirs = beam_directions(model, state, k);
+  const SensorBeam sb = sensor_beam_and_directions(model, state, k);
+  const Beam& beam = sb.beam;
+  const BeamDirections& dirs = sb.dirs;
   Ping out;
   for (size_t h = 0; h < model.humans.size(); ++h) {
     const auto r = range_to_disc(beam, dirs, state.humans[h], model.humans[h].radius_m());
