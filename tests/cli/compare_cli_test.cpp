@@ -78,9 +78,9 @@ TEST_F(CompareCli, TwoAlgorithmsGiveTheirSummariesTheirEventsAndOverlaidPanels) 
   EXPECT_EQ(m.at({"first_contact_s", "B"}).second, "");
   EXPECT_EQ(m.count({"seed", "A"}), 0u);  // not a metric
 
-  // the markdown shows the same numbers rounded: base-first keeps 0.0402 m more clearance
+  // the markdown shows the same numbers rounded: base-first keeps 0.0403 m more clearance
   const std::string md = test_support::read(dir_ / "c" / "compare.md");
-  EXPECT_NE(md.find("| min_clearance_m | m | 0.2421 | 0.2823 | +0.0402 |"), std::string::npos)
+  EXPECT_NE(md.find("| min_clearance_m | m | 0.2422 | 0.2825 | +0.0403 |"), std::string::npos)
       << md;
   EXPECT_NE(md.find("| intrusions |  | 2 | 3 | +1 |"), std::string::npos) << md;
   // units from the key's suffix: a percentage is marked as one
@@ -164,7 +164,7 @@ TEST_F(CompareCli, ARunWithoutGroundTruthIsNotApplicableNotACrash) {
   const Result r = run("compare arm-first lab --scenario '" + scenario() + "' --out c");
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string md = test_support::read(dir_ / "c" / "compare.md");
-  EXPECT_NE(md.find("| min_clearance_m | m | 0.2421 | n/a | n/a |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| min_clearance_m | m | 0.2422 | n/a | n/a |"), std::string::npos) << md;
   EXPECT_NE(md.find("| intrusion 1 |"), std::string::npos) << md;
   const core::CsvTable e = table(dir_ / "c" / "compare-events.csv");
   int unknown = 0;

@@ -32,7 +32,7 @@ TEST(NativeTiming, AnIdleLoopIsSixSilentPingsAStateFrameAndTheLoopFrame) {
   const RunOutput r = run_native(one_person(5.0, 0, controller::AlgorithmId::kArmFirst), false);
   const int64_t ping_us = kC.ping_setup_us + 10 + 200 + 38000 + kC.ping_finish_us;
   const int64_t loop_us = 6 * ping_us + kC.state_setup_us + kC.state_us + kC.loop_us;
-  EXPECT_EQ(loop_us, 231263);
+  EXPECT_EQ(loop_us, 231227);  // 6 x 38,467 + 20 + 215 + 190
   EXPECT_NEAR(r.summary.mean_loop_s, loop_us * 1e-6, 1e-9);
 }
 

@@ -18,17 +18,17 @@ core::Scenario with(controller::AlgorithmId a) {
 TEST(TheoryModel, TimingConstantsByHand) {
   const ApproachModel base = approach_model(with(controller::AlgorithmId::kBaseFirst));
   // echo at D = 0.5 m and 20 C: 2 * 0.5 / 343.21 = 2.9137 ms; a ping with it:
-  // 25 us setup + 10 us trigger + 200 us burst + 2913.7 us + 263 us conversion = 3.4117 ms
+  // 25 us setup + 10 us trigger + 200 us burst + 2913.7 us + 274 us conversion = 3.4227 ms
   const double c = 331.3 * std::sqrt(1.0 + 20.0 / 273.15);
   const double echo_s = 1.0 / c;
-  EXPECT_NEAR(base.ping_s, 25e-6 + 10e-6 + 200e-6 + echo_s + 263e-6, 1e-9);
-  EXPECT_NEAR(base.ping_s, 3.4117e-3, 1e-6);
-  // a sweep: that ping, five silent ones (25 + 10 + 200 + 38000 + 238 us), the idle state
-  // report (20 + 215 us) and the loop frame (190 us) = 196.2 ms
-  EXPECT_NEAR(base.sweep_s, base.ping_s + 5 * 38473e-6 + 235e-6 + 190e-6, 1e-9);
-  EXPECT_NEAR(base.sweep_s, 0.19620, 1e-4);
+  EXPECT_NEAR(base.ping_s, 25e-6 + 10e-6 + 200e-6 + echo_s + 274e-6, 1e-9);
+  EXPECT_NEAR(base.ping_s, 3.4227e-3, 1e-6);
+  // a sweep: that ping, five silent ones (25 + 10 + 200 + 38000 + 232 us), the idle state
+  // report (20 + 215 us) and the loop frame (190 us) = 196.18 ms
+  EXPECT_NEAR(base.sweep_s, base.ping_s + 5 * 38467e-6 + 235e-6 + 190e-6, 1e-9);
+  EXPECT_NEAR(base.sweep_s, 0.19618, 1e-5);
   // base-first: the rest of the ping, the state report, the wheel pin write
-  EXPECT_NEAR(base.sense_to_base_s, 200e-6 + echo_s + 263e-6 + 235e-6 + 95e-6, 1e-9);
+  EXPECT_NEAR(base.sense_to_base_s, 200e-6 + echo_s + 274e-6 + 235e-6 + 95e-6, 1e-9);
   // arm-first adds the arm command (43 + 218 us), its report, the 0.2 s hold, a re-measure
   const ApproachModel arm = approach_model(with(controller::AlgorithmId::kArmFirst));
   EXPECT_NEAR(arm.sense_to_base_s - base.sense_to_base_s, 261e-6 + 235e-6 + 0.2 + base.ping_s,
