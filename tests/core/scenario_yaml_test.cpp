@@ -16,6 +16,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "test_support.h"
+
 namespace hribench::core {
 namespace {
 
@@ -692,7 +694,7 @@ TEST(ScenarioYaml, AnOrcaPersonWalksAtCrowdNavsSpeedUnlessTold) {
 }
 
 TEST(ScenarioYaml, DocsDescribeEveryKey) {
-  const auto docs = std::filesystem::path(__FILE__).parent_path() / "../../docs/scenarios.md";
+  const auto docs = test_support::source_dir() / "docs" / "scenarios.md";
   std::ifstream in(docs);
   ASSERT_TRUE(in) << "cannot open " << docs;
   std::stringstream text;
@@ -706,7 +708,7 @@ TEST(ScenarioYaml, DocsDescribeEveryKey) {
 
 TEST(ScenarioYaml, DocsGiveTheRangeOfEveryNumberKey) {
   // each number key's table row (| `key` | ... |) shows the range of plausible_ranges.h
-  const auto docs = std::filesystem::path(__FILE__).parent_path() / "../../docs/scenarios.md";
+  const auto docs = test_support::source_dir() / "docs" / "scenarios.md";
   std::ifstream in(docs);
   ASSERT_TRUE(in) << "cannot open " << docs;
   std::vector<std::string> lines;

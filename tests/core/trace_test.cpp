@@ -247,7 +247,7 @@ TEST(TraceColumns, NameEveryColumnWithTheDecimalsItIsPrintedWith) {
 TEST(TraceColumns, DocsTraceMdDescribesEveryColumnAtItsPrecision) {
   // every column of the header (trace_columns and the faults text column) has a table row
   // in docs/trace.md, and a number column's row gives the step it is printed to
-  const auto docs = std::filesystem::path(__FILE__).parent_path() / "../../docs/trace.md";
+  const auto docs = test_support::source_dir() / "docs" / "trace.md";
   std::ifstream in(docs);
   ASSERT_TRUE(in) << "cannot open " << docs;
   std::vector<std::string> rows;

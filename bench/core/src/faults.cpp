@@ -282,7 +282,8 @@ void FaultState::on_step(int64_t t_us, int64_t dt_us) {
 
 std::vector<double> FaultState::active_s() const {
   std::vector<double> out;
-  for (const int64_t us : active_us_) out.push_back(static_cast<double>(us) * 1e-6);
+  // divided, not multiplied: the nearest double to the microsecond count (metrics.cpp)
+  for (const int64_t us : active_us_) out.push_back(static_cast<double>(us) / 1e6);
   return out;
 }
 

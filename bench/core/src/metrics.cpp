@@ -13,6 +13,13 @@ double seconds(int64_t t_us) {
   return static_cast<double>(t_us) * 1e-6;
 }
 
+// A time the summary reports: the microsecond count divided, not multiplied, by 10^6, so
+// the result is the double nearest the exact value and 12,021,000 us prints as 12.021, not
+// 12.020999999999999 (1e-6 is not exact in binary). In-run arithmetic keeps seconds().
+double reported_s(int64_t t_us) {
+  return static_cast<double>(t_us) / 1e6;
+}
+
 // Thresholds of the social-navigation metrics (docs/metrics.md gives their sources).
 constexpr double kIntimateM = 0.45;  // Hall's proxemic zones, as HuNavSim uses them
 constexpr double kPersonalM = 1.2;
@@ -23,6 +30,21 @@ constexpr double kStillMps = 0.001;         // HuNavSim's time not moving
 constexpr double kStillRadps = 0.01;
 // closing speeds below this are rounding of positions, not an approach (1 um/s)
 constexpr double kClosingMps = 1e-6;
+
+// Where person h stands from the robot: the edge-to-edge distance and the unit vector from
+// the robot's centre toward the person's (zero when the centres coincide).
+struct PersonFromRobot {
+  double edge_m;
+  sim::Vec2 toward;
+};
+
+PersonFromRobot person_from_robot(const sim::WorldModel& model, const sim::WorldState& state,
+                                  size_t h) {
+  const sim::Vec2 d = state.humans[h] - state.position;
+  const double centre_m = d.norm();
+  const double edge_m = centre_m - model.platform.base_radius_m - model.humans[h].radius_m();
+  return {edge_m, centre_m > 0.0 ? sim::Vec2(d / centre_m) : sim::Vec2(0.0, 0.0)};
+}
 
 }  // namespace
 
@@ -42,7 +64,7 @@ Metrics::Metrics(const sim::WorldModel& model, double safe_distance_m, const Ssm
 }
 
 double Metrics::reaction_time_s(int64_t t_us) const {
-  return seconds(longest_loop_us_ >= 0 ? longest_loop_us_ : t_us);
+  return seconds(reaction_time_us(t_us));
 }
 
 void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us) {
@@ -70,11 +92,8 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us) {
   for (size_t h = 0; h < model_.humans.size(); ++h) {
     const sim::Vec2 person_v = (state.humans[h] - last_people_m_[h]) * inv_dt;
     walked_m_[h] += (state.humans[h] - last_people_m_[h]).norm();
-    const sim::Vec2 d = state.humans[h] - state.position;
-    const double centre_m = d.norm();
-    const double edge_m = centre_m - model_.platform.base_radius_m - model_.humans[h].radius_m();
+    const auto [edge_m, u] = person_from_robot(model_, state, h);
     // speeds along the line between the centres (none when the centres coincide)
-    const sim::Vec2 u = centre_m > 0.0 ? sim::Vec2(d / centre_m) : sim::Vec2(0.0, 0.0);
     const double robot_toward_mps = robot_v.dot(u);
     const double person_toward_mps = -person_v.dot(u);
     const double closing_mps = robot_toward_mps + person_toward_mps;
@@ -133,10 +152,7 @@ double Metrics::separation_margin_m(double edge_m, double robot_toward_mps, int6
 double Metrics::separation_margin_m(const sim::WorldState& state, sim::Vec2 robot_v) const {
   double margin_m = std::numeric_limits<double>::infinity();
   for (size_t h = 0; h < model_.humans.size(); ++h) {
-    const sim::Vec2 d = state.humans[h] - state.position;
-    const double centre_m = d.norm();
-    const double edge_m = centre_m - model_.platform.base_radius_m - model_.humans[h].radius_m();
-    const sim::Vec2 u = centre_m > 0.0 ? sim::Vec2(d / centre_m) : sim::Vec2(0.0, 0.0);
+    const auto [edge_m, u] = person_from_robot(model_, state, h);
     margin_m = std::min(margin_m, separation_margin_m(edge_m, robot_v.dot(u), state.t_us));
   }
   return margin_m;
@@ -169,7 +185,7 @@ void Metrics::observe(const sim::WorldState& state, int64_t dt_us) {
     contact_us_ += dt_us;
     if (!in_contact_) {
       ++s_.contacts;
-      if (!s_.first_contact_s) s_.first_contact_s = seconds(state.t_us);
+      if (!s_.first_contact_s) s_.first_contact_s = reported_s(state.t_us);
       // who moved into whom, over the step that began the contact
       if (robot_began_) ++s_.robot_on_person_contacts;
       if (person_began_) ++s_.person_on_robot_contacts;
@@ -202,7 +218,7 @@ void Metrics::response(int64_t t_us) {
   // does not answer it
   if (!in_unsafe_ || answered_ || t_us < unsafe_since_us_) return;
   answered_ = true;
-  const double latency_s = seconds(t_us - unsafe_since_us_);
+  const double latency_s = reported_s(t_us - unsafe_since_us_);
   latency_sum_s_ += latency_s;
   ++answered_count_;
   s_.max_reaction_latency_s = std::max(s_.max_reaction_latency_s.value_or(0.0), latency_s);
@@ -254,23 +270,23 @@ Summary Metrics::finish(const sim::WorldState& state) {
   Summary out = s_;
   // an intrusion still open and unanswered when the run ends was never answered
   if (in_unsafe_ && !answered_) ++out.unanswered_intrusions;
-  out.duration_s = seconds(state.t_us);
+  out.duration_s = reported_s(state.t_us);
   out.base_travel_m = state.travel_m;
   if (answered_count_ > 0) out.reaction_latency_s = latency_sum_s_ / answered_count_;
-  out.mean_loop_s = out.loops > 0 ? seconds(loop_sum_us_) / out.loops : 0.0;
-  out.contact_time_s = seconds(contact_us_);
-  out.time_unsafe_s = seconds(unsafe_us_);
-  out.time_unsafe_at_rest_s = seconds(unsafe_at_rest_us_);
-  out.time_not_moving_s = seconds(not_moving_us_);
-  out.ssm_violation_time_s = seconds(ssm_violation_us_);
+  out.mean_loop_s = out.loops > 0 ? reported_s(loop_sum_us_) / out.loops : 0.0;
+  out.contact_time_s = reported_s(contact_us_);
+  out.time_unsafe_s = reported_s(unsafe_us_);
+  out.time_unsafe_at_rest_s = reported_s(unsafe_at_rest_us_);
+  out.time_not_moving_s = reported_s(not_moving_us_);
+  out.ssm_violation_time_s = reported_s(ssm_violation_us_);
   const double duration_s = out.duration_s;
   const auto share = [duration_s](double t_s) { return duration_s > 0.0 ? t_s / duration_s : 0.0; };
-  out.intimate_space_time_pct = 100.0 * share(seconds(intimate_us_));
-  out.personal_space_time_pct = 100.0 * share(seconds(personal_us_));
-  out.social_space_time_pct = 100.0 * share(seconds(social_us_));
-  out.danger_frequency = share(seconds(danger_us_));
+  out.intimate_space_time_pct = 100.0 * share(reported_s(intimate_us_));
+  out.personal_space_time_pct = 100.0 * share(reported_s(personal_us_));
+  out.social_space_time_pct = 100.0 * share(reported_s(social_us_));
+  out.danger_frequency = share(reported_s(danger_us_));
   for (double walked_m : walked_m_) out.avg_speed_mps.push_back(share(walked_m));
-  out.ssm_reaction_time_s = reaction_time_s(state.t_us);
+  out.ssm_reaction_time_s = reported_s(reaction_time_us(state.t_us));
   return out;
 }
 

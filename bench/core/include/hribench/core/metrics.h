@@ -127,6 +127,10 @@ class Metrics {
   /// T_r now: the longest loop pass completed so far; before the first ends, the time
   /// since the start (the first pass has taken at least that long), s.
   double reaction_time_s(int64_t t_us) const;
+  /// The same T_r in microseconds.
+  int64_t reaction_time_us(int64_t t_us) const {
+    return longest_loop_us_ >= 0 ? longest_loop_us_ : t_us;
+  }
 
  private:
   void observe(const sim::WorldState& state, int64_t dt_us);
