@@ -36,9 +36,11 @@ uint32_t ssm_separation_mm(const ParamValues& v, uint16_t range_mm, uint16_t v_r
 uint8_t ssm_speed_pct(int32_t margin_mm, uint16_t slow_band_mm) {
   if (margin_mm <= 0) return 100;
   if (margin_mm >= slow_band_mm) return 0;
-  // round up, so a margin just inside the band still moves the base
+  // round up, and never under the least speed: a margin just inside the band moves the
+  // base briskly enough to leave the band's edge within a pass (kSsmLeastSpeedPct)
   const int32_t band = slow_band_mm;
-  return static_cast<uint8_t>((100 * (band - margin_mm) + band - 1) / band);
+  const int32_t pct = (100 * (band - margin_mm) + band - 1) / band;
+  return static_cast<uint8_t>(pct < kSsmLeastSpeedPct ? kSsmLeastSpeedPct : pct);
 }
 
 uint8_t ssm_flee_sensor(const SweepRanges& s, uint8_t nearest) {
@@ -51,6 +53,14 @@ uint8_t ssm_flee_sensor(const SweepRanges& s, uint8_t nearest) {
     }
   }
   return best;
+}
+
+uint8_t ssm_drive_pct(uint8_t speed_pct, uint8_t deadband_pct) {
+  if (speed_pct == 0) return 0;
+  const uint16_t d = deadband_pct > 90 ? 90 : deadband_pct;
+  const uint16_t s = speed_pct > 100 ? 100 : speed_pct;
+  const uint16_t above = static_cast<uint16_t>(((100u - d) * s + 50u) / 100u);
+  return static_cast<uint8_t>(d + (above > 0 ? above : 1u));
 }
 
 void SpeedSeparation::begin(Board& board, const ParamValues& params) {
@@ -96,12 +106,23 @@ void SpeedSeparation::loop(Board& board) {
   const uint8_t speed =
       ssm_speed_pct(margin_mm, static_cast<uint16_t>(value(params_, SsmParam::kSlowBandMm)));
 
-  // base: toward the freest sensor facing away, at the scaled drive
-  const uint8_t toward = speed > 0 ? ssm_flee_sensor(s, k) : toward_;
+  // base: toward the freest sensor facing away, at the scaled speed
+  // A flee already under way keeps its heading while that still faces away from the
+  // nearest reading (nearest + 2, 3 or 4): a person between two cones reads about equally
+  // on both, the nearest flips between them at the tie tolerance, and re-choosing every
+  // pass turned the base 60 deg back and forth on a sub-mm difference the native and FIL
+  // sides do not share (against-wall). The heading is chosen afresh from standing, or
+  // when the nearest reading comes to lie ahead of it.
+  const uint8_t ahead = static_cast<uint8_t>((toward_ + kNumSensors - k) % kNumSensors);
+  const bool keep = speed_pct_ > 0 && ahead >= 2 && ahead <= 4;
+  const uint8_t toward = speed == 0 || keep ? toward_ : ssm_flee_sensor(s, k);
+  // over the deadband: the drive that makes the wheels turn at `speed` % of full
+  const uint8_t magnitude =
+      ssm_drive_pct(speed, static_cast<uint8_t>(value(params_, SsmParam::kDeadbandPct)));
   int8_t drive[kNumWheels];
   const PrimitiveRow& row = kPrimitives[static_cast<uint8_t>(kAwayFromSensor[plus(toward, 3)])];
   for (uint8_t i = 0; i < kNumWheels; ++i) {
-    drive[i] = static_cast<int8_t>(row.wheel[i] * static_cast<int8_t>(speed));
+    drive[i] = static_cast<int8_t>(row.wheel[i] * static_cast<int8_t>(magnitude));
   }
   if (drive[0] != drive_[0] || drive[1] != drive_[1] || drive[2] != drive_[2]) {
     for (uint8_t i = 0; i < kNumWheels; ++i) drive_[i] = drive[i];

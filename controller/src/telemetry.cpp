@@ -91,13 +91,14 @@ bool read_config(Reader& r, Config* out) {
   c.algorithm = static_cast<AlgorithmId>(algorithm);
   const ParamTable table = algorithm_params(c.algorithm);
   c.params = default_values(table);
-  uint8_t seen = 0;  // bit i: id i was given (kMaxParams <= 8)
+  static_assert(kMaxParams <= 16, "seen holds one bit per parameter id");
+  uint16_t seen = 0;  // bit i: id i was given
   for (uint8_t k = 0; k < pairs; ++k) {
     const uint8_t id = r.u8();
     const int32_t value = static_cast<int32_t>(r.u32());
     if (id >= table.count || (seen & (1u << id)) != 0) return false;
     if (!param_in_range(table, id, value)) return false;
-    seen = static_cast<uint8_t>(seen | (1u << id));
+    seen = static_cast<uint16_t>(seen | (1u << id));
     c.params.value[id] = value;
   }
   *out = c;

@@ -12,29 +12,27 @@ int64_t to_us(double s) {
   return std::llround(s * 1e6);
 }
 
+// the bytes of a `type` frame carrying `config` (which only Config and ConfigAck encode)
+int encoded_bytes(tm::Type type, const tm::Config& config) {
+  tm::Frame f;
+  f.type = type;
+  f.config = config;
+  uint8_t buf[tm::kMaxFrame];
+  return tm::encode(f, buf);
+}
+
 }  // namespace
 
 int hello_frame_bytes() {
-  tm::Frame f;
-  f.type = tm::Type::kHello;
-  uint8_t buf[tm::kMaxFrame];
-  return tm::encode(f, buf);
+  return encoded_bytes(tm::Type::kHello, tm::Config());
 }
 
 int config_frame_bytes(const tm::Config& config) {
-  tm::Frame f;
-  f.type = tm::Type::kConfig;
-  f.config = config;
-  uint8_t buf[tm::kMaxFrame];
-  return tm::encode(f, buf);
+  return encoded_bytes(tm::Type::kConfig, config);
 }
 
 int config_ack_frame_bytes(const tm::Config& config) {
-  tm::Frame f;
-  f.type = tm::Type::kConfigAck;
-  f.config = config;
-  uint8_t buf[tm::kMaxFrame];
-  return tm::encode(f, buf);
+  return encoded_bytes(tm::Type::kConfigAck, config);
 }
 
 McuFaults::McuFaults(const Scenario& scenario, WorldDriver& world, const BootTiming& timing)

@@ -25,8 +25,10 @@
 namespace hribench {
 namespace controller {
 
-/// Most parameters any algorithm may declare; bounds the Config frame (5 bytes each).
-constexpr uint8_t kMaxParams = 8;
+/// Most parameters any algorithm may declare; bounds the Config frame (5 bytes each). 10:
+/// the largest ConfigAck is then 57 bytes, which fits the firmware's 64-byte serial transmit
+/// buffer (its ring holds 63); ssm declares nine.
+constexpr uint8_t kMaxParams = 10;
 
 /// The numbers of one parameter, in its unit.
 struct ParamLimits {

@@ -22,7 +22,9 @@ namespace telemetry {
 /// Protocol version carried in the Hello frame; bump on any incompatible change.
 /// 2: the Config and ConfigAck frames carry (id, value) pairs of the algorithm's declared
 /// parameters instead of three fixed fields, and Hello carries the reset cause (MCUSR).
-constexpr uint8_t kProtocolVersion = 2;
+/// 3: up to ten pairs (kMaxParams; protocol 2 took eight), and ssm's ninth parameter,
+/// deadband_pct.
+constexpr uint8_t kProtocolVersion = 3;
 /// First byte of every frame.
 constexpr uint8_t kSync = 0xA5;
 /// Bytes of one (id, value) pair in a Config or ConfigAck frame: id u8, value int32.
