@@ -561,6 +561,10 @@ class Harness {
         break;
       case tm::Type::kPing:
         if (!sonar_.agrees(f.sensor, f.echo_us)) ++stats_.ping_mismatches;
+        if (const int error_us = sonar_.echo_error_us(f.sensor, f.echo_us); error_us >= 0) {
+          ++stats_.echoes;
+          if (error_us > 4) ++stats_.echoes_off;
+        }
         break;
       case tm::Type::kWheels:
         // a repeated command leaves the pins alone, but it is still the algorithm's answer

@@ -34,4 +34,11 @@ bool SonarModel::agrees(int sensor, uint16_t firmware_echo) const {
   return std::abs(int{model} - int{firmware_echo}) <= kEchoToleranceUs;
 }
 
+int SonarModel::echo_error_us(int sensor, uint16_t firmware_echo) const {
+  namespace tm = controller::telemetry;
+  const uint16_t model = model_echo_[sensor];
+  if (model == tm::kEchoNone || firmware_echo == tm::kEchoNone) return -1;
+  return std::abs(int{model} - int{firmware_echo});
+}
+
 }  // namespace hribench::fil

@@ -20,8 +20,7 @@ class SonarModel {
   static constexpr uint64_t kMinTriggerCycles = 10 * kCyclesPerUs;
   /// How far a firmware-measured echo may be from the model's, us. The firmware times the
   /// echo with edge interrupts, and an edge that arrives while another ISR runs (Timer0's
-  /// millis tick, the UART's transmit) waits for it; up to about 12 us is seen, a quarter of
-  /// the module's 3 mm step.
+  /// millis tick, the UART's transmit) waits for it; up to about 17 us is seen, a 3 mm step.
   static constexpr int kEchoToleranceUs = 20;
 
   /// The trigger input of `sensor` (0-based) went high at `cycle`.
@@ -47,6 +46,9 @@ class SonarModel {
   /// agrees with the last modelled echo of that sensor: both "no echo", or both echoes
   /// within kEchoToleranceUs.
   bool agrees(int sensor, uint16_t firmware_echo) const;
+  /// How far the echo a firmware Ping frame reports for `sensor` is from the last modelled
+  /// echo of that sensor, us; -1 when either is "no echo".
+  int echo_error_us(int sensor, uint16_t firmware_echo) const;
 
  private:
   std::array<uint64_t, controller::kNumSensors> trigger_rise_{};

@@ -96,9 +96,12 @@ void on_servo_latch() {
 
 namespace {
 
-// sleeps until the echo is done or the timeout for its current state passes
+// sleeps until the echo is done or the timeout for its current state passes. The checks
+// run with interrupts on: an echo edge that arrived while they ran with interrupts off
+// waited for them (clock_us and the compares, several us), and its edge time came that
+// much late, which read echoes up to 15 us (2.6 mm) off the round trip in
+// firmware-in-the-loop. Only the last look at the state before the sleep is under cli().
 void wait_echo(uint32_t start_us) {
-  cli();
   for (;;) {
     feed_watchdog();
     const uint8_t state = g_echo_state;
@@ -106,15 +109,18 @@ void wait_echo(uint32_t start_us) {
     const uint32_t waited_us = clock_us() - start_us;
     if (state == kWaitRise && waited_us >= kEchoRiseTimeoutUs) break;
     if (state == kHigh && waited_us >= kEchoRiseTimeoutUs + kEchoFallTimeoutUs) break;
-    // sei; sleep: the instruction after sei runs before any pending interrupt, so a wake-up
-    // cannot slip in between the check and the sleep
-    sleep_enable();
-    sei();
-    sleep_cpu();
-    sleep_disable();
+    // sleep unless an edge came since the look above; sei; sleep: the instruction after
+    // sei runs before any pending interrupt, so a wake-up cannot slip in between the
+    // check and the sleep
     cli();
+    if (g_echo_state == state) {
+      sleep_enable();
+      sei();
+      sleep_cpu();
+      sleep_disable();
+    }
+    sei();
   }
-  sei();
 }
 
 uint8_t echo_int_mask(uint8_t sensor) {

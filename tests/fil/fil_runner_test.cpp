@@ -10,7 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include "hribench/controller/algorithms.h"
 #include "hribench/controller/paper_algorithms.h"
+#include "hribench/core/scenario_yaml.h"
 #include "hribench/core/world_driver.h"
 #include "hribench/fil/fil_runner.h"
 
@@ -124,6 +126,31 @@ TEST(FilRunner, WithoutAConfigurationTheFirmwareRunsItsDefaultsAfterTheTimeout) 
   EXPECT_EQ(out.stats.config.params.value[kArmMapping], 0);  // geometric
   EXPECT_GE(out.stats.boot_s, ctl::telemetry::kConfigTimeoutMs / 1000.0);
   EXPECT_NE(first_reaction(out.run, core::ActuatorEvent::Kind::kArm), nullptr);
+}
+
+// The firmware times an echo by its two edge interrupts. While it waited for the edges with
+// interrupts off between wake-ups (its clock read and timeout checks), an edge could wait
+// several us for them and paper-s1's echoes came up to 15 us (2.6 mm) off the model: 14 of
+// 209 under the three threshold algorithms more than 4 us off, against 5 of 209 once the
+// waiting loop keeps interrupts on (the rest are edges behind Timer0's tick or the UART's
+// transmit interrupt). A reading that close to a threshold then tipped natively and in FIL
+// differently (the fault referee's motor_weak case under arm-first, docs/fil.md).
+TEST(FilRunner, TheFirmwareTimesEchoesWithinAFewMicrosecondsOfTheModel) {
+  const std::string file = std::string(HRIBENCH_SCENARIO_DIR) + "/paper-s1.yaml";
+  uint32_t echoes = 0, off = 0;
+  for (uint8_t a = 0; a < ctl::kNumAlgorithms; ++a) {
+    const auto id = static_cast<ctl::AlgorithmId>(a);
+    if (ctl::algorithm_continuous(id)) continue;
+    core::Scenario s = core::load_scenario_file(file);
+    s.robot.algorithm = id;
+    const FilOutput out = run_fil(s, kElf, {.trace = false});
+    EXPECT_EQ(out.stats.ping_mismatches, 0u);
+    echoes += out.stats.echoes;
+    off += out.stats.echoes_off;
+  }
+  ASSERT_GE(echoes, 150u);
+  // at most 3 in 100 (the waiting loop with interrupts off had 6.7 in 100)
+  EXPECT_LE(off * 100, echoes * 3) << off << " of " << echoes << " echoes more than 4 us off";
 }
 
 TEST(FilRunner, TheSameRunGivesTheSameBytes) {

@@ -39,7 +39,11 @@ struct FilStats {
   uint32_t rejected_frames = 0;          ///< Malformed telemetry frames.
   uint32_t dropped_frames = 0;           ///< Frames the firmware reported dropping (TX full).
   uint32_t pings = 0;                    ///< Triggers answered by the simulated HC-SR04s.
-  uint32_t ping_mismatches = 0;   ///< Firmware-measured echoes more than 20 us off the model.
+  uint32_t ping_mismatches = 0;  ///< Firmware-measured echoes more than 20 us off the model.
+  /// Echoes (both sides heard one) the firmware measured, and how many of them it measured
+  /// more than 4 us off the model (an edge interrupt held up, docs/fil.md).
+  uint32_t echoes = 0;
+  uint32_t echoes_off = 0;        ///< See echoes.
   uint32_t bad_triggers = 0;      ///< Trigger pulses shorter than 10 us, or while busy.
   uint32_t bad_servo_pulses = 0;  ///< Servo pulses outside 400..2600 us (ignored).
   /// Each boot's reset cause (the Hello's MCUSR bits, controller::telemetry::kReset*), the
