@@ -260,7 +260,13 @@ int64_t WorldDriver::people_quiet_end_us(int64_t stop_us, const RobotMotion& rob
     // reaction time T_r is the time since the start, so the separation margin moves with
     // the clock itself, at no closing speed (a long step across its sign change would
     // charge the whole step to the sign at its end)
-    const double gap_m = metrics_.threshold_gap_m(edge_m, s.t_us, robot.speed_mps);
+    // the solid-body rule's depth is a threshold too: a base or a person that would press
+    // deeper than kContactDepth_m stops (sim::robot_presses_person, allowed_fraction_disc)
+    // at a point of the step its length decides. Without it a robot translating into a
+    // person in contact left the reference (people_step_fidelity_test's reactive-144: one
+    // 535 us step stopped the base where the reference's 274 + 43 us steps moved it 55 um)
+    const double gap_m = std::min(metrics_.threshold_gap_m(edge_m, s.t_us, robot.speed_mps),
+                                  std::abs(edge_m + sim::kContactDepth_m));
     if (gap_m <= 0.0 || !within(gap_m, speed_mps + robot.speed_mps)) return 0;
     for (size_t j = h + 1; j < n; ++j) {
       const double closing_mps = speed_mps + piece_speed_mps_[j];
@@ -311,9 +317,6 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   // was found 1.26 mm from the reference's (the fidelity test's random-125, under ssm),
   // over the 1 mm the test allows
   if (!servos_still) return {false};
-  for (const sim::HumanTrack& track : model_.humans) {
-    if (track.spec().model != sim::HumanModelKind::kScripted) return {false};
-  }
 
   // each wheel's speed over the step lies between its speed now and its target (the lag
   // is monotone); the base's speed is at most 2/3 of the wheels' summed magnitudes
@@ -335,6 +338,15 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   // long step is the reference's to rounding: its heading is constant and the lag's mean
   // over a step is exact (world.cpp lag())
   if (sum_now_mps != 0.0 || sum_target_mps != 0.0) return {false};
+  // among reactive people a lagging wheel keeps the grid: with 10 ms steps while a wheel
+  // lags, 3 of 200 random reactive scenarios left the reference (pings 0.35 ms apart, a
+  // least time to collision 6.5 ms off); at constant wheel speeds all passed
+  // (tests/core/people_step_fidelity_test.cpp)
+  if (lagging) {
+    for (const sim::HumanTrack& track : model_.humans) {
+      if (track.spec().model != sim::HumanModelKind::kScripted) return {false};
+    }
+  }
   out.speed_mps = 2.0 / 3.0 * wheels_mps;
   if (lagging) out.max_us = kCurvedStepUs;
   return out;

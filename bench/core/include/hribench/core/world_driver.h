@@ -149,10 +149,13 @@ class WorldDriver {
   };
   /// The robot side of quiet_end_us: the robot at rest gives speeds of 0 and no step limit;
   /// a base that translates (wheels at or lagging toward targets that cannot turn it)
-  /// gives the bounds above. Refused while a servo slews, while the base may turn (a long
-  /// step's midpoint heading is not the reference's to rounding) and while a reactive
-  /// person is in the world and the robot moves (a reactive person steers by the robot's
-  /// velocity over each step, so its decisions need the reference's steps).
+  /// gives the bounds above. Refused while a servo slews and while the base may turn (a
+  /// long step's midpoint heading is not the reference's to rounding). Reactive people
+  /// refuse it only while a wheel lags: a decision is taken by a 1 ms grid step of its own
+  /// (person_piece), so a person steers by the robot's velocity over that step in both step
+  /// modes and by a translating base's position, which is the reference's to rounding; a
+  /// lagging wheel's 10 ms steps were measured to leave the reference
+  /// (tests/core/people_step_fidelity_test.cpp).
   RobotMotion robot_motion() const;
   /// The people's part of quiet_end_us, with the robot moving as `robot` bounds it: the
   /// latest such time as the people (and the robot's step limit and its own clearances)
