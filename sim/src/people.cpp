@@ -163,6 +163,25 @@ double allowed_fraction_disc(const Vec2& p0, const Vec2& p1, double r, const Vec
   return std::clamp((-b - std::sqrt(disc)) / (2.0 * a), 0.0, 1.0);
 }
 
+double held_against_disc_s(const Vec2& p0, const Vec2& v_mps, double r, const Vec2& c, double rc) {
+  // allowed_fraction_disc's own arithmetic for the start. Deeper (|q0|^2 < limit^2): it
+  // gives 0 for any move that ends deeper still. Exactly at the limit, where a contact's cut
+  // leaves a pair (its k is 0 to the bit): the root is (-b - sqrt(b * b)) / 2a, and in binary
+  // floating point sqrt(b * b) is |b| exactly, so it is 0 for an inward move (b < 0). Just
+  // outside by rounding the root is tiny but not 0: not held
+  const double limit = r + rc - kContactDepth_m;
+  const Vec2 q0 = p0 - c;
+  const double start_sq = q0.squaredNorm(), vv = v_mps.squaredNorm();
+  if (!(start_sq <= limit * limit) || vv <= 0.0) return 0.0;
+  // |q0 + v t|^2 - |q0|^2 = t (|v|^2 t - 2 inward) with inward = -q0.v, negative until
+  // t = 2 inward / |v|^2; up to half that it is at most -t inward. At t >= 1 us and
+  // |q0| * 1e-4 m/s inward (|q0| <= limit, some 0.4 m for two people) that is some 1e-11 m^2,
+  // where the positions' rounding (coordinates of a few metres) moves it by some 1e-15
+  const double inward = -q0.dot(v_mps);
+  if (inward <= 1e-4 * std::sqrt(start_sq)) return 0.0;
+  return inward / vv;
+}
+
 double allowed_fraction_box(const Vec2& p0, const Vec2& p1, double r, const Box& box) {
   return first_crossing(p0, p1, r - kContactDepth_m,
                         [&box](const Vec2& p) { return distance_to_box(box, p); });

@@ -24,6 +24,20 @@ namespace {
 using step_fidelity::expect_faithful;
 using step_fidelity::run_as;
 
+// The benchmark's clear lanes: the robot stands, and social-force neighbours walking opposite
+// ways meet and stand pressed into each other until their model turns them (held pairs:
+// the adaptive step takes long steps across them, docs/people.md).
+TEST(PeopleStepFidelity, CrowdsInClearLanes) {
+  for (const auto model : {sim::HumanModelKind::kSocialForce, sim::HumanModelKind::kOrca}) {
+    for (const int n : {6, 20}) {
+      const Scenario s = crowd_scenario(n, model, true);
+      expect_faithful(
+          run_as(s, StepMode::kReference), run_as(s, StepMode::kAdaptive),
+          std::to_string(n) + (model == sim::HumanModelKind::kOrca ? " orca" : " sf") + " clear");
+    }
+  }
+}
+
 TEST(PeopleStepFidelity, CrowdsThroughTheMovingRobot) {
   for (const auto model : {sim::HumanModelKind::kSocialForce, sim::HumanModelKind::kOrca}) {
     for (const auto id :

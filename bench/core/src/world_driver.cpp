@@ -238,6 +238,7 @@ int64_t WorldDriver::people_quiet_end_us(int64_t stop_us, const RobotMotion& rob
     end_us = std::min(end_us, piece.end_us);
     piece_speed_mps_[h] = piece.velocity_mps.norm();
   }
+  end_us = held_people_end_us(end_us, robot);
   // each clearance may use at most half its way to the nearest threshold. Whether the
   // world is quiet at all does not depend on the budget, and a clearance whose half-way
   // time reaches past horizon_s cannot end the step before the pieces do (the step ends at
@@ -283,6 +284,59 @@ int64_t WorldDriver::people_quiet_end_us(int64_t stop_us, const RobotMotion& rob
   end_us = std::min(end_us, s.t_us + static_cast<int64_t>(std::floor(budget_s * 1e6)));
   if (end_us >= stop_us) return stop_us;
   return end_us / step_us_ * step_us_;
+}
+
+int64_t WorldDriver::held_people_end_us(int64_t end_us, const RobotMotion& robot) {
+  const sim::WorldState& s = state_;
+  const size_t n = model_.humans.size();
+  // candidates: reactive people who walk but whose last step was cut at a contact, so that
+  // their piece starts where they stand, now (a person cut short stands at the cut)
+  held_.assign(n, 0);
+  bool any = false;
+  for (size_t h = 0; h < n; ++h) {
+    const sim::PersonState& p = s.people[h];
+    held_[h] = piece_speed_mps_[h] > 0.0 &&
+               model_.humans[h].spec().model != sim::HumanModelKind::kScripted &&
+               p.piece_from_us == s.t_us && p.piece_from_m == s.humans[h] && p.free_m == 0.0;
+    any = any || held_[h];
+  }
+  if (!any) return end_us;
+  // the largest set of candidates each held (sim::held_against_disc_s) against a body that
+  // stays put: the robot at rest, a person whose piece stands, or another of the set. By
+  // induction over the reference's steps, each of them stays where it is to the bit in
+  // every step, as in one long step: a pair pressing into each other holds itself
+  hold_s_.resize(n);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (size_t h = 0; h < n; ++h) {
+      if (!held_[h]) continue;
+      const sim::Vec2& v = s.people[h].command_mps;
+      const double r_m = model_.humans[h].radius_m();
+      double best_s = 0.0;
+      if (robot.speed_mps == 0.0) {
+        best_s = sim::held_against_disc_s(s.humans[h], v, r_m, s.position,
+                                          model_.platform.base_radius_m);
+      }
+      for (size_t j = 0; j < n; ++j) {
+        if (j == h || (!held_[j] && piece_speed_mps_[j] != 0.0)) continue;
+        best_s = std::max(best_s, sim::held_against_disc_s(s.humans[h], v, r_m, s.humans[j],
+                                                           model_.humans[j].radius_m()));
+      }
+      if (best_s <= 0.0) {
+        held_[h] = 0;
+        changed = true;
+      }
+      hold_s_[h] = best_s;
+    }
+  }
+  // a held person stands for the step; every hold must last it, so that each one's body
+  // stays put for the others
+  for (size_t h = 0; h < n; ++h) {
+    if (!held_[h]) continue;
+    piece_speed_mps_[h] = 0.0;
+    end_us = std::min(end_us, s.t_us + static_cast<int64_t>(std::floor(hold_s_[h] * 1e6)));
+  }
+  return end_us;
 }
 
 WorldDriver::PersonPiece WorldDriver::person_piece(size_t h) const {

@@ -109,6 +109,17 @@ double allowed_fraction_disc(const Vec2& p0, const Vec2& p1, double r, const Vec
 /// The same for a box.
 double allowed_fraction_box(const Vec2& p0, const Vec2& p1, double r, const Box& box);
 
+/// How long a disc of radius r at p0, walking at v_mps on a piece that starts at p0, stays
+/// exactly at p0 against a disc at c of radius rc that stays put, s; 0 when it does not.
+/// Held means at (to the bit) or deeper than kContactDepth_m in the other disc and walking
+/// deeper: then allowed_fraction_disc gives exactly 0 for every move p0 -> p0 + v_mps dt with dt
+/// from 1 us to the time returned, so step_people leaves the disc at p0 to the bit however
+/// the time is cut into steps (the adaptive world step relies on it). The time returned is
+/// half the time after which the walk would leave the other disc's contact limit again,
+/// which keeps each step's decrease of the squared distance far above its rounding; 0 when
+/// the walk goes inward slower than 1e-4 m/s.
+double held_against_disc_s(const Vec2& p0, const Vec2& v_mps, double r, const Vec2& c, double rc);
+
 /// The social force on a person at pi moving at vi from an agent at pj moving at vj, per
 /// unit mass, m/s^2 (docs/people.md, the interaction term; exposed for its hand-worked test).
 Vec2 social_force_between(const Vec2& pi, const Vec2& vi, const Vec2& pj, const Vec2& vj);

@@ -161,6 +161,11 @@ class WorldDriver {
   /// latest such time as the people (and the robot's step limit and its own clearances)
   /// allow, 0 when they do not.
   int64_t people_quiet_end_us(int64_t stop_us, const RobotMotion& robot);
+  /// people_quiet_end_us's people held at a contact: each reactive person who presses into
+  /// a body that stays put over the step (the robot at rest, a standing person, or another
+  /// held person) and so stands exactly where it is (sim::held_against_disc_s) gets a piece
+  /// speed of 0 in piece_speed_mps_; returns end_us cut to the time every hold lasts.
+  int64_t held_people_end_us(int64_t end_us, const RobotMotion& robot);
   /// `budget_s` cut to what the robot's own clearances allow: half the base's way to the
   /// nearest box at robot.speed_mps (0 when it touches one).
   double robot_budget_s(const RobotMotion& robot, double budget_s) const;
@@ -195,6 +200,9 @@ class WorldDriver {
 
   /// people_quiet_end_us's scratch: each person's piece speed, m/s.
   std::vector<double> piece_speed_mps_;
+  /// held_people_end_us's scratch: whether each person is held, and for how long, s.
+  std::vector<char> held_;
+  std::vector<double> hold_s_;
 };
 
 }  // namespace hribench::core
