@@ -238,6 +238,7 @@ int64_t WorldDriver::people_quiet_end_us(int64_t stop_us, const RobotMotion& rob
     end_us = std::min(end_us, piece.end_us);
     piece_speed_mps_[h] = piece.velocity_mps.norm();
   }
+  end_us = held_people_end_us(end_us, robot);
   // each clearance may use at most half its way to the nearest threshold. Whether the
   // world is quiet at all does not depend on the budget, and a clearance whose half-way
   // time reaches past horizon_s cannot end the step before the pieces do (the step ends at
@@ -260,7 +261,13 @@ int64_t WorldDriver::people_quiet_end_us(int64_t stop_us, const RobotMotion& rob
     // reaction time T_r is the time since the start, so the separation margin moves with
     // the clock itself, at no closing speed (a long step across its sign change would
     // charge the whole step to the sign at its end)
-    const double gap_m = metrics_.threshold_gap_m(edge_m, s.t_us, robot.speed_mps);
+    // the solid-body rule's depth is a threshold too: a base or a person that would press
+    // deeper than kContactDepth_m stops (sim::robot_presses_person, allowed_fraction_disc)
+    // at a point of the step its length decides. Without it a robot translating into a
+    // person in contact left the reference (people_step_fidelity_test's reactive-144: one
+    // 535 us step stopped the base where the reference's 274 + 43 us steps moved it 55 um)
+    const double gap_m = std::min(metrics_.threshold_gap_m(edge_m, s.t_us, robot.speed_mps),
+                                  std::abs(edge_m + sim::kContactDepth_m));
     if (gap_m <= 0.0 || !within(gap_m, speed_mps + robot.speed_mps)) return 0;
     for (size_t j = h + 1; j < n; ++j) {
       const double closing_mps = speed_mps + piece_speed_mps_[j];
@@ -277,6 +284,59 @@ int64_t WorldDriver::people_quiet_end_us(int64_t stop_us, const RobotMotion& rob
   end_us = std::min(end_us, s.t_us + static_cast<int64_t>(std::floor(budget_s * 1e6)));
   if (end_us >= stop_us) return stop_us;
   return end_us / step_us_ * step_us_;
+}
+
+int64_t WorldDriver::held_people_end_us(int64_t end_us, const RobotMotion& robot) {
+  const sim::WorldState& s = state_;
+  const size_t n = model_.humans.size();
+  // candidates: reactive people who walk but whose last step was cut at a contact, so that
+  // their piece starts where they stand, now (a person cut short stands at the cut)
+  held_.assign(n, 0);
+  bool any = false;
+  for (size_t h = 0; h < n; ++h) {
+    const sim::PersonState& p = s.people[h];
+    held_[h] = piece_speed_mps_[h] > 0.0 &&
+               model_.humans[h].spec().model != sim::HumanModelKind::kScripted &&
+               p.piece_from_us == s.t_us && p.piece_from_m == s.humans[h] && p.free_m == 0.0;
+    any = any || held_[h];
+  }
+  if (!any) return end_us;
+  // the largest set of candidates each held (sim::held_against_disc_s) against a body that
+  // stays put: the robot at rest, a person whose piece stands, or another of the set. By
+  // induction over the reference's steps, each of them stays where it is to the bit in
+  // every step, as in one long step: a pair pressing into each other holds itself
+  hold_s_.resize(n);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (size_t h = 0; h < n; ++h) {
+      if (!held_[h]) continue;
+      const sim::Vec2& v = s.people[h].command_mps;
+      const double r_m = model_.humans[h].radius_m();
+      double best_s = 0.0;
+      if (robot.speed_mps == 0.0) {
+        best_s = sim::held_against_disc_s(s.humans[h], v, r_m, s.position,
+                                          model_.platform.base_radius_m);
+      }
+      for (size_t j = 0; j < n; ++j) {
+        if (j == h || (!held_[j] && piece_speed_mps_[j] != 0.0)) continue;
+        best_s = std::max(best_s, sim::held_against_disc_s(s.humans[h], v, r_m, s.humans[j],
+                                                           model_.humans[j].radius_m()));
+      }
+      if (best_s <= 0.0) {
+        held_[h] = 0;
+        changed = true;
+      }
+      hold_s_[h] = best_s;
+    }
+  }
+  // a held person stands for the step; every hold must last it, so that each one's body
+  // stays put for the others
+  for (size_t h = 0; h < n; ++h) {
+    if (!held_[h]) continue;
+    piece_speed_mps_[h] = 0.0;
+    end_us = std::min(end_us, s.t_us + static_cast<int64_t>(std::floor(hold_s_[h] * 1e6)));
+  }
+  return end_us;
 }
 
 WorldDriver::PersonPiece WorldDriver::person_piece(size_t h) const {
@@ -311,9 +371,6 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   // was found 1.26 mm from the reference's (the fidelity test's random-125, under ssm),
   // over the 1 mm the test allows
   if (!servos_still) return {false};
-  for (const sim::HumanTrack& track : model_.humans) {
-    if (track.spec().model != sim::HumanModelKind::kScripted) return {false};
-  }
 
   // each wheel's speed over the step lies between its speed now and its target (the lag
   // is monotone); the base's speed is at most 2/3 of the wheels' summed magnitudes
@@ -335,6 +392,15 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   // long step is the reference's to rounding: its heading is constant and the lag's mean
   // over a step is exact (world.cpp lag())
   if (sum_now_mps != 0.0 || sum_target_mps != 0.0) return {false};
+  // among reactive people a lagging wheel keeps the grid: with 10 ms steps while a wheel
+  // lags, 3 of 200 random reactive scenarios left the reference (pings 0.35 ms apart, a
+  // least time to collision 6.5 ms off); at constant wheel speeds all passed
+  // (tests/core/people_step_fidelity_test.cpp)
+  if (lagging) {
+    for (const sim::HumanTrack& track : model_.humans) {
+      if (track.spec().model != sim::HumanModelKind::kScripted) return {false};
+    }
+  }
   out.speed_mps = 2.0 / 3.0 * wheels_mps;
   if (lagging) out.max_us = kCurvedStepUs;
   return out;

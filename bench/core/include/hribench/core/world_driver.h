@@ -149,15 +149,23 @@ class WorldDriver {
   };
   /// The robot side of quiet_end_us: the robot at rest gives speeds of 0 and no step limit;
   /// a base that translates (wheels at or lagging toward targets that cannot turn it)
-  /// gives the bounds above. Refused while a servo slews, while the base may turn (a long
-  /// step's midpoint heading is not the reference's to rounding) and while a reactive
-  /// person is in the world and the robot moves (a reactive person steers by the robot's
-  /// velocity over each step, so its decisions need the reference's steps).
+  /// gives the bounds above. Refused while a servo slews and while the base may turn (a
+  /// long step's midpoint heading is not the reference's to rounding). Reactive people
+  /// refuse it only while a wheel lags: a decision is taken by a 1 ms grid step of its own
+  /// (person_piece), so a person steers by the robot's velocity over that step in both step
+  /// modes and by a translating base's position, which is the reference's to rounding; a
+  /// lagging wheel's 10 ms steps were measured to leave the reference
+  /// (tests/core/people_step_fidelity_test.cpp).
   RobotMotion robot_motion() const;
   /// The people's part of quiet_end_us, with the robot moving as `robot` bounds it: the
   /// latest such time as the people (and the robot's step limit and its own clearances)
   /// allow, 0 when they do not.
   int64_t people_quiet_end_us(int64_t stop_us, const RobotMotion& robot);
+  /// people_quiet_end_us's people held at a contact: each reactive person who presses into
+  /// a body that stays put over the step (the robot at rest, a standing person, or another
+  /// held person) and so stands exactly where it is (sim::held_against_disc_s) gets a piece
+  /// speed of 0 in piece_speed_mps_; returns end_us cut to the time every hold lasts.
+  int64_t held_people_end_us(int64_t end_us, const RobotMotion& robot);
   /// `budget_s` cut to what the robot's own clearances allow: half the base's way to the
   /// nearest box at robot.speed_mps (0 when it touches one).
   double robot_budget_s(const RobotMotion& robot, double budget_s) const;
@@ -192,6 +200,9 @@ class WorldDriver {
 
   /// people_quiet_end_us's scratch: each person's piece speed, m/s.
   std::vector<double> piece_speed_mps_;
+  /// held_people_end_us's scratch: whether each person is held, and for how long, s.
+  std::vector<char> held_;
+  std::vector<double> hold_s_;
 };
 
 }  // namespace hribench::core
