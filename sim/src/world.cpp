@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "hribench/sim/motor_model.h"
+#include "hribench/sim/robot_step.h"
 
 namespace hribench::sim {
 namespace {
@@ -58,6 +59,13 @@ Vec2 to_world(const WorldState& s, double heading_rad, const Vec2& v) {
 }  // namespace
 
 void step(const WorldModel& model, WorldState& s, int64_t dt_us) {
+  step_robot(model, s, dt_us);
+  // people (people.cpp)
+  s.t_us += dt_us;
+  step_people(model, s, dt_us);
+}
+
+void step_robot(const WorldModel& model, WorldState& s, int64_t dt_us) {
   const double dt_s = static_cast<double>(dt_us) * 1e-6;
   const PlatformSpec& p = model.platform;
 
@@ -109,14 +117,20 @@ void step(const WorldModel& model, WorldState& s, int64_t dt_us) {
     s.blocked = false;
   }
 
-  // servos
+  slew_servos(model, s, s.servo1_deg, s.servo2_deg, dt_us);
+}
+
+void slew_servos(const WorldModel& model, const WorldState& s, double& servo1_deg,
+                 double& servo2_deg, int64_t dt_us) {
+  const double dt_s = static_cast<double>(dt_us) * 1e-6;
+  const PlatformSpec& p = model.platform;
   const double servo_step_deg = p.servo_speed_dps * dt_s;
   if (!s.faults.any) {
-    s.servo1_deg = slew(s.servo1_deg, s.servo1_cmd_deg, servo_step_deg);
-    s.servo2_deg = slew(s.servo2_deg, s.servo2_cmd_deg, servo_step_deg);
+    servo1_deg = slew(servo1_deg, s.servo1_cmd_deg, servo_step_deg);
+    servo2_deg = slew(servo2_deg, s.servo2_cmd_deg, servo_step_deg);
   } else {
     // a jammed servo holds its angle; a slow one slews at its own rate
-    double* at[2] = {&s.servo1_deg, &s.servo2_deg};
+    double* at[2] = {&servo1_deg, &servo2_deg};
     const double cmd[2] = {s.servo1_cmd_deg, s.servo2_cmd_deg};
     for (int j = 0; j < 2; ++j) {
       if (s.faults.servo_jammed[j]) continue;
@@ -124,10 +138,6 @@ void step(const WorldModel& model, WorldState& s, int64_t dt_us) {
       *at[j] = slew(*at[j], cmd[j], dps > 0.0 ? dps * dt_s : servo_step_deg);
     }
   }
-
-  // people (people.cpp)
-  s.t_us += dt_us;
-  step_people(model, s, dt_us);
 }
 
 WorldState make_state(const WorldModel& model, uint64_t seed) {
@@ -159,19 +169,23 @@ Vec2 arm_tip(const WorldModel& model, const WorldState& state) {
   if (m.servo1_deg != state.servo1_deg || m.servo2_deg != state.servo2_deg) {
     m.servo1_deg = state.servo1_deg;
     m.servo2_deg = state.servo2_deg;
-    double a = (90.0 - state.servo1_deg) * kDegToRad, b = (90.0 - state.servo2_deg) * kDegToRad;
-    // the arm cannot tip past the footprint: scale both servo offsets back to the limit
-    const double tilt = arm_tilt_rad(state.servo1_deg, state.servo2_deg);
-    const double limit = model.platform.max_tilt_rad();
-    if (tilt > limit) {
-      const double f = limit / tilt;
-      a *= f;
-      b *= f;
-    }
-    const double l = model.platform.arm_length_m;
-    m.tip_body_m = {l * std::sin(b), l * std::cos(b) * std::sin(a)};
+    m.tip_body_m = arm_tip_body_m(model, state.servo1_deg, state.servo2_deg);
   }
   return state.position + to_world(state, state.heading_rad, m.tip_body_m);
+}
+
+Vec2 arm_tip_body_m(const WorldModel& model, double servo1_deg, double servo2_deg) {
+  double a = (90.0 - servo1_deg) * kDegToRad, b = (90.0 - servo2_deg) * kDegToRad;
+  // the arm cannot tip past the footprint: scale both servo offsets back to the limit
+  const double tilt = arm_tilt_rad(servo1_deg, servo2_deg);
+  const double limit = model.platform.max_tilt_rad();
+  if (tilt > limit) {
+    const double f = limit / tilt;
+    a *= f;
+    b *= f;
+  }
+  const double l = model.platform.arm_length_m;
+  return {l * std::sin(b), l * std::cos(b) * std::sin(a)};
 }
 
 namespace {

@@ -8,6 +8,8 @@
 #include "hribench/controller/actuation.h"
 #include "hribench/controller/algorithms.h"
 #include "hribench/sim/motor_model.h"
+#include "hribench/sim/people.h"
+#include "hribench/sim/robot_step.h"
 
 namespace hribench::core {
 namespace {
@@ -83,6 +85,18 @@ double interior_time_to_collision_s(const sim::Vec2& q, const sim::Vec2& v, doub
 // and the base's (2.5 m/s^2 in a full spin-up) stays under 0.1 mm over 10 ms.
 constexpr int64_t kCurvedStepUs = 10000;
 
+// Calls f(end_us, dt_us) for each step the reference grid takes from t0_us to t1_us: a step
+// ends at every multiple of grid_us and of log_us (the log instants cut its steps too) and
+// at t1_us.
+template <class F>
+void for_each_reference_step(int64_t t0_us, int64_t t1_us, int64_t grid_us, int64_t log_us, F f) {
+  for (int64_t t = t0_us; t < t1_us;) {
+    const int64_t next = std::min({t1_us, (t / grid_us + 1) * grid_us, (t / log_us + 1) * log_us});
+    f(next, next - t);
+    t = next;
+  }
+}
+
 }  // namespace
 
 WorldDriver::WorldDriver(const Scenario& scenario, const sim::WorldModel& model, bool trace)
@@ -149,7 +163,12 @@ void WorldDriver::log_rows_within(const sim::WorldState& from) {
     apply_readings_before(next_log_us_);
     const int64_t dt_us = next_log_us_ - from.t_us;
     sim::WorldState at = from;
-    sim::step(model_, at, dt_us);
+    if (turning_step_) {
+      step_as_reference(at, dt_us);
+    } else {
+      sim::step(model_, at, dt_us);
+    }
+    if (slewing_step_) slew_as_reference(from.t_us, from.servo1_deg, from.servo2_deg, at);
     rows_.push_back(make_trace_row(model_, at, readings_, sim::clearance_m(model_, at),
                                    sim::arm_clearance_m(model_, at)));
     const sim::Vec2 robot_v = (at.position - from.position) / (static_cast<double>(dt_us) * 1e-6);
@@ -178,7 +197,11 @@ void WorldDriver::advance_to(int64_t t_us) {
 }
 
 int64_t WorldDriver::quiet_until_us() {
-  if (quiet_until_us_ < 0) quiet_until_us_ = quiet_end_us(end_us_);
+  // a slewing servo or a base that may turn defers nothing: their long steps must end where
+  // the reference's steps do (at each board call), or the servo angles and the pose taken in
+  // the reference's steps would round apart (slew_as_reference, step_as_reference)
+  if (quiet_until_us_ < 0)
+    quiet_until_us_ = servos_slew() || base_may_turn() ? state_.t_us : quiet_end_us(end_us_);
   return quiet_until_us_;
 }
 
@@ -198,6 +221,9 @@ void WorldDriver::step_to(int64_t t_us) {
         std::copy(state_.humans.begin(), state_.humans.end(), quiet_from_.begin());
         robot_from_ = state_.position;
         tip_from_ = sim::arm_tip(model_, state_);
+        slewing_step_ = servos_slew();
+        turning_step_ = base_may_turn();
+        slew_from_ = {state_.t_us, state_.servo1_deg, state_.servo2_deg};
       }
     }
     const int64_t dt = next - state_.t_us;
@@ -210,11 +236,19 @@ void WorldDriver::step_to(int64_t t_us) {
     // a traced long step over row instants keeps its start to read the rows off
     const bool rows_within = trace_ && quiet && next_log_us_ < next;
     if (rows_within) step_from_ = state_;
-    sim::step(model_, state_, dt);
+    if (quiet && turning_step_) {
+      step_as_reference(state_, dt);
+    } else {
+      sim::step(model_, state_, dt);
+    }
+    if (quiet && slewing_step_) {
+      slew_as_reference(slew_from_.t_us, slew_from_.servo1_deg, slew_from_.servo2_deg, state_);
+    }
     quiet_until_us_ = -1;
     metrics_.on_step(state_, dt);
     if (quiet) observe_quiet_step(dt);
     if (rows_within) log_rows_within(step_from_);
+    slewing_step_ = turning_step_ = false;
     if (state_.t_us >= next_log_us_) log_row();
   }
 }
@@ -307,10 +341,8 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   }
   const bool servos_still = s.servo1_deg == s.servo1_cmd_deg && s.servo2_deg == s.servo2_cmd_deg;
   if (wheels_still && servos_still) return out;
-  // a slewing arm keeps the grid: its tip's least distance to a person over a long step
-  // was found 1.26 mm from the reference's (the fidelity test's random-125, under ssm),
-  // over the 1 mm the test allows
-  if (!servos_still) return {false};
+  // a slewing arm: its tip is on no chord (slewing_arm_motion)
+  if (!servos_still) return slewing_arm_motion(wheels_still);
   for (const sim::HumanTrack& track : model_.humans) {
     if (track.spec().model != sim::HumanModelKind::kScripted) return {false};
   }
@@ -328,13 +360,14 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
     sum_now_mps += s.wheel_mps[i];
     sum_target_mps += target;
   }
-  // a base that may turn keeps the grid: one long step's midpoint heading leaves the
-  // reference's 1 ms midpoint steps by about v w^2 dt^3 / 24 (1e-8 m over 10 ms), enough
-  // to move a sensed range across a rounding boundary now and then (measured: two of the
-  // fidelity test's 200 random scenarios then ping differently). A translating base's
-  // long step is the reference's to rounding: its heading is constant and the lag's mean
-  // over a step is exact (world.cpp lag())
-  if (sum_now_mps != 0.0 || sum_target_mps != 0.0) return {false};
+  // a base that may turn takes its long steps in the reference's own robot steps
+  // (turning_base_motion): one long step's midpoint heading would leave the reference's
+  // 1 ms midpoint steps by about v w^2 dt^3 / 24 (1e-8 m over 10 ms), enough to move a
+  // sensed range across a rounding boundary now and then (measured: two of the fidelity
+  // test's 200 random scenarios then pinged differently). A translating base's long step
+  // is the reference's to rounding: its heading is constant and the lag's mean over a
+  // step is exact (world.cpp lag())
+  if (sum_now_mps != 0.0 || sum_target_mps != 0.0) return turning_base_motion(wheels_mps);
   out.speed_mps = 2.0 / 3.0 * wheels_mps;
   if (lagging) out.max_us = kCurvedStepUs;
   return out;
@@ -374,11 +407,108 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
     clearance_m = std::min(clearance_m, edge_m);
     const double toward_mps = centre_m > 0.0 ? robot_v.dot(nearest) / centre_m : 0.0;
     margin_m = std::min(margin_m, metrics_.separation_margin_m(edge_m, toward_mps, state_.t_us));
-    arm_m = std::min(arm_m, chord_distance_m(a - tip_from_, d - tip_d, zero) - r_m);
+    if (!slewing_step_)
+      arm_m = std::min(arm_m, chord_distance_m(a - tip_from_, d - tip_d, zero) - r_m);
     ttc_s = std::min(ttc_s, interior_time_to_collision_s(q, e / dt_s, dt_s, grid_s,
                                                          model_.platform.base_radius_m + r_m));
   }
+  if (slewing_step_) arm_m = slewing_arm_clearance_m();
   metrics_.observe_between(clearance_m, arm_m, margin_m, ttc_s);
+}
+
+bool WorldDriver::base_may_turn() const {
+  // undriven wheels have targets of 0: only their speeds can sum to non-zero (the common
+  // case, asked at every advance, without the targets' arithmetic)
+  const auto& w = state_.wheel_mps;
+  if (state_.drive[0] == 0 && state_.drive[1] == 0 && state_.drive[2] == 0) {
+    return w[0] + w[1] + w[2] != 0.0;
+  }
+  const sim::PlatformSpec& p = model_.platform;
+  const double full_mps = sim::wheel_speed_for_top_speed(p.top_speed_mps);
+  double sum_now_mps = 0.0, sum_target_mps = 0.0;
+  for (int i = 0; i < controller::kNumWheels; ++i) {
+    sum_now_mps += state_.wheel_mps[i];
+    sum_target_mps += sim::wheel_target_mps(state_.drive[i], full_mps, p.motor_deadband_pct);
+  }
+  return sum_now_mps != 0.0 || sum_target_mps != 0.0;
+}
+
+WorldDriver::RobotMotion WorldDriver::turning_base_motion(double wheels_mps) const {
+  // the long step moves the robot in the reference's own steps (step_as_reference), so
+  // its pose is the reference's to the bit as long as the base's per-step checks answer
+  // alike: the obstacles do (the positions are the same), a person does while nobody
+  // touches the base (robot_presses_person reads the people at the long step's start;
+  // the contact threshold's budget then keeps every person off the base over the step)
+  const sim::WorldState& s = state_;
+  for (size_t h = 0; h < model_.humans.size(); ++h) {
+    const double edge_m = (s.humans[h] - s.position).norm() - model_.platform.base_radius_m -
+                          model_.humans[h].radius_m();
+    if (edge_m <= 0.0) return {false};
+  }
+  // the step's minima are taken on the chords of the people relative to the base and the
+  // tip, which follow arcs: the 10 ms cap keeps their sagitta under 0.1 mm, as for a
+  // lagging wheel
+  RobotMotion out;
+  out.speed_mps = 2.0 / 3.0 * wheels_mps;
+  out.max_us = kCurvedStepUs;
+  return out;
+}
+
+void WorldDriver::step_as_reference(sim::WorldState& s, int64_t dt_us) const {
+  const int64_t from_us = s.t_us;
+  for_each_reference_step(from_us, from_us + dt_us, step_us_, log_us_,
+                          [&](int64_t, int64_t sub_us) { sim::step_robot(model_, s, sub_us); });
+  s.t_us += dt_us;
+  sim::step_people(model_, s, dt_us);
+}
+
+bool WorldDriver::servos_slew() const {
+  return state_.servo1_deg != state_.servo1_cmd_deg || state_.servo2_deg != state_.servo2_cmd_deg;
+}
+
+WorldDriver::RobotMotion WorldDriver::slewing_arm_motion(bool wheels_still) const {
+  // with the base moving too the grid stays (its tip's least distance to a person over a
+  // long step, taken on the tip's chord, was found 1.26 mm from the reference's: the
+  // fidelity test's random-125, under ssm, over the 1 mm the test allows). With the base
+  // standing the world is the robot at rest's but for the servo angles, which
+  // slew_as_reference keeps the reference's to the bit, and the arm clearance, which
+  // slewing_arm_clearance_m samples where the reference does; the controller never reads
+  // the angles
+  if (!wheels_still) return {false};
+  return {};
+}
+
+void WorldDriver::slew_as_reference(int64_t from_us, double servo1_deg, double servo2_deg,
+                                    sim::WorldState& s) const {
+  for_each_reference_step(from_us, s.t_us, step_us_, log_us_, [&](int64_t, int64_t dt_us) {
+    sim::slew_servos(model_, s, servo1_deg, servo2_deg, dt_us);
+  });
+  s.servo1_deg = servo1_deg;
+  s.servo2_deg = servo2_deg;
+}
+
+double WorldDriver::slewing_arm_clearance_m() const {
+  const sim::WorldState& s = state_;
+  const double inf = std::numeric_limits<double>::infinity();
+  const size_t n = model_.humans.size();
+  const int64_t t0_us = slew_from_.t_us, t1_us = s.t_us;
+  const double span_us = static_cast<double>(t1_us - t0_us);
+  const double c = std::cos(s.heading_rad), sn = std::sin(s.heading_rad);
+  double servo1_deg = slew_from_.servo1_deg, servo2_deg = slew_from_.servo2_deg;
+  double best_m = inf;
+  for_each_reference_step(t0_us, t1_us, step_us_, log_us_, [&](int64_t end_us, int64_t dt_us) {
+    sim::slew_servos(model_, s, servo1_deg, servo2_deg, dt_us);
+    if (end_us >= t1_us) return;  // the step's end is the metrics' own sample
+    const sim::Vec2 body = sim::arm_tip_body_m(model_, servo1_deg, servo2_deg);
+    const sim::Vec2 tip =
+        s.position + sim::Vec2(c * body.x() - sn * body.y(), sn * body.x() + c * body.y());
+    const double f = static_cast<double>(end_us - t0_us) / span_us;
+    for (size_t h = 0; h < n; ++h) {
+      const sim::Vec2 at = quiet_from_[h] + f * (s.humans[h] - quiet_from_[h]);
+      best_m = std::min(best_m, (at - tip).norm() - model_.humans[h].radius_m());
+    }
+  });
+  return best_m;
 }
 
 sim::Ping WorldDriver::ping(int k) {

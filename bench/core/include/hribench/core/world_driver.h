@@ -149,10 +149,11 @@ class WorldDriver {
   };
   /// The robot side of quiet_end_us: the robot at rest gives speeds of 0 and no step limit;
   /// a base that translates (wheels at or lagging toward targets that cannot turn it)
-  /// gives the bounds above. Refused while a servo slews, while the base may turn (a long
-  /// step's midpoint heading is not the reference's to rounding) and while a reactive
-  /// person is in the world and the robot moves (a reactive person steers by the robot's
-  /// velocity over each step, so its decisions need the reference's steps).
+  /// gives the bounds above; a base that may turn, steps of at most 10 ms taken in the
+  /// reference's robot steps (turning_base_motion); a servo slewing while the base stands,
+  /// no limit (slewing_arm_motion). Refused while a servo slews and the base moves and while
+  /// a reactive person is in the world and the robot moves (a reactive person steers by the
+  /// robot's velocity over each step, so its decisions need the reference's steps).
   RobotMotion robot_motion() const;
   /// The people's part of quiet_end_us, with the robot moving as `robot` bounds it: the
   /// latest such time as the people (and the robot's step limit and its own clearances)
@@ -165,6 +166,33 @@ class WorldDriver {
   /// step's own least clearances, from the chords of the people relative to the base and
   /// to the tip.
   void observe_quiet_step(int64_t dt_us);
+  /// Whether the base may turn: its wheel speeds or their targets sum to non-zero.
+  bool base_may_turn() const;
+  /// robot_motion's answer while the base may turn (wheels_mps: the wheels' summed largest
+  /// speeds over the step, m/s): a long step of at most 10 ms at the base's speed bound,
+  /// taken in the reference's own robot steps (step_as_reference); none while a person
+  /// touches the base.
+  RobotMotion turning_base_motion(double wheels_mps) const;
+  /// Steps s by dt_us as the reference's steps move the robot (sim::step_robot once per
+  /// reference step: its pose, wheels and servos end the reference's to the bit) and the
+  /// people once (their scripted positions depend on the path time alone).
+  void step_as_reference(sim::WorldState& s, int64_t dt_us) const;
+  /// Whether a servo has not reached its command (sim::step slews it).
+  bool servos_slew() const;
+  /// robot_motion's answer while a servo slews: a long step only with the wheels still (the
+  /// base stands); it must then slew the servos as the reference does (slew_as_reference)
+  /// and sample the arm clearance at the reference's step ends (slewing_arm_clearance_m).
+  RobotMotion slewing_arm_motion(bool wheels_still) const;
+  /// Sets s's servo angles to those the reference's steps reach at s.t_us from
+  /// servo1_deg and servo2_deg at from_us: one sim::slew_servos per reference step (a
+  /// step ends at every grid point and log instant; no board call falls inside a long
+  /// step, as a slewing servo defers no advance).
+  void slew_as_reference(int64_t from_us, double servo1_deg, double servo2_deg,
+                         sim::WorldState& s) const;
+  /// After a long step from slew_from_ over which a servo slewed (the base standing): the
+  /// least arm clearance at the reference's step ends strictly inside it, +inf when there
+  /// are none, m.
+  double slewing_arm_clearance_m() const;
 
   const sim::WorldModel& model_;
   sim::WorldState state_;
@@ -187,8 +215,16 @@ class WorldDriver {
   std::vector<sim::Vec2> quiet_from_;  ///< People's positions at the start of a quiet step.
   sim::Vec2 robot_from_{0.0, 0.0};     ///< The base centre at the start of a quiet step.
   sim::Vec2 tip_from_{0.0, 0.0};       ///< The arm tip at the start of a quiet step.
-  int64_t clock_us_ = 0;               ///< now_us(); the world's own time is state_.t_us.
-  int64_t quiet_until_us_ = -1;        ///< quiet_until_us() of the world's time; -1: unknown.
+  /// The start of a quiet step over which a servo slews: its time and servo angles, deg.
+  struct SlewFrom {
+    int64_t t_us = 0;
+    double servo1_deg = 0.0, servo2_deg = 0.0;
+  };
+  SlewFrom slew_from_;
+  bool slewing_step_ = false;    ///< The quiet step being taken slews a servo.
+  bool turning_step_ = false;    ///< The quiet step being taken moves a base that may turn.
+  int64_t clock_us_ = 0;         ///< now_us(); the world's own time is state_.t_us.
+  int64_t quiet_until_us_ = -1;  ///< quiet_until_us() of the world's time; -1: unknown.
 
   /// people_quiet_end_us's scratch: each person's piece speed, m/s.
   std::vector<double> piece_speed_mps_;
