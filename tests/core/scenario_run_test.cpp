@@ -10,6 +10,7 @@
 
 #include "hribench/core/run_dir.h"
 #include "hribench/core/runner.h"
+#include "hribench/core/scenario_yaml.h"
 
 namespace hribench::core {
 namespace {
@@ -203,6 +204,29 @@ TEST(ScenarioRun, AdaptiveTraceHasTheReferenceRows) {
     EXPECT_NEAR(a.clearance_m, b.clearance_m, 1e-3) << "row " << i;
     EXPECT_EQ(a.servo1_deg, b.servo1_deg) << "row " << i;
     EXPECT_EQ(a.reading_m, b.reading_m) << "row " << i;
+  }
+}
+
+TEST(ScenarioRun, AdaptiveTraceMarginTakesTheReferenceVelocity) {
+  // against-wall: the base turns and its wheels lag, so its velocity over the reference's
+  // last 1 ms step before a row is not its mean since a long step began. A row's SSM margin
+  // takes the former, as the reference's does: within 20 um (the mean moved it by up to
+  // 0.2 mm, two of trace.csv's 0.1 mm digits; what is left, some 6 um, is where a board call
+  // cut the reference's last step short of a grid step)
+  for (auto algorithm : {kArmFirst, kBaseFirst}) {
+    Scenario s =
+        load_scenario_file((test_support::source_dir() / "scenarios/against-wall.yaml").string());
+    s.robot.algorithm = algorithm;
+    s.step_mode = StepMode::kReference;
+    const RunOutput ref = run_native(s, true);
+    s.step_mode = StepMode::kAdaptive;
+    const RunOutput fast = run_native(s, true);
+    ASSERT_EQ(ref.trace.size(), fast.trace.size());
+    for (size_t i = 0; i < ref.trace.size(); ++i) {
+      const TraceRow &a = ref.trace[i], &b = fast.trace[i];
+      ASSERT_EQ(a.ssm_margin_m.has_value(), b.ssm_margin_m.has_value()) << "row " << i;
+      if (a.ssm_margin_m) EXPECT_NEAR(*a.ssm_margin_m, *b.ssm_margin_m, 2e-5) << "row " << i;
+    }
   }
 }
 

@@ -157,21 +157,32 @@ void WorldDriver::log_row() {
 void WorldDriver::log_rows_within(const sim::WorldState& from) {
   // a row's state is the one a quiet step of its own length from the long step's start
   // reaches, as the untraced run's long step would pass through it; the margin takes the
-  // robot's mean velocity since the start, as a step of that length charges it. Nothing
-  // here feeds back into the run: the rows are read off, never stepped on
-  while (next_log_us_ < state_.t_us) {
-    apply_readings_before(next_log_us_);
-    const int64_t dt_us = next_log_us_ - from.t_us;
+  // robot's velocity over the reference's last step before the row. Nothing here feeds
+  // back into the run: the rows are read off, never stepped on
+  // `from` stepped as the long step moves the world, to `t_us`
+  const auto stepped_to = [&](int64_t t_us) {
     sim::WorldState at = from;
     if (turning_step_) {
-      step_as_reference(at, dt_us);
+      step_as_reference(at, t_us - from.t_us);
     } else {
-      sim::step(model_, at, dt_us);
+      sim::step(model_, at, t_us - from.t_us);
     }
+    return at;
+  };
+  while (next_log_us_ < state_.t_us) {
+    apply_readings_before(next_log_us_);
+    sim::WorldState at = stepped_to(next_log_us_);
     if (slewing_step_) slew_as_reference(from.t_us, from.servo1_deg, from.servo2_deg, at);
     rows_.push_back(make_trace_row(model_, at, readings_, sim::clearance_m(model_, at),
                                    sim::arm_clearance_m(model_, at)));
-    const sim::Vec2 robot_v = (at.position - from.position) / (static_cast<double>(dt_us) * 1e-6);
+    // the robot's velocity as the reference's margin takes it: over the reference's own
+    // last step before the row (a grid step, or less from the long step's start), not the
+    // mean since the start, which differs while a wheel lags or the base turns
+    const int64_t v_from_us = std::max(from.t_us, (next_log_us_ - 1) / step_us_ * step_us_);
+    const sim::Vec2 v_from_m =
+        v_from_us > from.t_us ? stepped_to(v_from_us).position : from.position;
+    const sim::Vec2 robot_v =
+        (at.position - v_from_m) / (static_cast<double>(next_log_us_ - v_from_us) * 1e-6);
     if (const double m = metrics_.separation_margin_m(at, robot_v); std::isfinite(m)) {
       rows_.back().ssm_margin_m = m;
     }
