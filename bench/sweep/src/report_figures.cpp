@@ -209,7 +209,10 @@ std::string draw_metric_figure(const std::filesystem::path& dir, const Sweep& sw
                       : axis.indexed ? ": grid value number (report.md lists them)"
                                      : "");
   body += fmt::format("set ylabel \"{}\"\n", km.label);
-  body += "set key below horizontal\nset grid\nset datafile missing 'NaN'\n";
+  // a row of space between the x label and the key, which sat on it with five series
+  body +=
+      "set key below horizontal maxcols 3 height 1.5 font ',10'\nset grid\nset datafile missing "
+      "'NaN'\n";
   body += "set datafile separator '\\t'\n";
   if (is_rate) body += "set yrange [-0.05:1.05]\n";
   const double lo = axis.x.front(), hi = axis.x.back();
