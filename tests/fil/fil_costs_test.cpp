@@ -128,7 +128,21 @@ struct Residuals {
   int passes = 0, matched = 0;
   // by segment: "ping>state", "loop>ping", ...
   std::map<std::string, std::vector<int64_t>> by_segment;
+  // by the pass's calls ("idle": a sweep that found nobody and only reported it, else
+  // "other"): each matched pass's residuals summed, from its first frame to the next
+  // pass's, what the native clock falls behind (negative: ahead) over that pass
+  std::map<std::string, std::vector<int64_t>> by_pass;
 };
+
+// "idle" for a pass of six pings and a report_state (a sweep that found nobody inside and
+// had nothing to relax, the most common pass of a run), "other" for any other
+std::string pass_kind(const Frames& pass) {
+  if (pass.size() != 8) return "other";
+  for (size_t i = 0; i < 6; ++i) {
+    if (pass[i].type != tm::Type::kPing) return "other";
+  }
+  return pass[6].type == tm::Type::kState ? "idle" : "other";
+}
 
 // FIL gap minus native gap for every segment of every pass whose calls agree
 Residuals residuals(const core::Scenario& s, const core::AlgorithmCosts& costs, const Frames& fil) {
@@ -138,14 +152,22 @@ Residuals residuals(const core::Scenario& s, const core::AlgorithmCosts& costs, 
   for (int p = 0; p + 1 < r.passes; ++p) {
     if (!same_calls(n[p], f[p]) || n[p + 1].empty() || f[p + 1].empty()) continue;
     ++r.matched;
+    int64_t pass_sum = 0;
+    bool whole = true;
     for (size_t i = 0; i < n[p].size(); ++i) {
       const bool last = i + 1 == n[p].size();
       const tm::Frame& nb = last ? n[p + 1][0] : n[p][i + 1];
       const tm::Frame& fb = last ? f[p + 1][0] : f[p][i + 1];
-      if (nb.type != fb.type) continue;
+      if (nb.type != fb.type) {
+        whole = false;
+        continue;
+      }
       const std::string name = std::string(kind(n[p][i])) + ">" + kind(nb);
-      r.by_segment[name].push_back(gap_us(f[p][i], fb) - gap_us(n[p][i], nb));
+      const int64_t d = gap_us(f[p][i], fb) - gap_us(n[p][i], nb);
+      r.by_segment[name].push_back(d);
+      pass_sum += d;
     }
+    if (whole) r.by_pass[pass_kind(n[p])].push_back(pass_sum);
   }
   return r;
 }
@@ -175,6 +197,7 @@ void print_segment(const std::string& name, const std::vector<int64_t>& v) {
 void print(const std::string& title, const Residuals& r) {
   std::printf("%s: %d of %d passes with the same calls\n", title.c_str(), r.matched, r.passes);
   for (const auto& [name, v] : r.by_segment) print_segment(name, v);
+  for (const auto& [name, v] : r.by_pass) print_segment("pass " + name, v);
 }
 
 core::Scenario scenario(const char* file, uint8_t algorithm) {
@@ -249,6 +272,9 @@ TEST(FirmwareCosts, EverySegmentOfEveryAlgorithmIsChargedWithinFiftyMicroseconds
       for (const auto& [name, v] : r.by_segment) {
         pooled[a][name].insert(pooled[a][name].end(), v.begin(), v.end());
       }
+      for (const auto& [name, v] : r.by_pass) {
+        pooled[a]["pass " + name].insert(pooled[a]["pass " + name].end(), v.begin(), v.end());
+      }
       EXPECT_GE(r.matched, r.passes * 9 / 10);
       for (const auto& [name, v] : r.by_segment) {
         if (v.size() < 10) continue;
@@ -261,6 +287,59 @@ TEST(FirmwareCosts, EverySegmentOfEveryAlgorithmIsChargedWithinFiftyMicroseconds
                 controller::algorithm_name(static_cast<controller::AlgorithmId>(a)));
     for (const auto& [name, v] : segments) print_segment(name, v);
   }
+}
+
+// The largest mean residual, us, of a segment that an algorithm's signed costs correct
+// (AlgorithmCosts::silent_ping_us, echo_us, decide_*_us below 0): the model charges whole
+// us, so a mean within 1 us is as close as a fit can get, and six such segments a pass keep
+// the clock within a few hundred us over a run
+constexpr double kMaxCorrectedResidualUs = 1.0;
+
+// nearest-first's sweep and its report, pooled over both scenarios, with `costs`
+std::map<std::string, std::vector<int64_t>> nearest_first_segments(
+    const core::AlgorithmCosts& costs) {
+  const auto a = static_cast<uint8_t>(test_support::algorithm_named("nearest-first"));
+  std::map<std::string, std::vector<int64_t>> out;
+  for (const char* file : {"standing-person", "paper-s1"}) {
+    const Residuals r = residuals(scenario(file, a), costs, fil_frames_of(file, a));
+    for (const auto& [name, v] : r.by_segment) {
+      out[name].insert(out[name].end(), v.begin(), v.end());
+    }
+    for (const auto& [name, v] : r.by_pass) {
+      out["pass " + name].insert(out["pass " + name].end(), v.begin(), v.end());
+    }
+  }
+  return out;
+}
+
+TEST(FirmwareCosts, NearestFirstsSweepAndReportAreChargedWithinAMicrosecond) {
+  // nearest-first's sweep stores each reading and goes on (the paper's loops compare it
+  // with the threshold), and its report after the sweep comes sooner than the shared costs
+  // charge: each within the bounds above, but 18 us an idle pass put the native clock 1.4
+  // ms behind the firmware's at 16 s of paper-s1 with noise, and a ping read a person on
+  // one side only (docs/fil.md, "Why nearest-first disagreed with noise")
+  const auto a = test_support::algorithm_named("nearest-first");
+  const std::map<std::string, std::vector<int64_t>> shipped =
+      nearest_first_segments(core::algorithm_costs(a, controller::algorithm_defaults(a)));
+  const std::map<std::string, std::vector<int64_t>> none =
+      nearest_first_segments(core::AlgorithmCosts{});
+  std::printf("nearest-first with its costs:\n");
+  for (const auto& [name, v] : shipped) print_segment(name, v);
+  std::printf("nearest-first without them:\n");
+  for (const auto& [name, v] : none) print_segment(name, v);
+  for (const char* name : {"ping>ping", "echo>ping", "ping>echo", "ping>state"}) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(shipped.count(name));
+    ASSERT_GE(shipped.at(name).size(), 10u);
+    EXPECT_LE(std::abs(mean(shipped.at(name))), kMaxCorrectedResidualUs);
+  }
+  // the idle pass, most of a run, is what drifts the clock: six corrected segments in it
+  ASSERT_GE(shipped.at("pass idle").size(), 10u);
+  EXPECT_LE(std::abs(mean(shipped.at("pass idle"))), 6 * kMaxCorrectedResidualUs);
+  // without them the native board charges the silent pings and the report too long
+  EXPECT_LT(mean(none.at("ping>ping")), -kMaxCorrectedResidualUs);
+  EXPECT_LT(mean(none.at("ping>state")), -5.0);
+  EXPECT_LT(mean(none.at("pass idle")), -6 * kMaxCorrectedResidualUs);
 }
 
 TEST(FirmwareCosts, WithoutAlgorithmCostsTheDecisionIsMissingNatively) {

@@ -52,15 +52,13 @@ inline RefereeTolerance referee_tolerance(controller::AlgorithmId id) {
 /// Why the referee cannot hold `id` on `scenario` (the file's stem, e.g. "two-people") yet,
 /// or nullptr when it can; `noisy`: a run with sensor noise and dropout. Each entry is a
 /// known disagreement (docs/fil.md), not a tolerance.
-inline const char* known_disagreement(controller::AlgorithmId id, bool noisy,
+inline const char* known_disagreement([[maybe_unused]] controller::AlgorithmId id,
+                                      [[maybe_unused]] bool noisy,
                                       [[maybe_unused]] std::string_view scenario) {
-  const std::string_view name = controller::algorithm_name(id);
-  // not a threshold or a tie (docs/fil.md, "Why nearest-first disagrees with noise"): the
-  // native clock drifted against the firmware's (ping finishes 7 us too long silent, 11 us
-  // too short with an echo: 2.3 ms at 16 s). With the ping finishes recalibrated (232 / 274
-  // us) events 0-11 agree, and events 12 and 13 are still a sweep (229-240 ms) apart
-  if (name == "nearest-first" && noisy)
-    return "nearest-first with noise: events 12-13 a sweep apart";
+  // none left: nearest-first with noise (docs/fil.md, "Why nearest-first disagreed with
+  // noise") was the native clock drifting behind the firmware's, 1.42 ms at 16.1 s of
+  // paper-s1, by nearest-first's own per-pass residuals; its signed mega_costs()
+  // (nearest_first.h) halve the drift there, and the run agrees
   return nullptr;
 }
 

@@ -25,8 +25,14 @@ uint32_t NativeBoard::ping_echo_us(uint8_t sensor) {
   advance(p.duration_us - trigger_us);
   if (down_) return 0;
   world_.set_reading(sensor, p.range_m);
-  advance(p.range_m ? costs_.ping_finish_echo_us : costs_.ping_finish_us);
-  if (p.range_m && algorithm_.echo_us > 0) advance(algorithm_.echo_us);
+  if (p.range_m && algorithm_.echo_us >= 0) {
+    advance(costs_.ping_finish_echo_us);
+    if (algorithm_.echo_us > 0) advance(algorithm_.echo_us);
+  } else if (p.range_m) {
+    advance(std::max<int64_t>(0, costs_.ping_finish_echo_us + algorithm_.echo_us));
+  } else {
+    advance(std::max<int64_t>(0, costs_.ping_finish_us + algorithm_.silent_ping_us));
+  }
   if (down_) return 0;
   // a new sweep's decision is still to come; what the algorithm reads decides whether it
   // computes one (AlgorithmCosts::decide_within_mm)
@@ -39,9 +45,9 @@ uint32_t NativeBoard::ping_echo_us(uint8_t sensor) {
   return static_cast<uint32_t>(p.echo_us);
 }
 
-void NativeBoard::compute_before(controller::telemetry::Type kind) {
+int64_t NativeBoard::compute_before(controller::telemetry::Type kind) {
   using controller::telemetry::Type;
-  if (!swept_ || calls_after_sweep_ >= 2) return;
+  if (!swept_ || calls_after_sweep_ >= 2) return 0;
   const bool computes = algorithm_.decide_within_mm == 0 || near_;
   int64_t us = 0;
   if (calls_after_sweep_ == 0) {
@@ -54,7 +60,12 @@ void NativeBoard::compute_before(controller::telemetry::Type kind) {
     us = algorithm_.then_us;
     calls_after_sweep_ = 2;
   }
-  if (computes && us > 0) advance(us);
+  if (!computes) return 0;
+  if (us > 0) {
+    advance(us);
+    return 0;
+  }
+  return us;  // negative: the call's own setup is that much shorter
 }
 
 void NativeBoard::begin_pass() {
@@ -65,8 +76,8 @@ void NativeBoard::begin_pass() {
 }
 
 void NativeBoard::set_wheels(const int8_t drive[controller::kNumWheels]) {
-  compute_before(controller::telemetry::Type::kWheels);
-  advance(costs_.wheels_setup_us);
+  const int64_t early_us = compute_before(controller::telemetry::Type::kWheels);
+  advance(std::max<int64_t>(0, costs_.wheels_setup_us + early_us));
   if (down_) return;
   world_.command_wheels(drive);
   if (frames_ != nullptr) {
@@ -79,8 +90,8 @@ void NativeBoard::set_wheels(const int8_t drive[controller::kNumWheels]) {
 }
 
 void NativeBoard::set_arm(controller::ArmPose pose) {
-  compute_before(controller::telemetry::Type::kArm);
-  advance(costs_.arm_setup_us);
+  const int64_t early_us = compute_before(controller::telemetry::Type::kArm);
+  advance(std::max<int64_t>(0, costs_.arm_setup_us + early_us));
   if (down_) return;
   const int64_t t_us = world_.now_us();
   // the firmware writes new pulse widths once per frame, servo_latch_us into it; the
@@ -112,28 +123,33 @@ void NativeBoard::set_arm(controller::ArmPose pose) {
 }
 
 void NativeBoard::report_state(controller::Phase phase, uint8_t sensor) {
-  compute_before(controller::telemetry::Type::kState);
-  // the frame is stamped state_setup_us in; one advance for the whole call, as the world's
+  const int64_t setup_us = std::max<int64_t>(
+      0, costs_.state_setup_us + compute_before(controller::telemetry::Type::kState));
+  // the frame is stamped setup_us in; one advance for the whole call, as the world's
   // steps end at every advance
   if (frames_ != nullptr && !down_) {
     controller::telemetry::Frame f;
     f.type = controller::telemetry::Type::kState;
     f.phase = phase;
     f.sensor = sensor;
-    record(f, costs_.state_setup_us);
+    record(f, setup_us);
   }
-  advance(costs_.state_setup_us + costs_.state_us);
+  advance(setup_us + costs_.state_us);
 }
 
 void NativeBoard::end_pass() {
   // a decision after the sweep that no call followed: charged as one before a State frame
-  if (swept_ && calls_after_sweep_ == 0) compute_before(controller::telemetry::Type::kState);
+  int64_t early_us = 0;
+  if (swept_ && calls_after_sweep_ == 0)
+    early_us = compute_before(controller::telemetry::Type::kState);
+  // a negative decision comes off the pass's end
+  const int64_t end_us = std::max<int64_t>(0, int64_t{algorithm_.pass_end_us} + early_us);
   if (frames_ != nullptr && !down_) {
     controller::telemetry::Frame f;
     f.type = controller::telemetry::Type::kLoop;
-    record(f, algorithm_.pass_end_us);
+    record(f, end_us);
   }
-  advance(algorithm_.pass_end_us + costs_.loop_us);
+  advance(end_us + costs_.loop_us);
 }
 
 void NativeBoard::record(controller::telemetry::Frame f, int64_t in_us) {

@@ -45,6 +45,22 @@ class NearestFirst final : public Algorithm {
   static ParamTable param_table() { return kNearestFirstParams; }
   /// Their names, units and descriptions.
   static const ParamText* param_text() { return kNearestFirstParamsText; }
+  /// Its time on the Mega against the shared per-call costs (algorithm_costs.h), measured
+  /// in FIL (tests/fil/fil_costs_test.cpp, docs/timing.md "What an algorithm's arithmetic
+  /// costs"): less, not more. Its sweep (sweep_all) stores a reading and goes on, where the
+  /// paper's loops compare each with the threshold, so each ping is about 1.4 us shorter
+  /// (silent -1.4 us, 325 pings; with an echo -1.5 us, 82), and its report_state after the
+  /// sweep comes 9.3 us sooner (85 passes). Per pass a few us, but an idle pass of six
+  /// pings and a report was charged 18 us too long (67 passes), and the native clock ran
+  /// 1.42 ms behind at 16.1 s of paper-s1 with noise (docs/fil.md, "Why nearest-first
+  /// disagreed with noise"); with these -3.3 us.
+  static AlgorithmCosts mega_costs(const ParamValues& /*params*/) {
+    AlgorithmCosts c;
+    c.silent_ping_us = -1;
+    c.echo_us = -1;
+    c.decide_state_us = -9;
+    return c;
+  }
 
  private:
   /// Reads `sensor` once more; whether it is still inside the safe distance.

@@ -112,8 +112,10 @@ class NativeBoard final : public controller::Board {
   /// Appends `f` stamped `in_us` from now (frames are recorded).
   void record(controller::telemetry::Frame f, int64_t in_us = 0);
   /// Charges the algorithm's arithmetic due before a call of `kind` (kWheels, kArm,
-  /// kState) in the pass: its decision after the sweep, or the work after that.
-  void compute_before(controller::telemetry::Type kind);
+  /// kState) in the pass: its decision after the sweep, or the work after that. Returns
+  /// a negative decision (AlgorithmCosts' signed fields), us, for the call to take off its
+  /// own setup; 0 when it charged or had nothing to charge.
+  int64_t compute_before(controller::telemetry::Type kind);
   /// Advances to end_us without asking the mcu faults.
   void advance_plain(int64_t end_us);
   /// The part resets now: the outputs drop, pending servo poses are lost.
