@@ -44,7 +44,8 @@ double lag(double& v, double target, double dt_s, const PlatformSpec& p) {
   return mean;
 }
 
-// Rotates a robot-frame vector into the world frame by `heading_rad`, through the memo.
+}  // namespace
+
 Vec2 to_world(const WorldState& s, double heading_rad, const Vec2& v) {
   WorldState::Memo& m = s.memo;
   if (m.heading_rad != heading_rad) {
@@ -55,8 +56,6 @@ Vec2 to_world(const WorldState& s, double heading_rad, const Vec2& v) {
   return {m.cos_heading * v.x() - m.sin_heading * v.y(),
           m.sin_heading * v.x() + m.cos_heading * v.y()};
 }
-
-}  // namespace
 
 void step(const WorldModel& model, WorldState& s, int64_t dt_us) {
   step_robot(model, s, dt_us);

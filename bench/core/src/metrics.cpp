@@ -106,7 +106,7 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us) {
       person_began_ = person_began_ || person_toward_mps >= kContactTowardMps;
     }
     // the sonar on the rim sees the person's surface at about the clearance
-    const double s_p_m = ssm_.at(robot_toward_mps, t_r_s, edge_m).total_m;
+    const double s_p_m = ssm_.total_m(robot_toward_mps, t_r_s, edge_m);
     margin_m = std::min(margin_m, edge_m - s_p_m);
   }
   ssm_margin_m_ = margin_m;
@@ -146,7 +146,7 @@ double Metrics::threshold_gap_m(double edge_m, int64_t t_us, double robot_max_mp
 }
 
 double Metrics::separation_margin_m(double edge_m, double robot_toward_mps, int64_t t_us) const {
-  return edge_m - ssm_.at(robot_toward_mps, reaction_time_s(t_us), edge_m).total_m;
+  return edge_m - ssm_.total_m(robot_toward_mps, reaction_time_s(t_us), edge_m);
 }
 
 double Metrics::separation_margin_m(const sim::WorldState& state, sim::Vec2 robot_v) const {

@@ -180,7 +180,7 @@ void WorldDriver::log_rows_within(const sim::WorldState& from) {
     // mean since the start, which differs while a wheel lags or the base turns
     const int64_t v_from_us = std::max(from.t_us, (next_log_us_ - 1) / step_us_ * step_us_);
     const sim::Vec2 v_from_m =
-        v_from_us > from.t_us ? stepped_to(v_from_us).position : from.position;
+        v_from_us > from.t_us ? robot_stepped_to(from, v_from_us) : from.position;
     const sim::Vec2 robot_v =
         (at.position - v_from_m) / (static_cast<double>(next_log_us_ - v_from_us) * 1e-6);
     if (const double m = metrics_.separation_margin_m(at, robot_v); std::isfinite(m)) {
@@ -188,6 +188,21 @@ void WorldDriver::log_rows_within(const sim::WorldState& from) {
     }
     next_log_us_ += log_us_;
   }
+}
+
+sim::Vec2 WorldDriver::robot_stepped_to(const sim::WorldState& from, int64_t t_us) const {
+  // the robot's half of the long step alone: sim::step and step_as_reference move the robot
+  // (sim::step_robot) before the people, reading the people where `from` has them, so its
+  // position comes out the same without stepping the people and the contacts
+  sim::WorldState& at = robot_scratch_;
+  at = from;
+  if (turning_step_) {
+    for_each_reference_step(from.t_us, t_us, step_us_, log_us_,
+                            [&](int64_t, int64_t sub_us) { sim::step_robot(model_, at, sub_us); });
+  } else {
+    sim::step_robot(model_, at, t_us - from.t_us);
+  }
+  return at.position;
 }
 
 void WorldDriver::advance_to(int64_t t_us) {
@@ -495,7 +510,7 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
     ttc_s = std::min(ttc_s, interior_time_to_collision_s(q, e / dt_s, dt_s, grid_s,
                                                          model_.platform.base_radius_m + r_m));
   }
-  if (slewing_step_) arm_m = slewing_arm_clearance_m();
+  if (slewing_step_ && slewing_arm_may_matter()) arm_m = slewing_arm_clearance_m();
   metrics_.observe_between(clearance_m, arm_m, margin_m, ttc_s);
 }
 
@@ -570,21 +585,38 @@ void WorldDriver::slew_as_reference(int64_t from_us, double servo1_deg, double s
   s.servo2_deg = servo2_deg;
 }
 
+bool WorldDriver::slewing_arm_may_matter() const {
+  // the tip lies within the arm's length of the base centre, which stands over the step, and
+  // each person moves on its chord: a person whose chord keeps farther from the centre than
+  // the arm's length plus its radius plus the run's least arm clearance so far cannot bring
+  // a sample below that minimum, and observe_between would keep it. The 1 nm covers the
+  // rounding of the samples' positions against the chord's
+  const sim::WorldState& s = state_;
+  const double least_m = metrics_.min_arm_clearance_m();
+  const double reach_m = model_.platform.arm_length_m + 1e-9;
+  const sim::Vec2 zero(0.0, 0.0);
+  for (size_t h = 0; h < model_.humans.size(); ++h) {
+    const sim::Vec2 a = quiet_from_[h] - s.position, d = s.humans[h] - quiet_from_[h];
+    if (chord_distance_m(a, d, zero) - reach_m - model_.humans[h].radius_m() < least_m) {
+      return true;
+    }
+  }
+  return false;
+}
+
 double WorldDriver::slewing_arm_clearance_m() const {
   const sim::WorldState& s = state_;
   const double inf = std::numeric_limits<double>::infinity();
   const size_t n = model_.humans.size();
   const int64_t t0_us = slew_from_.t_us, t1_us = s.t_us;
   const double span_us = static_cast<double>(t1_us - t0_us);
-  const double c = std::cos(s.heading_rad), sn = std::sin(s.heading_rad);
   double servo1_deg = slew_from_.servo1_deg, servo2_deg = slew_from_.servo2_deg;
   double best_m = inf;
   for_each_reference_step(t0_us, t1_us, step_us_, log_us_, [&](int64_t end_us, int64_t dt_us) {
     sim::slew_servos(model_, s, servo1_deg, servo2_deg, dt_us);
     if (end_us >= t1_us) return;  // the step's end is the metrics' own sample
     const sim::Vec2 body = sim::arm_tip_body_m(model_, servo1_deg, servo2_deg);
-    const sim::Vec2 tip =
-        s.position + sim::Vec2(c * body.x() - sn * body.y(), sn * body.x() + c * body.y());
+    const sim::Vec2 tip = s.position + sim::to_world(s, s.heading_rad, body);
     const double f = static_cast<double>(end_us - t0_us) / span_us;
     for (size_t h = 0; h < n; ++h) {
       const sim::Vec2 at = quiet_from_[h] + f * (s.humans[h] - quiet_from_[h]);

@@ -19,6 +19,12 @@ void step_robot(const WorldModel& model, WorldState& s, int64_t dt_us);
 /// platform.arm_length_m.
 Vec2 arm_tip_body_m(const WorldModel& model, double servo1_deg, double servo2_deg);
 
+/// Rotates the robot-frame vector v into the world frame by heading_rad (a heading, rad;
+/// s.heading_rad for the robot's own frame): what arm_tip does to arm_tip_body_m. Its cosine
+/// and sine are taken through s's memo, so a caller that rotates many vectors by one heading
+/// computes them once.
+Vec2 to_world(const WorldState& s, double heading_rad, const Vec2& v);
+
 /// sim::step's servo half: servo1_deg and servo2_deg slew toward s's commands by at most
 /// the servo speed times dt_us (a jammed servo of s holds, a slow one slews at its own
 /// rate). A long step that must end with the servo angles the 1 ms reference reaches calls

@@ -122,6 +122,8 @@ class Metrics {
   double clearance_m() const { return clearance_m_; }
   /// Arm clearance after the last on_step (or at the start).
   double arm_clearance_m() const { return arm_clearance_m_; }
+  /// The least arm clearance of the run so far (summary's min_arm_clearance_m), m.
+  double min_arm_clearance_m() const { return s_.min_arm_clearance_m; }
   /// Clearance - S_p of the nearest-to-violation person after the last on_step, m.
   double ssm_margin_m() const { return ssm_margin_m_; }
   /// T_r now: the longest loop pass completed so far; before the first ends, the time

@@ -69,6 +69,24 @@ class SsmModel {
   /// with it).
   SsmTerms at(double robot_speed_toward_mps, double loop_period_s, double range_m) const;
 
+  /// at(...).total_m alone, m, with the same arithmetic in the same order (so the same
+  /// bits), without the terms: what a run asks at every step, inline.
+  double total_m(double robot_speed_toward_mps, double loop_period_s, double range_m) const {
+    const double v_r = robot_speed_toward_mps > 0.0 ? robot_speed_toward_mps : 0.0;
+    const double r = range_m > 0.0 ? range_m : 0.0;
+    const double t_r = loop_period_s + spec_.added_reaction_time_s;
+    const double t_h = t_r + stopping_time_s_;
+    // S_r + S_s + C + Z_d + Z_r after S_h, summed left to right as sum() does
+    const double s_r = v_r * t_r, s_s = v_r * stopping_time_s_;
+    const double z_d = resolution_m_ + r * lateral_per_m_;
+    const double near_m = spec_.human_speed_near_mps * t_h + s_r + s_s +
+                          spec_.intrusion_distance_m + z_d + spec_.position_uncertainty_m;
+    if (near_m <= spec_.near_distance_m) return near_m;
+    const double walking_m = spec_.human_speed_mps * t_h + s_r + s_s + spec_.intrusion_distance_m +
+                             z_d + spec_.position_uncertainty_m;
+    return walking_m < spec_.near_distance_m ? spec_.near_distance_m : walking_m;  // std::max
+  }
+
   /// The separation that satisfies S_p(r) = r, m: S_p when the range to the person is the
   /// separation itself, so the cone's lateral term grows with it. For the docs' table of
   /// safe distances.

@@ -110,6 +110,10 @@ class WorldDriver {
   /// Writes the rows due strictly inside the quiet step that just ended, which began in
   /// `from`: each from a step of the same kind from `from` to the row's instant.
   void log_rows_within(const sim::WorldState& from);
+  /// The base centre a long step of the kind being taken from `from` reaches at t_us,
+  /// moving the robot only (the step's robot half; the people stay), m. log_rows_within's
+  /// velocity for a row's margin.
+  sim::Vec2 robot_stepped_to(const sim::WorldState& from, int64_t t_us) const;
   /// Takes into readings_ the readings set before `row_us` that a deferred world held back.
   void apply_readings_before(int64_t row_us);
   /// Steps the world from its own time to t_us (the stepping advance_to describes).
@@ -201,6 +205,10 @@ class WorldDriver {
   /// least arm clearance at the reference's step ends strictly inside it, +inf when there
   /// are none, m.
   double slewing_arm_clearance_m() const;
+  /// Whether slewing_arm_clearance_m could be below the run's least arm clearance so far:
+  /// false when every person's chord over the step keeps out of the arm's reach of the
+  /// standing base by more than that minimum, so the samples would change nothing.
+  bool slewing_arm_may_matter() const;
 
   const sim::WorldModel& model_;
   sim::WorldState state_;
@@ -209,6 +217,8 @@ class WorldDriver {
   bool trace_;
   std::vector<TraceRow> rows_;
   sim::WorldState step_from_;  ///< A traced long step's start (log_rows_within's input).
+  /// robot_stepped_to's scratch state (kept to reuse its vectors' storage).
+  mutable sim::WorldState robot_scratch_;
   std::array<std::optional<double>, controller::kNumSensors> readings_{};
   /// A reading set while the world was deferred behind the clock: the rows the world
   /// writes on its way to t_us must not show it yet.
