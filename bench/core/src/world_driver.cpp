@@ -110,7 +110,11 @@ WorldDriver::WorldDriver(const Scenario& scenario, const sim::WorldModel& model,
       log_us_(std::max<int64_t>(1, to_us(scenario.log_period_s))),
       next_log_us_(0),
       adaptive_(scenario.step_mode == StepMode::kAdaptive && scenario.faults.empty()),
-      quiet_from_(model.humans.size()) {
+      quiet_from_(model.humans.size()),
+      reactive_people_(
+          std::any_of(model.humans.begin(), model.humans.end(), [](const sim::HumanTrack& track) {
+            return track.spec().model != sim::HumanModelKind::kScripted;
+          })) {
   log_row();
 }
 
@@ -404,7 +408,6 @@ WorldDriver::PersonPiece WorldDriver::person_piece(size_t h) const {
 
 WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   const sim::WorldState& s = state_;
-  const sim::PlatformSpec& p = model_.platform;
   RobotMotion out;
   bool wheels_still = true;
   for (int i = 0; i < controller::kNumWheels; ++i) {
@@ -415,24 +418,7 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   // a slewing arm: its tip is on no chord (slewing_arm_motion). With the base standing a
   // reactive person steers by a robot at rest in both step modes
   if (!servos_still) return slewing_arm_motion(wheels_still);
-  bool reactive_people = false;
-  for (const sim::HumanTrack& track : model_.humans) {
-    reactive_people = reactive_people || track.spec().model != sim::HumanModelKind::kScripted;
-  }
-
-  // each wheel's speed over the step lies between its speed now and its target (the lag
-  // is monotone); the base's speed is at most 2/3 of the wheels' summed magnitudes
-  // (sim::body_twist)
-  const double full_mps = sim::wheel_speed_for_top_speed(p.top_speed_mps);
-  double wheels_mps = 0.0, sum_now_mps = 0.0, sum_target_mps = 0.0;
-  bool lagging = false;
-  for (int i = 0; i < controller::kNumWheels; ++i) {
-    const double target = sim::wheel_target_mps(s.drive[i], full_mps, p.motor_deadband_pct);
-    wheels_mps += std::max(std::abs(s.wheel_mps[i]), std::abs(target));
-    lagging = lagging || s.wheel_mps[i] != target;
-    sum_now_mps += s.wheel_mps[i];
-    sum_target_mps += target;
-  }
+  const WheelSums w = wheel_sums();
   // a base that may turn takes its long steps in the reference's own robot steps
   // (turning_base_motion): one long step's midpoint heading would leave the reference's
   // 1 ms midpoint steps by about v w^2 dt^3 / 24 (1e-8 m over 10 ms), enough to move a
@@ -442,17 +428,35 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   // step is exact (world.cpp lag()). Among reactive people a turning base keeps the grid:
   // they steer by the robot's velocity over each step, and turning long steps were not
   // measured against the reference with them
-  if (sum_now_mps != 0.0 || sum_target_mps != 0.0) {
-    if (reactive_people) return {false};
-    return turning_base_motion(wheels_mps);
+  if (w.now_mps != 0.0 || w.target_mps != 0.0) {
+    if (reactive_people_) return {false};
+    return turning_base_motion(w.wheels_mps);
   }
   // among reactive people a lagging wheel keeps the grid: with 10 ms steps while a wheel
   // lags, 3 of 200 random reactive scenarios left the reference (pings 0.35 ms apart, a
   // least time to collision 6.5 ms off); at constant wheel speeds all passed
   // (tests/core/people_step_fidelity_test.cpp)
-  if (lagging && reactive_people) return {false};
-  out.speed_mps = 2.0 / 3.0 * wheels_mps;
-  if (lagging) out.max_us = kCurvedStepUs;
+  if (w.lagging && reactive_people_) return {false};
+  out.speed_mps = 2.0 / 3.0 * w.wheels_mps;
+  if (w.lagging) out.max_us = kCurvedStepUs;
+  return out;
+}
+
+WorldDriver::WheelSums WorldDriver::wheel_sums() const {
+  const sim::WorldState& s = state_;
+  const sim::PlatformSpec& p = model_.platform;
+  // each wheel's speed over the step lies between its speed now and its target (the lag
+  // is monotone); the base's speed is at most 2/3 of the wheels' summed magnitudes
+  // (sim::body_twist)
+  const double full_mps = sim::wheel_speed_for_top_speed(p.top_speed_mps);
+  WheelSums out;
+  for (int i = 0; i < controller::kNumWheels; ++i) {
+    const double target = sim::wheel_target_mps(s.drive[i], full_mps, p.motor_deadband_pct);
+    out.wheels_mps += std::max(std::abs(s.wheel_mps[i]), std::abs(target));
+    out.lagging = out.lagging || s.wheel_mps[i] != target;
+    out.now_mps += s.wheel_mps[i];
+    out.target_mps += target;
+  }
   return out;
 }
 
@@ -506,14 +510,8 @@ bool WorldDriver::base_may_turn() const {
   if (state_.drive[0] == 0 && state_.drive[1] == 0 && state_.drive[2] == 0) {
     return w[0] + w[1] + w[2] != 0.0;
   }
-  const sim::PlatformSpec& p = model_.platform;
-  const double full_mps = sim::wheel_speed_for_top_speed(p.top_speed_mps);
-  double sum_now_mps = 0.0, sum_target_mps = 0.0;
-  for (int i = 0; i < controller::kNumWheels; ++i) {
-    sum_now_mps += state_.wheel_mps[i];
-    sum_target_mps += sim::wheel_target_mps(state_.drive[i], full_mps, p.motor_deadband_pct);
-  }
-  return sum_now_mps != 0.0 || sum_target_mps != 0.0;
+  const WheelSums sums = wheel_sums();
+  return sums.now_mps != 0.0 || sums.target_mps != 0.0;
 }
 
 WorldDriver::RobotMotion WorldDriver::turning_base_motion(double wheels_mps) const {

@@ -176,6 +176,14 @@ class WorldDriver {
   void observe_quiet_step(int64_t dt_us);
   /// Whether the base may turn: its wheel speeds or their targets sum to non-zero.
   bool base_may_turn() const;
+  /// The wheels' sums robot_motion and base_may_turn read, m/s: of each wheel's larger
+  /// magnitude of its speed now and its target, of the speeds now and of the targets; and
+  /// whether a wheel lags (its speed is not its target).
+  struct WheelSums {
+    double wheels_mps = 0.0, now_mps = 0.0, target_mps = 0.0;
+    bool lagging = false;
+  };
+  WheelSums wheel_sums() const;
   /// robot_motion's answer while the base may turn (wheels_mps: the wheels' summed largest
   /// speeds over the step, m/s): a long step of at most 10 ms at the base's speed bound,
   /// taken in the reference's own robot steps (step_as_reference); none while a person
@@ -229,6 +237,8 @@ class WorldDriver {
     double servo1_deg = 0.0, servo2_deg = 0.0;
   };
   SlewFrom slew_from_;
+  /// Whether any person is reactive (not scripted): fixed by the model.
+  bool reactive_people_;
   bool slewing_step_ = false;    ///< The quiet step being taken slews a servo.
   bool turning_step_ = false;    ///< The quiet step being taken moves a base that may turn.
   int64_t clock_us_ = 0;         ///< now_us(); the world's own time is state_.t_us.
