@@ -36,7 +36,12 @@ Vec2 social_force(const Vec2& pi, const Vec2& vi, const Vec2& pj, const Vec2& vj
   const Vec2 t_left(-t.y(), t.x());
   const double slow = std::exp(-dist / b - (kNPrime * b * theta) * (kNPrime * b * theta));
   const double turn = std::exp(-dist / b - (kN * b * theta) * (kN * b * theta));
-  const double sign = theta > 0.0 ? 1.0 : (theta < 0.0 ? -1.0 : 0.0);
+  // sign(theta) is discontinuous at theta = 0, where the published form (Moussaid et al.
+  // 2009; pedsim, lightsfm) leaves it: a pair held pressed into each other at zero relative
+  // velocity has D = e, and theta is then +-1e-17 rad from rounding alone, so its sidestep
+  // would flip with rounding-level differences of the state. Below 1e-9 rad it counts as 0
+  constexpr double kThetaZeroRad = 1e-9;
+  const double sign = theta > kThetaZeroRad ? 1.0 : (theta < -kThetaZeroRad ? -1.0 : 0.0);
   return -kSocialFactor * (slow * t + sign * turn * t_left);
 }
 
