@@ -225,7 +225,9 @@ TEST(ScenarioRun, AdaptiveTraceMarginTakesTheReferenceVelocity) {
     for (size_t i = 0; i < ref.trace.size(); ++i) {
       const TraceRow &a = ref.trace[i], &b = fast.trace[i];
       ASSERT_EQ(a.ssm_margin_m.has_value(), b.ssm_margin_m.has_value()) << "row " << i;
-      if (a.ssm_margin_m) EXPECT_NEAR(*a.ssm_margin_m, *b.ssm_margin_m, 2e-5) << "row " << i;
+      if (a.ssm_margin_m) {
+        EXPECT_NEAR(*a.ssm_margin_m, *b.ssm_margin_m, 2e-5) << "row " << i;
+      }
     }
   }
 }
