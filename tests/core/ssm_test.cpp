@@ -70,6 +70,31 @@ TEST(Ssm, TheNearSpeedHoldsWhileItGivesAtMostHalfAMetre) {
   EXPECT_NEAR(more.total_m, 0.56 + 0.03 + 0.005 + 0.85 + 0.003 + kTan15 + 0.02, kEps);
 }
 
+TEST(Ssm, TotalAloneIsTheTermsTotalToTheBit) {
+  // total_m repeats at()'s sum inline for the hot path; the adaptive step's fidelity to the
+  // reference relies on the two giving the same bits, on both sides of the near-speed switch
+  // and the 0.5 m floor, with a robot backing away (negative speed) and a negative range
+  SsmSpec added;
+  added.added_reaction_time_s = 0.1;
+  added.added_stopping_time_s = 0.05;
+  added.intrusion_distance_m = 0.85;
+  added.position_uncertainty_m = 0.02;
+  int compared = 0;
+  for (const SsmSpec& spec : {SsmSpec{}, added}) {
+    const SsmModel m(spec, sim::PlatformSpec{}, sim::SonarSpec{});
+    for (double v_mps : {-0.2, 0.0, 0.05, 0.137, 0.3}) {
+      for (double t_r_s : {0.0, 0.1, 0.2, 0.21, 0.22, 0.35}) {
+        for (double range_m : {-0.1, 0.0, 0.3, 0.77, 2.5}) {
+          EXPECT_EQ(m.total_m(v_mps, t_r_s, range_m), m.at(v_mps, t_r_s, range_m).total_m)
+              << "v " << v_mps << " T_r " << t_r_s << " range " << range_m;
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 300);
+}
+
 TEST(Ssm, SelfConsistentSeparationIsTheFixedPoint) {
   const SsmModel m(SsmSpec{}, sim::PlatformSpec{}, sim::SonarSpec{});
   const double s = m.self_consistent_m(0.2, 0.25);
