@@ -1,5 +1,4 @@
 add_library(hribench_sim STATIC
-  src/geometry.cpp
   src/human_track.cpp
   src/human_behavior.cpp
   src/kinematics.cpp

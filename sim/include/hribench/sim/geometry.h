@@ -2,6 +2,7 @@
 #ifndef HRIBENCH_SIM_GEOMETRY_H_
 #define HRIBENCH_SIM_GEOMETRY_H_
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Core>
@@ -20,8 +21,25 @@ struct Box {
   bool operator==(const Box&) const = default;
 };
 
-/// Distance from point p to the box, 0 inside.
-double distance_to_box(const Box& box, const Vec2& p);
+/// Distance from point p to the box, 0 inside, m.
+inline double distance_to_box(const Box& box, const Vec2& p) {
+  const double dx = std::max({box.min.x() - p.x(), 0.0, p.x() - box.max.x()});
+  const double dy = std::max({box.min.y() - p.y(), 0.0, p.y() - box.max.y()});
+  // beside a side one of them is 0, and hypot(x, +-0) is |x| exactly (C17 Annex F.10.4.3):
+  // the same bits without the call (a wall's point is nearly always beside it)
+  if (dy == 0.0) return std::abs(dx);
+  if (dx == 0.0) return std::abs(dy);
+  return std::hypot(dx, dy);
+}
+
+/// The square of distance_to_box, m^2: for callers that only compare it with a squared
+/// bound. dx^2 + dy^2 rounds differently from the square of distance_to_box (hypot), so
+/// a comparison moved from one to the other is exact only where the caller shows it is.
+inline double squared_distance_to_box(const Box& box, const Vec2& p) {
+  const double dx = std::max({box.min.x() - p.x(), 0.0, p.x() - box.max.x()});
+  const double dy = std::max({box.min.y() - p.y(), 0.0, p.y() - box.max.y()});
+  return dx * dx + dy * dy;
+}
 
 /// Whether a disc of radius r at c overlaps the box (touching counts).
 inline bool disc_overlaps_box(const Box& box, const Vec2& c, double r) {
