@@ -57,14 +57,21 @@ double free_space_m(const WorldModel& model, const WorldState& s, size_t self, c
   return best;
 }
 
+// allowed_fraction_disc with its first test here, in its own arithmetic: a move that ends
+// outside the contact limit (nearly every pair) is 1.0 without the call.
+inline double disc_fraction(const Vec2& p0, const Vec2& p1, double r, const Vec2& c, double rc) {
+  const double limit = r + rc - kContactDepth_m;
+  if ((p1 - c).squaredNorm() >= limit * limit) return 1.0;
+  return allowed_fraction_disc(p0, p1, r, c, rc);
+}
+
 // The fraction of person h's move p0 -> p1 that keeps every body solid.
 double allowed_fraction(const WorldModel& model, const WorldState& s, size_t h, const Vec2& p0,
                         const Vec2& p1) {
   const double r = model.humans[h].radius_m();
-  double f = allowed_fraction_disc(p0, p1, r, s.position, model.platform.base_radius_m);
+  double f = disc_fraction(p0, p1, r, s.position, model.platform.base_radius_m);
   for (size_t j = 0; j < model.humans.size() && f > 0.0; ++j) {
-    if (j != h)
-      f = std::min(f, allowed_fraction_disc(p0, p1, r, s.humans[j], model.humans[j].radius_m()));
+    if (j != h) f = std::min(f, disc_fraction(p0, p1, r, s.humans[j], model.humans[j].radius_m()));
   }
   for (const Box& box : model.obstacles) {
     if (f > 0.0) f = std::min(f, allowed_fraction_box(p0, p1, r, box));
@@ -252,9 +259,9 @@ void step_people(const WorldModel& model, WorldState& s, int64_t dt_us) {
   s.robot_velocity_mps = robot_step / dt_s;
 
   // reactive people decide at their own period, from the state at the start of the step
-  const int64_t period_us = std::max<int64_t>(1, std::llround(model.people_period_s * 1e6));
   if (s.t_us - dt_us >= s.people_decide_us) {
     decide(model, s, model.people_period_s);
+    const int64_t period_us = std::max<int64_t>(1, std::llround(model.people_period_s * 1e6));
     while (s.people_decide_us <= s.t_us - dt_us) s.people_decide_us += period_us;
     // each reactive person starts a new straight piece from where it stands
     for (size_t h = 0; h < n; ++h) {
