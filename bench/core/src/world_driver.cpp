@@ -163,19 +163,15 @@ void WorldDriver::log_rows_within(const sim::WorldState& from) {
   // reaches, as the untraced run's long step would pass through it; the margin takes the
   // robot's velocity over the reference's last step before the row. Nothing here feeds
   // back into the run: the rows are read off, never stepped on
-  // `from` stepped as the long step moves the world, to `t_us`
-  const auto stepped_to = [&](int64_t t_us) {
-    sim::WorldState at = from;
-    if (turning_step_) {
-      step_as_reference(at, t_us - from.t_us);
-    } else {
-      sim::step(model_, at, t_us - from.t_us);
-    }
-    return at;
-  };
   while (next_log_us_ < state_.t_us) {
     apply_readings_before(next_log_us_);
-    sim::WorldState at = stepped_to(next_log_us_);
+    // `from` stepped as the long step moves the world, to the row's instant
+    sim::WorldState at = from;
+    if (turning_step_) {
+      step_as_reference(at, next_log_us_ - from.t_us);
+    } else {
+      sim::step(model_, at, next_log_us_ - from.t_us);
+    }
     if (slewing_step_) slew_as_reference(from.t_us, from.servo1_deg, from.servo2_deg, at);
     rows_.push_back(make_trace_row(model_, at, readings_, sim::clearance_m(model_, at),
                                    sim::arm_clearance_m(model_, at)));
