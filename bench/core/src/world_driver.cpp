@@ -163,19 +163,15 @@ void WorldDriver::log_rows_within(const sim::WorldState& from) {
   // reaches, as the untraced run's long step would pass through it; the margin takes the
   // robot's velocity over the reference's last step before the row. Nothing here feeds
   // back into the run: the rows are read off, never stepped on
-  // `from` stepped as the long step moves the world, to `t_us`
-  const auto stepped_to = [&](int64_t t_us) {
-    sim::WorldState at = from;
-    if (turning_step_) {
-      step_as_reference(at, t_us - from.t_us);
-    } else {
-      sim::step(model_, at, t_us - from.t_us);
-    }
-    return at;
-  };
   while (next_log_us_ < state_.t_us) {
     apply_readings_before(next_log_us_);
-    sim::WorldState at = stepped_to(next_log_us_);
+    // `from` stepped as the long step moves the world, to the row's instant
+    sim::WorldState at = from;
+    if (turning_step_) {
+      step_as_reference(at, next_log_us_ - from.t_us);
+    } else {
+      sim::step(model_, at, next_log_us_ - from.t_us);
+    }
     if (slewing_step_) slew_as_reference(from.t_us, from.servo1_deg, from.servo2_deg, at);
     rows_.push_back(make_trace_row(model_, at, readings_, sim::clearance_m(model_, at),
                                    sim::arm_clearance_m(model_, at)));
@@ -341,8 +337,17 @@ int64_t WorldDriver::people_quiet_end_us(int64_t stop_us, const RobotMotion& rob
       const double pair_m = (s.humans[h] - s.humans[j]).norm() - rr_m;
       if (!within(pair_m, closing_mps)) return 0;
     }
+    // a person who stands sets no box's budget; for one who walks, a box beyond twice its
+    // walk over the horizon is passed over in squares, as the pairs are (distance_to_box's
+    // offsets, without its root)
+    if (speed_mps <= 0.0 || model_.obstacles.empty()) continue;
+    const double box_far_m = 2.0 * horizon_s * speed_mps + r_m + 1e-9;
+    const sim::Vec2& c = s.humans[h];
     for (const sim::Box& box : model_.obstacles) {
-      if (!within(sim::distance_to_box(box, s.humans[h]) - r_m, speed_mps)) return 0;
+      const double dx = std::max({box.min.x() - c.x(), 0.0, c.x() - box.max.x()});
+      const double dy = std::max({box.min.y() - c.y(), 0.0, c.y() - box.max.y()});
+      if (dx * dx + dy * dy > box_far_m * box_far_m) continue;
+      if (!within(sim::distance_to_box(box, c) - r_m, speed_mps)) return 0;
     }
   }
   end_us = std::min(end_us, s.t_us + static_cast<int64_t>(std::floor(budget_s * 1e6)));
