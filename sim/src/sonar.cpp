@@ -68,6 +68,10 @@ std::optional<double> range_to_disc(const Beam& beam, const BeamDirections& dirs
 }
 
 std::optional<double> range_to_box(const Beam& beam, const Box& box) {
+  return range_to_box(beam, beam_directions(beam), box);
+}
+
+std::optional<double> range_to_box(const Beam& beam, const BeamDirections& dirs, const Box& box) {
   if (distance_to_box(box, beam.origin) == 0.0) return 0.0;
   Polygon p;
   p.n = 4;
@@ -76,8 +80,10 @@ std::optional<double> range_to_box(const Beam& beam, const Box& box) {
   p.v[2] = box.max;
   p.v[3] = {box.min.x(), box.max.y()};
   // the cone is the intersection of two half-planes through the origin, each holding the axis
-  const Vec2 left_edge = unit(beam.heading_rad + beam.half_angle_rad);
-  const Vec2 right_edge = unit(beam.heading_rad - beam.half_angle_rad);
+  // the edges are the directions' (unit() of the same angles, so the same bits): a ping
+  // worked them out once for all its targets instead of two sines and cosines a box
+  const Vec2& left_edge = dirs.high_edge;
+  const Vec2& right_edge = dirs.low_edge;
   p = clip(p, beam.origin, Vec2(left_edge.y(), -left_edge.x()));
   p = clip(p, beam.origin, Vec2(-right_edge.y(), right_edge.x()));
   if (p.n == 0) return std::nullopt;

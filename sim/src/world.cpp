@@ -230,7 +230,7 @@ Ping ping(const WorldModel& model, WorldState& state, int k) {
   }
   out.true_range_m = out.human_range_m;
   for (const Box& box : model.obstacles) {
-    const auto r = range_to_box(beam, box);
+    const auto r = range_to_box(beam, dirs, box);
     if (r && (!out.true_range_m || *r < *out.true_range_m)) out.true_range_m = r;
   }
 

@@ -42,6 +42,10 @@ std::optional<double> range_to_disc(const Beam& beam, const BeamDirections& dirs
 /// The same for an axis-aligned box.
 std::optional<double> range_to_box(const Beam& beam, const Box& box);
 
+/// The same with the beam's directions given (beam_directions(beam)); the same result to
+/// the bit, without the edges' trigonometry.
+std::optional<double> range_to_box(const Beam& beam, const BeamDirections& dirs, const Box& box);
+
 /// Speed of sound, m/s, at `temperature_c`: 331.3 sqrt(1 + T / 273.15).
 double speed_of_sound_mps(double temperature_c);
 
