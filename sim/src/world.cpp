@@ -276,8 +276,16 @@ double arm_clearance_m(const WorldModel& model, const WorldState& state) {
 }
 
 bool touches_obstacle(const WorldModel& model, const Vec2& position) {
+  const double r_m = model.platform.base_radius_m;
+  // distance_to_box is the hypot of the box's gaps along x and y, so at least the larger gap
+  // less hypot's rounding (under an ulp): a box farther than the radius along one axis, with
+  // a margin far above that rounding, is passed over without the hypot
+  const double far_m = r_m * (1.0 + 1e-9);
   for (const Box& box : model.obstacles) {
-    if (distance_to_box(box, position) < model.platform.base_radius_m) return true;
+    const double gap_x_m = std::max({box.min.x() - position.x(), 0.0, position.x() - box.max.x()});
+    const double gap_y_m = std::max({box.min.y() - position.y(), 0.0, position.y() - box.max.y()});
+    if (gap_x_m > far_m || gap_y_m > far_m) continue;
+    if (distance_to_box(box, position) < r_m) return true;
   }
   return false;
 }
