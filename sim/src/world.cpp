@@ -105,7 +105,8 @@ void step_robot(const WorldModel& model, WorldState& s, int64_t dt_us) {
     const Twist twist = body_twist(mean_mps, p.wheel_radius_m);
     const double mid_heading = s.heading_rad + 0.5 * twist[2] * dt_s;
     const Vec2 next = s.position + to_world(s, mid_heading, {twist[0], twist[1]}) * dt_s;
-    s.blocked = touches_obstacle(model, next);
+    // an empty room (most scenarios) makes no call
+    s.blocked = !model.obstacles.empty() && touches_obstacle(model, next);
     if (!s.blocked && !robot_presses_person(model, s, next)) {
       // obstacles and people stop the base where it is; it never enters one
       s.travel_m += (next - s.position).norm();
