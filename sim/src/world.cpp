@@ -283,9 +283,8 @@ bool touches_obstacle(const WorldModel& model, const Vec2& position) {
   // a margin far above that rounding, is passed over without the hypot
   const double far_m = r_m * (1.0 + 1e-9);
   for (const Box& box : model.obstacles) {
-    const double gap_x_m = std::max({box.min.x() - position.x(), 0.0, position.x() - box.max.x()});
-    const double gap_y_m = std::max({box.min.y() - position.y(), 0.0, position.y() - box.max.y()});
-    if (gap_x_m > far_m || gap_y_m > far_m) continue;
+    const Vec2 gap = box_gaps_m(box, position);
+    if (gap.x() > far_m || gap.y() > far_m) continue;
     if (distance_to_box(box, position) < r_m) return true;
   }
   return false;

@@ -338,15 +338,13 @@ int64_t WorldDriver::people_quiet_end_us(int64_t stop_us, const RobotMotion& rob
       if (!within(pair_m, closing_mps)) return 0;
     }
     // a person who stands sets no box's budget; for one who walks, a box beyond twice its
-    // walk over the horizon is passed over in squares, as the pairs are (distance_to_box's
-    // offsets, without its root)
+    // walk over the horizon is passed over in squares, as the pairs are (its squared
+    // distance, without the root)
     if (speed_mps <= 0.0 || model_.obstacles.empty()) continue;
     const double box_far_m = 2.0 * horizon_s * speed_mps + r_m + 1e-9;
     const sim::Vec2& c = s.humans[h];
     for (const sim::Box& box : model_.obstacles) {
-      const double dx = std::max({box.min.x() - c.x(), 0.0, c.x() - box.max.x()});
-      const double dy = std::max({box.min.y() - c.y(), 0.0, c.y() - box.max.y()});
-      if (dx * dx + dy * dy > box_far_m * box_far_m) continue;
+      if (sim::squared_distance_to_box(box, c) > box_far_m * box_far_m) continue;
       if (!within(sim::distance_to_box(box, c) - r_m, speed_mps)) return 0;
     }
   }

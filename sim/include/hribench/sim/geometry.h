@@ -21,10 +21,17 @@ struct Box {
   bool operator==(const Box&) const = default;
 };
 
+/// The gaps from point p to the box along x and y, m: 0 along an axis whose extent holds p
+/// (both 0 inside).
+inline Vec2 box_gaps_m(const Box& box, const Vec2& p) {
+  return {std::max({box.min.x() - p.x(), 0.0, p.x() - box.max.x()}),
+          std::max({box.min.y() - p.y(), 0.0, p.y() - box.max.y()})};
+}
+
 /// Distance from point p to the box, 0 inside, m.
 inline double distance_to_box(const Box& box, const Vec2& p) {
-  const double dx = std::max({box.min.x() - p.x(), 0.0, p.x() - box.max.x()});
-  const double dy = std::max({box.min.y() - p.y(), 0.0, p.y() - box.max.y()});
+  const Vec2 gap = box_gaps_m(box, p);
+  const double dx = gap.x(), dy = gap.y();
   // beside a side one of them is 0, and hypot(x, +-0) is |x| exactly (C17 Annex F.10.4.3):
   // the same bits without the call (a wall's point is nearly always beside it)
   if (dy == 0.0) return std::abs(dx);
@@ -36,9 +43,8 @@ inline double distance_to_box(const Box& box, const Vec2& p) {
 /// bound. dx^2 + dy^2 rounds differently from the square of distance_to_box (hypot), so
 /// a comparison moved from one to the other is exact only where the caller shows it is.
 inline double squared_distance_to_box(const Box& box, const Vec2& p) {
-  const double dx = std::max({box.min.x() - p.x(), 0.0, p.x() - box.max.x()});
-  const double dy = std::max({box.min.y() - p.y(), 0.0, p.y() - box.max.y()});
-  return dx * dx + dy * dy;
+  const Vec2 gap = box_gaps_m(box, p);
+  return gap.x() * gap.x() + gap.y() * gap.y();
 }
 
 /// Whether a disc of radius r at c overlaps the box (touching counts).
