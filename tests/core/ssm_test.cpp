@@ -27,6 +27,16 @@ using ::testing::HasSubstr;
 constexpr double kEps = 1e-9;
 const double kTan15 = std::tan(15.0 * M_PI / 180.0);  // 0.2679491924
 
+// A spec with every added term set: T_r + 0.1 s, T_s + 0.05 s, C = 0.85 m, Z_r = 0.02 m.
+SsmSpec spec_with_added_terms() {
+  SsmSpec spec;
+  spec.added_reaction_time_s = 0.1;
+  spec.added_stopping_time_s = 0.05;
+  spec.intrusion_distance_m = 0.85;
+  spec.position_uncertainty_m = 0.02;
+  return spec;
+}
+
 TEST(Ssm, TermsOfAHandWorkedCase) {
   // robot driving toward the person at 0.2 m/s, T_r 0.2 s measured, a motor that spins
   // down with tau 0.1 s, the person 1.0 m from the ring:
@@ -60,12 +70,8 @@ TEST(Ssm, TheNearSpeedHoldsWhileItGivesAtMostHalfAMetre) {
   EXPECT_DOUBLE_EQ(floor.human_speed_mps, 1.6);
   EXPECT_DOUBLE_EQ(floor.total_m, 0.5);
   // the added times and the constant terms add in
-  SsmSpec spec;
-  spec.added_reaction_time_s = 0.1;
-  spec.added_stopping_time_s = 0.05;
-  spec.intrusion_distance_m = 0.85;
-  spec.position_uncertainty_m = 0.02;
-  const SsmTerms more = SsmModel(spec, sim::PlatformSpec{}, sim::SonarSpec{}).at(0.1, 0.2, 1.0);
+  const SsmTerms more =
+      SsmModel(spec_with_added_terms(), sim::PlatformSpec{}, sim::SonarSpec{}).at(0.1, 0.2, 1.0);
   // 1.6 (0.3 + 0.05) + 0.1 * 0.3 + 0.1 * 0.05 + 0.85 + 0.003 + tan 15 + 0.02
   EXPECT_NEAR(more.total_m, 0.56 + 0.03 + 0.005 + 0.85 + 0.003 + kTan15 + 0.02, kEps);
 }
@@ -74,13 +80,8 @@ TEST(Ssm, TotalAloneIsTheTermsTotalToTheBit) {
   // total_m repeats at()'s sum inline for the hot path; the adaptive step's fidelity to the
   // reference relies on the two giving the same bits, on both sides of the near-speed switch
   // and the 0.5 m floor, with a robot backing away (negative speed) and a negative range
-  SsmSpec added;
-  added.added_reaction_time_s = 0.1;
-  added.added_stopping_time_s = 0.05;
-  added.intrusion_distance_m = 0.85;
-  added.position_uncertainty_m = 0.02;
   int compared = 0;
-  for (const SsmSpec& spec : {SsmSpec{}, added}) {
+  for (const SsmSpec& spec : {SsmSpec{}, spec_with_added_terms()}) {
     const SsmModel m(spec, sim::PlatformSpec{}, sim::SonarSpec{});
     for (double v_mps : {-0.2, 0.0, 0.05, 0.137, 0.3}) {
       for (double t_r_s : {0.0, 0.1, 0.2, 0.21, 0.22, 0.35}) {
