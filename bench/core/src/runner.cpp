@@ -45,7 +45,7 @@ RunOutput run_native(const Scenario& scenario, bool trace) {
     // simulated time, so the run always ends
     static_assert(kFirmwareCosts.loop_us > 0);
     if (board.down()) continue;
-    if (!world.finished()) world.metrics().on_loop(world.now_us() - start_us);
+    if (!world.finished()) world.on_loop(world.now_us() - start_us);
   }
   return world.finish(scenario);
 }

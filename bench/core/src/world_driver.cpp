@@ -85,6 +85,11 @@ double interior_time_to_collision_s(const sim::Vec2& q, const sim::Vec2& v, doub
 // and the base's (2.5 m/s^2 in a full spin-up) stays under 0.1 mm over 10 ms.
 constexpr int64_t kCurvedStepUs = 10000;
 
+// The least closing speed, m/s, of a clearance budget a kept quiet horizon may rest on
+// (keep_quiet_until): the budget's rounding, some 1e-14 m of distance over twice this, is
+// then under 0.1 us, well within the half microsecond a later horizon gains
+constexpr double kKeepClosingMps = 1e-6;
+
 // Calls f(end_us, dt_us) for each step the reference grid takes from t0_us to t1_us: a step
 // ends at every multiple of grid_us and of log_us (the log instants cut its steps too) and
 // at t1_us.
@@ -213,9 +218,17 @@ void WorldDriver::advance_to(int64_t t_us) {
   // robot stands or translates, the people are where their paths say) and charges the
   // metrics what they would (no threshold is crossed on the way). A traced run defers
   // the same way: the rows that fall inside are read off the long step (log_rows_within)
-  if (adaptive_ && t_us <= quiet_until_us()) {
-    clock_us_ = t_us;
-    return;
+  if (adaptive_) {
+    int64_t until_us = quiet_until_us();
+    // a kept bound short of t_us gives way to the world's own horizon
+    if (t_us > until_us && quiet_kept_) {
+      quiet_until_us_ = -1;
+      until_us = quiet_until_us();
+    }
+    if (t_us <= until_us) {
+      clock_us_ = t_us;
+      return;
+    }
   }
   sync();
   step_to(t_us);
@@ -226,9 +239,45 @@ int64_t WorldDriver::quiet_until_us() {
   // a slewing servo or a base that may turn defers nothing: their long steps must end where
   // the reference's steps do (at each board call), or the servo angles and the pose taken in
   // the reference's steps would round apart (slew_as_reference, step_as_reference)
-  if (quiet_until_us_ < 0)
+  if (quiet_until_us_ < 0) {
+    quiet_kept_ = quiet_keepable_ = false;
     quiet_until_us_ = servos_slew() || base_may_turn() ? state_.t_us : quiet_end_us(end_us_);
+  }
   return quiet_until_us_;
+}
+
+int64_t WorldDriver::keepable_quiet_until_us() const {
+  // the robot at rest only: its pose is then the same bits at every time, and a person held
+  // against the base stays held (held_people_end_us)
+  const sim::WorldState& s = state_;
+  const bool at_rest = s.drive[0] == 0 && s.drive[1] == 0 && s.drive[2] == 0 &&
+                       s.wheel_mps[0] == 0.0 && s.wheel_mps[1] == 0.0 && s.wheel_mps[2] == 0.0 &&
+                       !servos_slew();
+  return at_rest && quiet_keepable_ && quiet_until_us_ > s.t_us ? quiet_until_us_ : -1;
+}
+
+void WorldDriver::keep_quiet_until(int64_t kept_us) {
+  // kept_us = E0, the horizon people_quiet_end_us found at the world's earlier time t0 (or a
+  // bound kept on from one), and nothing the horizon reads changed since but the time and
+  // the positions, as the world moved quietly to t1 = now (a board call that changes the
+  // robot's motion, the people's pieces or T_r does not keep it). Each of its ends is then
+  // no earlier from t1: the pieces' ends are fixed instants (a scripted path's clock runs
+  // with the world's); a held person stands, in the same bits, against bodies that do, for
+  // the same hold; a clearance budget, half the way to a threshold at a closing speed c, is
+  // at most (t1 - t0) / 2 shorter, as each clearance moved at most c (t1 - t0) toward its
+  // threshold (the separation margin moves with the edge at a slope of at most 1), so it
+  // ends at least (t1 - t0) / 2 later, >= 0.5 us: whole microseconds floored keep it no
+  // earlier while the budget's rounding stays under 0.5 us (kKeepClosingMps). One end is
+  // not monotone: the budget starts at the run's end, stop - t, which the round trip
+  // through seconds floors to stop or stop - 1 us by the bits of t, so a horizon of stop at
+  // t0 can be the grid point below it at t1. Capping a kept horizon there makes it a lower
+  // bound: E1 >= min(E0, grid(stop - 1)). A deferred advance within it is thus one the
+  // world's own horizon takes too, and one past it asks for that horizon (advance_to)
+  if (kept_us <= state_.t_us) return;
+  const int64_t cap_us = std::min(kept_us, (end_us_ - 1) / step_us_ * step_us_);
+  if (cap_us <= state_.t_us) return;
+  quiet_until_us_ = cap_us;
+  quiet_kept_ = true;
 }
 
 void WorldDriver::step_to(int64_t t_us) {
@@ -307,9 +356,11 @@ int64_t WorldDriver::people_quiet_end_us(int64_t stop_us, const RobotMotion& rob
   double budget_s = robot_budget_s(robot, static_cast<double>(stop_us - s.t_us) * 1e-6);
   if (budget_s <= 0.0) return 0;
   const double horizon_s = static_cast<double>(end_us - s.t_us) * 1e-6 * (1.0 + 1e-9) + 2e-6;
-  const auto within = [&budget_s](double gap_m, double closing_mps) {
+  bool keepable = true;
+  const auto within = [&budget_s, &keepable](double gap_m, double closing_mps) {
     if (closing_mps <= 0.0) return true;
     if (gap_m <= 0.0) return false;
+    keepable = keepable && closing_mps >= kKeepClosingMps;
     budget_s = std::min(budget_s, 0.5 * gap_m / closing_mps);
     return true;
   };
@@ -349,6 +400,7 @@ int64_t WorldDriver::people_quiet_end_us(int64_t stop_us, const RobotMotion& rob
     }
   }
   end_us = std::min(end_us, s.t_us + static_cast<int64_t>(std::floor(budget_s * 1e6)));
+  quiet_keepable_ = keepable;
   if (end_us >= stop_us) return stop_us;
   return end_us / step_us_ * step_us_;
 }
@@ -628,26 +680,51 @@ double WorldDriver::slewing_arm_clearance_m() const {
 }
 
 sim::Ping WorldDriver::ping(int k) {
+  // sensing moves nothing the quiet horizon reads (the random stream and the paths' search
+  // hints aside)
+  const int64_t kept_us = keepable_quiet_until_us();
   sync();
   sim::Ping p = sim::ping(model_, state_, k);
   faults_.on_ping(model_, state_, k, state_.t_us, p);
   metrics_.on_ping(p, k, state_.t_us);
+  keep_quiet_until(kept_us);
   return p;
 }
 
 void WorldDriver::command_wheels(const int8_t drive[controller::kNumWheels]) {
+  const int64_t kept_us = keepable_quiet_until_us();
   sync();
+  bool same = true;
   for (int i = 0; i < controller::kNumWheels; ++i) {
-    state_.drive[i] = static_cast<int8_t>(controller::clamp_drive(drive[i]));
+    const auto d = static_cast<int8_t>(controller::clamp_drive(drive[i]));
+    same = same && d == state_.drive[i];
+    state_.drive[i] = d;
   }
   metrics_.on_wheels(state_.drive.data(), state_.t_us);
+  // the drive in force again (the metrics' answer to an intrusion is no threshold)
+  if (same) keep_quiet_until(kept_us);
 }
 
 void WorldDriver::command_arm(controller::ArmPose pose) {
+  const int64_t kept_us = keepable_quiet_until_us();
   sync();
-  state_.servo1_cmd_deg = std::min<uint8_t>(pose.servo1_deg, 180);
-  state_.servo2_cmd_deg = std::min<uint8_t>(pose.servo2_deg, 180);
+  const double servo1_cmd_deg = std::min<uint8_t>(pose.servo1_deg, 180);
+  const double servo2_cmd_deg = std::min<uint8_t>(pose.servo2_deg, 180);
+  const bool same =
+      servo1_cmd_deg == state_.servo1_cmd_deg && servo2_cmd_deg == state_.servo2_cmd_deg;
+  state_.servo1_cmd_deg = servo1_cmd_deg;
+  state_.servo2_cmd_deg = servo2_cmd_deg;
   metrics_.on_arm(pose, state_.t_us);
+  if (same) keep_quiet_until(kept_us);
+}
+
+void WorldDriver::on_loop(int64_t duration_us) {
+  const int64_t kept_us = keepable_quiet_until_us();
+  sync();
+  // a pass that leaves T_r as it was moves no separation margin
+  const int64_t reaction_us = metrics_.reaction_time_us(state_.t_us);
+  metrics_.on_loop(duration_us);
+  if (metrics_.reaction_time_us(state_.t_us) == reaction_us) keep_quiet_until(kept_us);
 }
 
 RunOutput WorldDriver::finish(const Scenario& scenario) {

@@ -99,6 +99,10 @@ class WorldDriver {
   void command_wheels(const int8_t drive[controller::kNumWheels]);
   /// Commands the arm servos and tells the metrics.
   void command_arm(controller::ArmPose pose);
+  /// A pass of the algorithm's loop that took duration_us ended now: tells the metrics
+  /// (Metrics::on_loop), as metrics().on_loop(duration_us) does, keeping the quiet horizon
+  /// when the pass moves no threshold (keep_quiet_until).
+  void on_loop(int64_t duration_us);
 
   /// Ends the run and collects its outputs.
   RunOutput finish(const Scenario& scenario);
@@ -124,8 +128,18 @@ class WorldDriver {
     quiet_until_us_ = -1;
   }
   /// The latest time a deferred advance may reach from the world's own time: the quiet
-  /// horizon (quiet_end_us to the end of the run), computed once per world time.
+  /// horizon (quiet_end_us to the end of the run), computed once per world time, or a kept
+  /// bound no later than it (keep_quiet_until; quiet_kept_ says which).
   int64_t quiet_until_us();
+  /// quiet_until_us_ when a board call that syncs may keep it (keep_quiet_until): the robot
+  /// at rest (no wheel driven or turning, no servo slewing) and the horizon known and
+  /// keepable (quiet_keepable_); -1 otherwise. Read before the call's sync.
+  int64_t keepable_quiet_until_us() const;
+  /// After the sync of a board call that changed nothing the quiet horizon reads (a ping, a
+  /// command equal to the one in force, a loop pass that leaves T_r as it was): takes
+  /// kept_us, keepable_quiet_until_us() before the sync, as a bound on the horizon of the
+  /// world's new time (why it is no later than that horizon is beside the code).
+  void keep_quiet_until(int64_t kept_us);
   /// The latest time up to stop_us (a grid point, or stop_us itself) that one step may
   /// reach with nothing able to change an outcome on the way: the robot at rest or moving
   /// as robot_motion allows (its speed added to the people's closing speeds), no faults, each
@@ -253,6 +267,11 @@ class WorldDriver {
   bool turning_step_ = false;    ///< The quiet step being taken moves a base that may turn.
   int64_t clock_us_ = 0;         ///< now_us(); the world's own time is state_.t_us.
   int64_t quiet_until_us_ = -1;  ///< quiet_until_us() of the world's time; -1: unknown.
+  /// quiet_until_us_ is a kept bound (keep_quiet_until), not the world's own horizon.
+  bool quiet_kept_ = false;
+  /// The last people_quiet_end_us's every budget came from a closing speed of 0 or at least
+  /// kKeepClosingMps (world_driver.cpp), as keep_quiet_until needs.
+  bool quiet_keepable_ = false;
 
   /// people_quiet_end_us's scratch: each person's piece speed, m/s.
   std::vector<double> piece_speed_mps_;
