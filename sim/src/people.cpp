@@ -260,8 +260,14 @@ void step_people(const WorldModel& model, WorldState& s, int64_t dt_us) {
 
   // reactive people decide at their own period, from the state at the start of the step
   if (s.t_us - dt_us >= s.people_decide_us) {
-    decide(model, s, model.people_period_s);
-    const int64_t period_us = std::max<int64_t>(1, std::llround(model.people_period_s * 1e6));
+    // with nobody reactive a decision changes nothing but the scratch view
+    bool reactive = false;
+    for (const HumanTrack& t : model.humans) {
+      reactive = reactive || t.spec().model != HumanModelKind::kScripted;
+    }
+    if (reactive) decide(model, s, model.people_period_s);
+    const int64_t period_us =
+        std::max<int64_t>(1, detail::round_to_int64(model.people_period_s * 1e6));
     while (s.people_decide_us <= s.t_us - dt_us) s.people_decide_us += period_us;
     // each reactive person starts a new straight piece from where it stands
     for (size_t h = 0; h < n; ++h) {
