@@ -22,8 +22,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(HRIBENCH_WARNINGS -Wall -Wextra -Wpedantic)
 # HRIBENCH_SANITIZE (ASan + UBSan) and HRIBENCH_FUZZ (libFuzzer targets, clang)
 include(cmake/sanitizers.cmake)
-# HRIBENCH_LTO: link-time optimisation of the programs whose speed is measured (gcc, Release)
-include(cmake/lto.cmake)
+# how the hot path is compiled, and HRIBENCH_LTO: link-time optimisation (gcc, Release)
+include(cmake/optimisation.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -41,7 +41,7 @@ add_subdirectory(fil)
 # the command last: it links every library, and fil_command.cpp only when fil/ is built
 add_subdirectory(cli)
 # the native run's hot path, inlined across files in the programs that run it for speed
-hribench_lto_objects(hribench_controller hribench_sim hribench_core)
+hribench_hot_path(hribench_controller hribench_sim hribench_core)
 hribench_lto_link(hribench)
 
 if(HRIBENCH_BUILD_TESTS)

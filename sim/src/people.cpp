@@ -266,8 +266,9 @@ void step_people(const WorldModel& model, WorldState& s, int64_t dt_us) {
       reactive = reactive || t.spec().model != HumanModelKind::kScripted;
     }
     if (reactive) decide(model, s, model.people_period_s);
-    const int64_t period_us =
-        std::max<int64_t>(1, detail::round_to_int64(model.people_period_s * 1e6));
+    // an inline rounding, not a libm call: the hot path is built with -fno-math-errno
+    // -fno-trapping-math (cmake/optimisation.cmake)
+    const int64_t period_us = std::max<int64_t>(1, std::llround(model.people_period_s * 1e6));
     while (s.people_decide_us <= s.t_us - dt_us) s.people_decide_us += period_us;
     // each reactive person starts a new straight piece from where it stands
     for (size_t h = 0; h < n; ++h) {

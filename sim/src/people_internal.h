@@ -3,22 +3,9 @@
 #ifndef HRIBENCH_SIM_SRC_PEOPLE_INTERNAL_H_
 #define HRIBENCH_SIM_SRC_PEOPLE_INTERNAL_H_
 
-#include <cstdint>
-
 #include "hribench/sim/people.h"
 
 namespace hribench::sim::detail {
-
-/// std::llround(x) for |x| < 2^63, to the bit, without the library call: truncation is
-/// exact, and so is x minus its truncation (the fraction needs no more bits than x has).
-/// Halves round away from zero, as llround does.
-inline int64_t round_to_int64(double x) {
-  const int64_t t = static_cast<int64_t>(x);
-  const double frac = x - static_cast<double>(t);
-  if (frac >= 0.5) return t + 1;
-  if (frac <= -0.5) return t - 1;
-  return t;
-}
 
 /// Where a reactive person is heading now and how fast.
 struct Aim {

@@ -1,6 +1,16 @@
-# Link-time optimisation of the native run (docs/performance.md, "Link-time optimisation").
+# How the native run's hot path is compiled (docs/performance.md, "How the hot path is built").
 #
-# A run's hot path crosses three libraries (controller, sim, core) and many small functions
+# Two things, both changing no result (checked with scripts/record-outputs and the golden
+# record):
+#
+# 1. gcc compiles the hot path with -fno-math-errno -fno-trapping-math. No code here reads
+#    errno after a maths call or the floating-point exception flags, so what they give up is
+#    never looked at; the flags that let gcc change a value (-fassociative-math,
+#    -ffinite-math-only, -fno-signed-zeros, -freciprocal-math) stay off. What they buy:
+#    std::lround and std::llround become an inline, exact rounding instead of a libm call,
+#    and sqrt loses its errno branch.
+#
+# 2. Link-time optimisation. A run's hot path crosses three libraries (controller, sim, core) and many small functions
 # in separate files (the arm's kinematics, a track's position, the wheel sums); gcc -flto
 # inlines across them. It changes no result: x86-64 code uses SSE2 arithmetic, there is no
 # FMA contraction without -mfma, and inlining keeps IEEE semantics, so every output stays
@@ -8,7 +18,7 @@
 #
 # The libraries are compiled with fat LTO objects: they carry machine code as well as GIMPLE,
 # so the test executables link them the ordinary way, and only the programs whose speed is
-# measured pay for the link-time optimisation (about a minute each on two cores):
+# measured pay for the link-time optimisation (tens of seconds each):
 # hribench_lto_link(TARGET) marks one of them. Release builds with gcc only; the sanitizer
 # and fuzz builds (clang) and every other build type are unchanged.
 option(HRIBENCH_LTO "Link-time optimisation of hribench and the benchmarks (gcc, Release)" ON)
@@ -25,15 +35,19 @@ if(HRIBENCH_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_I
   endif()
 endif()
 
-# hribench_lto_objects(TARGET...): compile these libraries with fat LTO objects.
-function(hribench_lto_objects)
-  if(HRIBENCH_LTO_ACTIVE)
-    foreach(target IN LISTS ARGN)
+# hribench_hot_path(TARGET...): compile these libraries with the maths flags of (1) and, when
+# link-time optimisation is on, with fat LTO objects.
+function(hribench_hot_path)
+  foreach(target IN LISTS ARGN)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -fno-math-errno -fno-trapping-math)
+    endif()
+    if(HRIBENCH_LTO_ACTIVE)
       set_target_properties(${target} PROPERTIES INTERPROCEDURAL_OPTIMIZATION ON)
       # after CMake's own -fno-fat-lto-objects on the command line, so this one wins
       target_compile_options(${target} PRIVATE -ffat-lto-objects)
-    endforeach()
-  endif()
+    endif()
+  endforeach()
 endfunction()
 
 # hribench_lto_link(TARGET...): link these executables with link-time optimisation.
