@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "hribench/sim/exact_round.h"
 #include "hribench/sim/motor_model.h"
 #include "hribench/sim/robot_step.h"
 
@@ -22,6 +23,36 @@ double uniform01(std::mt19937_64& rng) {
 
 double slew(double at, double target, double max_step) {
   return at + std::clamp(target - at, -max_step, max_step);
+}
+
+// The arm tip in the body frame for servo angles in degrees, with the tilt limit
+// `limit_rad` (PlatformSpec::max_tilt_rad) and an arm of `length_m`: arm_tip_body_m's
+// work. Any cosine of the tilt at or above `upright_cos` stands for a tilt within the
+// limit, so acos is skipped; 2 (above every cosine) takes acos always.
+Vec2 tip_body_m(double servo1_deg, double servo2_deg, double limit_rad, double upright_cos,
+                double length_m) {
+  double a = (90.0 - servo1_deg) * kDegToRad, b = (90.0 - servo2_deg) * kDegToRad;
+  // arm_tilt_rad's cosine, the same bits
+  const double cos_tilt = std::clamp(std::cos(b) * std::cos(a), -1.0, 1.0);
+  // the arm cannot tip past the footprint: scale both servo offsets back to the limit
+  if (cos_tilt < upright_cos) {
+    const double tilt = std::acos(cos_tilt);
+    if (tilt > limit_rad) {
+      const double f = limit_rad / tilt;
+      a *= f;
+      b *= f;
+    }
+  }
+  return {length_m * std::sin(b), length_m * std::cos(b) * std::sin(a)};
+}
+
+// A cosine c0 whose every value at or above it has an acos within `limit_rad` to the bit;
+// 2 when none is safe. The exact arccosine falls as its argument rises and glibc's acos is
+// within an ulp of it, so c0 is taken where acos is below the limit by far more than that
+// (a billionth of it): only tilts that near the limit still take acos.
+double upright_cos(double limit_rad) {
+  const double c0 = std::cos(limit_rad * (1.0 - 1e-9));
+  return c0 <= 1.0 && std::acos(c0) <= limit_rad * (1.0 - 1e-10) ? c0 : 2.0;
 }
 
 // First-order lag of one wheel toward its commanded speed: spin-up lag when the wheel
@@ -67,6 +98,17 @@ void step(const WorldModel& model, WorldState& s, int64_t dt_us) {
 void step_robot(const WorldModel& model, WorldState& s, int64_t dt_us) {
   const double dt_s = static_cast<double>(dt_us) * 1e-6;
   const PlatformSpec& p = model.platform;
+
+  // a healthy base commanded to stand that stands (most steps): every wheel's target is
+  // +0 (a zero drive is within any deadband of at least 0), so the motors and the pose
+  // below would leave the state as it is
+  if (!s.faults.any && s.drive[0] == 0 && s.drive[1] == 0 && s.drive[2] == 0 &&
+      s.wheel_mps[0] == 0.0 && s.wheel_mps[1] == 0.0 && s.wheel_mps[2] == 0.0 &&
+      p.motor_deadband_pct >= 0.0) {
+    s.blocked = false;
+    slew_servos(model, s, s.servo1_deg, s.servo2_deg, dt_us);
+    return;
+  }
 
   // motors
   const double full_mps = wheel_speed_for_top_speed(p.top_speed_mps);
@@ -175,17 +217,21 @@ Vec2 arm_tip(const WorldModel& model, const WorldState& state) {
 }
 
 Vec2 arm_tip_body_m(const WorldModel& model, double servo1_deg, double servo2_deg) {
-  double a = (90.0 - servo1_deg) * kDegToRad, b = (90.0 - servo2_deg) * kDegToRad;
-  // the arm cannot tip past the footprint: scale both servo offsets back to the limit
-  const double tilt = arm_tilt_rad(servo1_deg, servo2_deg);
-  const double limit = model.platform.max_tilt_rad();
-  if (tilt > limit) {
-    const double f = limit / tilt;
-    a *= f;
-    b *= f;
+  const PlatformSpec& p = model.platform;
+  // max_tilt_rad's asin and the acos bound once per platform rather than per pose: a memo
+  // keyed by the two lengths the limit comes from, one per thread, so the result is the
+  // same whoever called before
+  struct TiltMemo {
+    double footprint_m = NAN, arm_m = NAN, limit_rad = 0.0, upright_cos = 2.0;
+  };
+  thread_local TiltMemo memo;
+  if (memo.footprint_m != p.footprint_radius_m || memo.arm_m != p.arm_length_m) {
+    memo.footprint_m = p.footprint_radius_m;
+    memo.arm_m = p.arm_length_m;
+    memo.limit_rad = p.max_tilt_rad();
+    memo.upright_cos = upright_cos(memo.limit_rad);
   }
-  const double l = model.platform.arm_length_m;
-  return {l * std::sin(b), l * std::cos(b) * std::sin(a)};
+  return tip_body_m(servo1_deg, servo2_deg, memo.limit_rad, memo.upright_cos, p.arm_length_m);
 }
 
 namespace {
@@ -250,11 +296,11 @@ Ping ping(const WorldModel& model, WorldState& state, int k) {
     r = std::clamp(r, sp.min_range_m, sp.max_range_m);
     r = std::round(r / sp.resolution_m) * sp.resolution_m;
     out.range_m = r;
-    out.echo_us = std::llround(2.0 * r / speed_of_sound_mps(sp.temperature_c) * 1e6);
+    out.echo_us = llround_exact(2.0 * r / speed_of_sound_mps(sp.temperature_c) * 1e6);
   } else {
-    out.echo_us = std::llround(sp.no_echo_s * 1e6);
+    out.echo_us = llround_exact(sp.no_echo_s * 1e6);
   }
-  out.duration_us = std::llround((sp.trigger_s + sp.burst_s) * 1e6) + out.echo_us;
+  out.duration_us = llround_exact((sp.trigger_s + sp.burst_s) * 1e6) + out.echo_us;
   return out;
 }
 
