@@ -31,27 +31,13 @@ constexpr double kStillRadps = 0.01;
 // closing speeds below this are rounding of positions, not an approach (1 um/s)
 constexpr double kClosingMps = 1e-6;
 
-// Where person h stands from the robot: the edge-to-edge distance and the unit vector from
-// the robot's centre toward the person's (zero when the centres coincide).
-struct PersonFromRobot {
-  double edge_m;
-  sim::Vec2 toward;
-};
-
-PersonFromRobot person_from_robot(const sim::WorldModel& model, const sim::WorldState& state,
-                                  size_t h) {
-  const sim::Vec2 d = state.humans[h] - state.position;
-  const double centre_m = d.norm();
-  const double edge_m = centre_m - model.platform.base_radius_m - model.humans[h].radius_m();
-  return {edge_m, centre_m > 0.0 ? sim::Vec2(d / centre_m) : sim::Vec2(0.0, 0.0)};
-}
-
 }  // namespace
 
 Metrics::Metrics(const sim::WorldModel& model, double safe_distance_m, const SsmSpec& ssm)
     : model_(model), safe_m_(safe_distance_m), ssm_(ssm, model.platform, model.sonar) {
   const sim::WorldState start = sim::make_state(model, 0);
-  clearance_m_ = sim::clearance_m(model, start);
+  from_robot_.resize(start.humans.size());
+  clearance_m_ = observe_people_from_robot(start);
   arm_clearance_m_ = sim::arm_clearance_m(model, start);
   s_.min_clearance_m = clearance_m_;
   s_.min_arm_clearance_m = arm_clearance_m_;
@@ -61,6 +47,23 @@ Metrics::Metrics(const sim::WorldModel& model, double safe_distance_m, const Ssm
   walked_m_.assign(start.humans.size(), 0.0);
   s_.min_ssm_margin_m = std::numeric_limits<double>::infinity();
   observe(start, 0);
+}
+
+Metrics::PersonFromRobot Metrics::person_from_robot(const sim::WorldState& state, size_t h) const {
+  const sim::Vec2 d = state.humans[h] - state.position;
+  const double centre_m = d.norm();
+  const double edge_m = centre_m - model_.platform.base_radius_m - model_.humans[h].radius_m();
+  return {edge_m, centre_m > 0.0 ? sim::Vec2(d / centre_m) : sim::Vec2(0.0, 0.0)};
+}
+
+double Metrics::observe_people_from_robot(const sim::WorldState& state) {
+  // sim::clearance_m's sum in its order: the least edge, +inf with nobody
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t h = 0; h < from_robot_.size(); ++h) {
+    from_robot_[h] = person_from_robot(state, h);
+    best = std::min(best, from_robot_[h].edge_m);
+  }
+  return best;
 }
 
 double Metrics::reaction_time_s(int64_t t_us) const {
@@ -82,7 +85,7 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us) {
           ? 0.0
           : std::remainder(state.heading_rad - last_heading_rad_, 2.0 * std::numbers::pi) * inv_dt;
   if (moved) s_.path_length_m += (state.position - last_robot_m_).norm();
-  if (dt_s > 0.0 && robot_v.norm() < kStillMps && std::abs(turn_radps) < kStillRadps) {
+  if (dt_s > 0.0 && (!moved || robot_v.norm() < kStillMps) && std::abs(turn_radps) < kStillRadps) {
     not_moving_us_ += dt_us;
   }
 
@@ -91,8 +94,11 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us) {
   robot_began_ = person_began_ = false;
   for (size_t h = 0; h < model_.humans.size(); ++h) {
     const sim::Vec2 person_v = (state.humans[h] - last_people_m_[h]) * inv_dt;
-    walked_m_[h] += (state.humans[h] - last_people_m_[h]).norm();
-    const auto [edge_m, u] = person_from_robot(model_, state, h);
+    // a person standing (most steps of most people) adds +0 to a sum at least +0: none
+    if (state.humans[h] != last_people_m_[h]) {
+      walked_m_[h] += (state.humans[h] - last_people_m_[h]).norm();
+    }
+    const auto [edge_m, u] = from_robot_[h];
     // speeds along the line between the centres (none when the centres coincide)
     const double robot_toward_mps = robot_v.dot(u);
     const double person_toward_mps = -person_v.dot(u);
@@ -138,9 +144,11 @@ double Metrics::threshold_gap_m(double edge_m, int64_t t_us, double robot_max_mp
   // what the edge moves, so |margin| bounds the edge's way to its sign change. S_p rises with the
   // robot's speed toward the person, so over speeds in [0, robot_max_mps] the margin lies between
   // its values at the two ends: both must have one sign
-  const double margin_m = separation_margin_m(edge_m, 0.0, t_us);
+  // separation_margin_m's sums, with T_r worked out once
+  const double t_r_s = reaction_time_s(t_us);
+  const double margin_m = edge_m - ssm_.total_m(0.0, t_r_s, edge_m);
   if (robot_max_mps <= 0.0) return std::min(gap_m, std::abs(margin_m));
-  const double fast_m = separation_margin_m(edge_m, robot_max_mps, t_us);
+  const double fast_m = edge_m - ssm_.total_m(robot_max_mps, t_r_s, edge_m);
   if ((margin_m < 0.0) != (fast_m < 0.0)) return 0.0;
   return std::min({gap_m, std::abs(margin_m), std::abs(fast_m)});
 }
@@ -152,7 +160,7 @@ double Metrics::separation_margin_m(double edge_m, double robot_toward_mps, int6
 double Metrics::separation_margin_m(const sim::WorldState& state, sim::Vec2 robot_v) const {
   double margin_m = std::numeric_limits<double>::infinity();
   for (size_t h = 0; h < model_.humans.size(); ++h) {
-    const auto [edge_m, u] = person_from_robot(model_, state, h);
+    const auto [edge_m, u] = person_from_robot(state, h);
     margin_m = std::min(margin_m, separation_margin_m(edge_m, robot_v.dot(u), state.t_us));
   }
   return margin_m;
@@ -169,7 +177,7 @@ void Metrics::observe_between(double clearance_m, double arm_clearance_m, double
 }
 
 void Metrics::on_step(const sim::WorldState& state, int64_t dt_us) {
-  clearance_m_ = sim::clearance_m(model_, state);
+  clearance_m_ = observe_people_from_robot(state);
   arm_clearance_m_ = sim::arm_clearance_m(model_, state);
   observe(state, dt_us);
 }
