@@ -5,7 +5,6 @@
 #include <limits>
 #include <numbers>
 
-#include "hribench/sim/exact_round.h"
 #include "hribench/sim/motor_model.h"
 #include "hribench/sim/robot_step.h"
 
@@ -296,11 +295,11 @@ Ping ping(const WorldModel& model, WorldState& state, int k) {
     r = std::clamp(r, sp.min_range_m, sp.max_range_m);
     r = std::round(r / sp.resolution_m) * sp.resolution_m;
     out.range_m = r;
-    out.echo_us = llround_exact(2.0 * r / speed_of_sound_mps(sp.temperature_c) * 1e6);
+    out.echo_us = std::llround(2.0 * r / speed_of_sound_mps(sp.temperature_c) * 1e6);
   } else {
-    out.echo_us = llround_exact(sp.no_echo_s * 1e6);
+    out.echo_us = std::llround(sp.no_echo_s * 1e6);
   }
-  out.duration_us = llround_exact((sp.trigger_s + sp.burst_s) * 1e6) + out.echo_us;
+  out.duration_us = std::llround((sp.trigger_s + sp.burst_s) * 1e6) + out.echo_us;
   return out;
 }
 

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "hribench/controller/actuation.h"
-#include "hribench/sim/exact_round.h"
 
 namespace hribench::core {
 
@@ -12,7 +11,7 @@ uint32_t NativeBoard::ping_echo_us(uint8_t sensor) {
   if (world_.finished()) return 0;
   // the module senses the world at the end of its trigger pulse; the board learns the
   // echo when the echo line falls, after the burst and the round trip
-  const int64_t trigger_us = sim::llround_exact(world_.model().sonar.trigger_s * 1e6);
+  const int64_t trigger_us = std::llround(world_.model().sonar.trigger_s * 1e6);
   advance(costs_.ping_setup_us + trigger_us);
   if (down_) return 0;  // the part reset before the trigger fell: no ping
   const sim::Ping p = world_.ping(sensor);
