@@ -144,11 +144,9 @@ double Metrics::threshold_gap_m(double edge_m, int64_t t_us, double robot_max_mp
   // what the edge moves, so |margin| bounds the edge's way to its sign change. S_p rises with the
   // robot's speed toward the person, so over speeds in [0, robot_max_mps] the margin lies between
   // its values at the two ends: both must have one sign
-  // separation_margin_m's sums, with T_r worked out once
-  const double t_r_s = reaction_time_s(t_us);
-  const double margin_m = edge_m - ssm_.total_m(0.0, t_r_s, edge_m);
+  const double margin_m = separation_margin_m(edge_m, 0.0, t_us);
   if (robot_max_mps <= 0.0) return std::min(gap_m, std::abs(margin_m));
-  const double fast_m = edge_m - ssm_.total_m(robot_max_mps, t_r_s, edge_m);
+  const double fast_m = separation_margin_m(edge_m, robot_max_mps, t_us);
   if ((margin_m < 0.0) != (fast_m < 0.0)) return 0.0;
   return std::min({gap_m, std::abs(margin_m), std::abs(fast_m)});
 }
