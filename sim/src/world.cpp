@@ -24,6 +24,12 @@ double slew(double at, double target, double max_step) {
   return at + std::clamp(target - at, -max_step, max_step);
 }
 
+// The cosine of the arm's tilt from vertical for servo offsets a and b from upright, rad:
+// the tip is L (sin b, cos b sin a, cos b cos a), and its angle from vertical is acos(z / L).
+double arm_tilt_cos(double a_rad, double b_rad) {
+  return std::clamp(std::cos(b_rad) * std::cos(a_rad), -1.0, 1.0);
+}
+
 // The arm tip in the body frame for servo angles in degrees, with the tilt limit
 // `limit_rad` (PlatformSpec::max_tilt_rad) and an arm of `length_m`: arm_tip_body_m's
 // work. Any cosine of the tilt at or above `upright_cos` stands for a tilt within the
@@ -31,8 +37,7 @@ double slew(double at, double target, double max_step) {
 Vec2 tip_body_m(double servo1_deg, double servo2_deg, double limit_rad, double upright_cos,
                 double length_m) {
   double a = (90.0 - servo1_deg) * kDegToRad, b = (90.0 - servo2_deg) * kDegToRad;
-  // arm_tilt_rad's cosine, the same bits
-  const double cos_tilt = std::clamp(std::cos(b) * std::cos(a), -1.0, 1.0);
+  const double cos_tilt = arm_tilt_cos(a, b);
   // the arm cannot tip past the footprint: scale both servo offsets back to the limit
   if (cos_tilt < upright_cos) {
     const double tilt = std::acos(cos_tilt);
@@ -200,9 +205,7 @@ void advance(const WorldModel& model, WorldState& state, int64_t dt_us) {
 }
 
 double arm_tilt_rad(double servo1_deg, double servo2_deg) {
-  const double a = (90.0 - servo1_deg) * kDegToRad, b = (90.0 - servo2_deg) * kDegToRad;
-  // the tip is L (sin b, cos b sin a, cos b cos a); its angle from vertical is acos(z / L)
-  return std::acos(std::clamp(std::cos(b) * std::cos(a), -1.0, 1.0));
+  return std::acos(arm_tilt_cos((90.0 - servo1_deg) * kDegToRad, (90.0 - servo2_deg) * kDegToRad));
 }
 
 Vec2 arm_tip(const WorldModel& model, const WorldState& state) {
