@@ -16,12 +16,15 @@
 # FMA contraction without -mfma, and inlining keeps IEEE semantics, so every output stays
 # byte for byte (checked with scripts/record-outputs).
 #
-# The libraries are compiled with fat LTO objects: they carry machine code as well as GIMPLE,
-# so the test executables link them the ordinary way, and only the programs whose speed is
-# measured pay for the link-time optimisation (tens of seconds each):
-# hribench_lto_link(TARGET) marks one of them. Release builds with gcc only; the sanitizer
-# and fuzz builds (clang) and every other build type are unchanged.
-option(HRIBENCH_LTO "Link-time optimisation of hribench and the benchmarks (gcc, Release)" ON)
+# Off by default. The libraries are compiled with fat LTO objects (machine code as well as
+# GIMPLE), but gcc's linker plugin optimises the GIMPLE at every link that finds it, so every
+# test executable then pays for a whole-program optimisation too: about 6 minutes more per
+# full build on two cores, which the CI's time budget does not have. Linking the tests with
+# -fno-lto instead fails: the archive's index (written through the plugin) names symbols
+# that only the GIMPLE defines, and ld pulls the same member twice. hribench_lto_link(TARGET)
+# marks a program to link with -flto. Release builds with gcc only; the sanitizer and fuzz
+# builds (clang) and every other build type are unchanged.
+option(HRIBENCH_LTO "Link-time optimisation of hribench and the benchmarks (gcc, Release)" OFF)
 
 set(HRIBENCH_LTO_ACTIVE OFF)
 if(HRIBENCH_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
