@@ -230,8 +230,11 @@ void WorldDriver::advance_to(int64_t t_us) {
       return;
     }
   }
+  // the world at the clock keeps the open end quiet_until_us just found for it (a world
+  // behind the clock is first brought there, a new state)
+  const bool open_known = open_t_us_ == state_.t_us && state_.t_us == clock_us_;
   sync();
-  step_to(t_us);
+  step_to(t_us, open_known);
   clock_us_ = state_.t_us;
 }
 
@@ -241,7 +244,13 @@ int64_t WorldDriver::quiet_until_us() {
   // the reference's steps would round apart (slew_as_reference, step_as_reference)
   if (quiet_until_us_ < 0) {
     quiet_kept_ = quiet_keepable_ = false;
-    quiet_until_us_ = servos_slew() || base_may_turn() ? state_.t_us : quiet_end_us(end_us_);
+    if (servos_slew() || base_may_turn()) {
+      quiet_until_us_ = state_.t_us;
+    } else {
+      open_end_us_ = open_quiet_end_us(end_us_, 0);
+      open_t_us_ = state_.t_us;
+      quiet_until_us_ = stopped_end_us(open_end_us_, end_us_);
+    }
   }
   return quiet_until_us_;
 }
@@ -257,7 +266,7 @@ int64_t WorldDriver::keepable_quiet_until_us() const {
 }
 
 void WorldDriver::keep_quiet_until(int64_t kept_us) {
-  // kept_us = E0, the horizon people_quiet_end_us found at the world's earlier time t0 (or a
+  // kept_us = E0, the horizon people_open_end_us found at the world's earlier time t0 (or a
   // bound kept on from one), and nothing the horizon reads changed since but the time and
   // the positions, as the world moved quietly to t1 = now (a board call that changes the
   // robot's motion, the people's pieces or T_r does not keep it). Each of its ends is then
@@ -280,8 +289,8 @@ void WorldDriver::keep_quiet_until(int64_t kept_us) {
   quiet_kept_ = true;
 }
 
-void WorldDriver::step_to(int64_t t_us) {
-  while (state_.t_us < t_us) {
+void WorldDriver::step_to(int64_t t_us, bool open_known) {
+  for (bool first = true; state_.t_us < t_us; first = false) {
     const int64_t grid = (state_.t_us / step_us_ + 1) * step_us_;
     int64_t next = std::min({t_us, grid, next_log_us_});
     bool quiet = false;
@@ -289,7 +298,13 @@ void WorldDriver::step_to(int64_t t_us) {
       // the quiet horizon a deferred advance was taken on holds for this state still. A
       // traced run steps as an untraced one does, so that writing the trace changes no
       // result: its rows' instants do not cut the steps
-      const int64_t quiet_us = quiet_until_us_ >= t_us ? t_us : quiet_end_us(t_us);
+      // the first step of a state whose open end is known stops it at t_us (the same answer:
+      // open_quiet_end_us); any other asks, for an end past the grid step only
+      int64_t quiet_us = t_us;
+      if (quiet_until_us_ < t_us) {
+        quiet_us =
+            first && open_known ? stopped_end_us(open_end_us_, t_us) : quiet_end_us(t_us, next);
+      }
       if (quiet_us > next) {
         next = quiet_us;
         quiet = true;
@@ -328,13 +343,23 @@ void WorldDriver::step_to(int64_t t_us) {
   }
 }
 
-int64_t WorldDriver::quiet_end_us(int64_t stop_us) {
+int64_t WorldDriver::open_quiet_end_us(int64_t stop_us, int64_t need_us) {
   const RobotMotion robot = robot_motion();
   if (!robot.allowed) return 0;
-  return people_quiet_end_us(stop_us, robot);
+  return people_open_end_us(stop_us, robot, need_us);
 }
 
-int64_t WorldDriver::people_quiet_end_us(int64_t stop_us, const RobotMotion& robot) {
+int64_t WorldDriver::stopped_end_us(int64_t open_us, int64_t stop_us) const {
+  if (open_us == 0) return 0;
+  const int64_t t_us = state_.t_us;
+  const double stop_s = static_cast<double>(stop_us - t_us) * 1e-6;
+  const int64_t end_us = std::min(open_us, t_us + static_cast<int64_t>(std::floor(stop_s * 1e6)));
+  if (end_us >= stop_us) return stop_us;
+  return end_us / step_us_ * step_us_;
+}
+
+int64_t WorldDriver::people_open_end_us(int64_t stop_us, const RobotMotion& robot,
+                                        int64_t need_us) {
   const sim::WorldState& s = state_;
   const size_t n = model_.humans.size();
   // each person on one straight piece (of its path, or between two decisions): its chord
@@ -348,21 +373,32 @@ int64_t WorldDriver::people_quiet_end_us(int64_t stop_us, const RobotMotion& rob
     piece_speed_mps_[h] = piece.velocity_mps.norm();
   }
   end_us = held_people_end_us(end_us, robot);
+  // an end at or before need_us is of no use to the caller, and every budget below only cuts
+  // the end further: past the first one that brings it there, none is looked at. A budget
+  // under need_s floors to an end at need_us at most (the margin covers the product's rounding)
+  if (need_us > s.t_us && end_us <= need_us) return 0;
+  const double need_s =
+      need_us > s.t_us ? static_cast<double>(need_us + 1 - s.t_us) * 1e-6 * (1.0 - 1e-9) : 0.0;
   // each clearance may use at most half its way to the nearest threshold. Whether the
   // world is quiet at all does not depend on the budget, and a clearance whose half-way
   // time reaches past horizon_s cannot end the step before the pieces do (the step ends at
   // the whole microsecond below the budget): such a clearance is passed over, in squares,
   // without its root and division. The margins keep the skip clear of rounding
-  double budget_s = robot_budget_s(robot, static_cast<double>(stop_us - s.t_us) * 1e-6);
-  if (budget_s <= 0.0) return 0;
+  // The stop's own budget, (stop - t) s, is left to stopped_end_us: the end floored from the
+  // least of all budgets is the least of the ends floored from each, as x -> floor(x * 1e6)
+  // is monotone. That is what lets an open end found with the run's end as the stop serve a
+  // nearer stop at the same time: the budgets such a call would skip (below) and this one
+  // took all end past the nearer stop's own cap, so the least end is the same
+  double budget_s = robot_budget_s(robot, std::numeric_limits<double>::infinity());
+  if (budget_s <= 0.0 || budget_s < need_s) return 0;
   const double horizon_s = static_cast<double>(end_us - s.t_us) * 1e-6 * (1.0 + 1e-9) + 2e-6;
   bool keepable = true;
-  const auto within = [&budget_s, &keepable](double gap_m, double closing_mps) {
+  const auto within = [&budget_s, &keepable, need_s](double gap_m, double closing_mps) {
     if (closing_mps <= 0.0) return true;
     if (gap_m <= 0.0) return false;
     keepable = keepable && closing_mps >= kKeepClosingMps;
     budget_s = std::min(budget_s, 0.5 * gap_m / closing_mps);
-    return true;
+    return budget_s >= need_s;
   };
   for (size_t h = 0; h < n; ++h) {
     const double speed_mps = piece_speed_mps_[h];
@@ -399,10 +435,12 @@ int64_t WorldDriver::people_quiet_end_us(int64_t stop_us, const RobotMotion& rob
       if (!within(sim::distance_to_box(box, c) - r_m, speed_mps)) return 0;
     }
   }
-  end_us = std::min(end_us, s.t_us + static_cast<int64_t>(std::floor(budget_s * 1e6)));
+  // a budget that reaches the end as it stands cannot cut it (nor overflow the cast)
+  if (budget_s * 1e6 < static_cast<double>(end_us - s.t_us)) {
+    end_us = std::min(end_us, s.t_us + static_cast<int64_t>(std::floor(budget_s * 1e6)));
+  }
   quiet_keepable_ = keepable;
-  if (end_us >= stop_us) return stop_us;
-  return end_us / step_us_ * step_us_;
+  return end_us;
 }
 
 int64_t WorldDriver::held_people_end_us(int64_t end_us, const RobotMotion& robot) {

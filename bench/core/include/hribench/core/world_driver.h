@@ -120,12 +120,15 @@ class WorldDriver {
   sim::Vec2 robot_stepped_to(const sim::WorldState& from, int64_t t_us) const;
   /// Takes into readings_ the readings set before `row_us` that a deferred world held back.
   void apply_readings_before(int64_t row_us);
-  /// Steps the world from its own time to t_us (the stepping advance_to describes).
-  void step_to(int64_t t_us);
+  /// Steps the world from its own time to t_us (the stepping advance_to describes). With
+  /// `open_known` the first step takes its quiet end from the open end quiet_until_us found
+  /// for this very state (open_end_us_), as quiet_end_us(t_us) would give it.
+  void step_to(int64_t t_us, bool open_known = false);
   /// Brings a deferred world to the clock: one quiet step to clock_us_.
   void sync() {
     if (state_.t_us < clock_us_) step_to(clock_us_);
     quiet_until_us_ = -1;
+    open_t_us_ = -1;
   }
   /// The latest time a deferred advance may reach from the world's own time: the quiet
   /// horizon (quiet_end_us to the end of the run), computed once per world time, or a kept
@@ -145,8 +148,23 @@ class WorldDriver {
   /// as robot_motion allows (its speed added to the people's closing speeds), no faults, each
   /// person on one straight piece (of its path, or a reactive person's between two decisions) and
   /// clear of every metric's threshold, of each other and of the boxes by twice what it can walk. 0
-  /// when the world is not quiet.
-  int64_t quiet_end_us(int64_t stop_us);
+  /// when the world is not quiet. A caller that takes only an end past `need_us` (step_to: past
+  /// the grid step it would take otherwise) may get 0 for one at or before it, so the checks
+  /// can stop at the first budget that rules it out; need_us <= the world's time asks for the
+  /// end itself. It is stopped_end_us(open_quiet_end_us(...), stop_us).
+  int64_t quiet_end_us(int64_t stop_us, int64_t need_us = 0) {
+    return stopped_end_us(open_quiet_end_us(stop_us, need_us), stop_us);
+  }
+  /// quiet_end_us before its stop's own terms: the latest instant the robot and the people
+  /// allow with every budget but the stop's applied, and capped at stop_us; 0 when not quiet.
+  /// For a stop no later than stop_us, stopped_end_us of this value is what a call with that
+  /// stop gives (why is beside people_open_end_us), so one value of the world's time serves
+  /// every later stop at that time.
+  int64_t open_quiet_end_us(int64_t stop_us, int64_t need_us);
+  /// An open end (open_quiet_end_us) stopped at stop_us: cut to the stop's own budget,
+  /// (stop_us - t) s in whole microseconds floored as the people's budgets are, then stop_us
+  /// itself when it reaches it, else the grid point at or below it. 0 stays 0.
+  int64_t stopped_end_us(int64_t open_us, int64_t stop_us) const;
   /// The straight piece person h walks from now: its velocity and the last instant it
   /// holds (us; now when it ends now, INT64_MAX when it never ends). A scripted person's
   /// is the piece of its path; a reactive person's runs to the next decision.
@@ -176,11 +194,12 @@ class WorldDriver {
   /// is the reference's to rounding; a lagging wheel's 10 ms steps were measured to leave
   /// the reference (tests/core/people_step_fidelity_test.cpp).
   RobotMotion robot_motion() const;
-  /// The people's part of quiet_end_us, with the robot moving as `robot` bounds it: the
+  /// The people's part of open_quiet_end_us, with the robot moving as `robot` bounds it: the
   /// latest such time as the people (and the robot's step limit and its own clearances)
-  /// allow, 0 when they do not.
-  int64_t people_quiet_end_us(int64_t stop_us, const RobotMotion& robot);
-  /// people_quiet_end_us's people held at a contact: each reactive person who presses into
+  /// allow, capped at stop_us, 0 when they do not (or, for need_us past the world's time,
+  /// when it would be at or before need_us).
+  int64_t people_open_end_us(int64_t stop_us, const RobotMotion& robot, int64_t need_us);
+  /// people_open_end_us's people held at a contact: each reactive person who presses into
   /// a body that stays put over the step (the robot at rest, a standing person, or another
   /// held person) and so stands exactly where it is (sim::held_against_disc_s) gets a piece
   /// speed of 0 in piece_speed_mps_; returns end_us cut to the time every hold lasts.
@@ -269,11 +288,16 @@ class WorldDriver {
   int64_t quiet_until_us_ = -1;  ///< quiet_until_us() of the world's time; -1: unknown.
   /// quiet_until_us_ is a kept bound (keep_quiet_until), not the world's own horizon.
   bool quiet_kept_ = false;
-  /// The last people_quiet_end_us's every budget came from a closing speed of 0 or at least
+  /// The last people_open_end_us's every budget came from a closing speed of 0 or at least
   /// kKeepClosingMps (world_driver.cpp), as keep_quiet_until needs.
   bool quiet_keepable_ = false;
+  /// The open end (open_quiet_end_us) quiet_until_us found at the world's time open_t_us_,
+  /// with the run's end as its stop; open_t_us_ is -1 when there is none (every sync, and
+  /// so every board call that can change the world, forgets it). advance_to's step_to takes
+  /// its first step from it instead of asking the same state again.
+  int64_t open_t_us_ = -1, open_end_us_ = 0;
 
-  /// people_quiet_end_us's scratch: each person's piece speed, m/s.
+  /// people_open_end_us's scratch: each person's piece speed, m/s.
   std::vector<double> piece_speed_mps_;
   /// held_people_end_us's scratch: whether each person is held, and for how long, s.
   std::vector<char> held_;
