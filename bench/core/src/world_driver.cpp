@@ -48,14 +48,20 @@ double ttc_at_s(double ww, double tau_s, double d_m, double reach_m) {
   return std::max(0.0, d_m - reach_m) / closing_mps;
 }
 
+// interior_time_to_collision_s's `least_s` is the run's least time to collision so far: a
+// piece whose every time to collision is surely above it changes nothing and returns +inf
+// unsolved. Each is max(0, D - reach) / c with D >= b and c <= w, so at least
+// (b - reach) / w; the factor 1 + 1e-9 keeps the test clear of the rounding of b, w and
+// the solve.
 double interior_time_to_collision_s(const sim::Vec2& q, const sim::Vec2& v, double dt_s,
-                                    double grid_s, double reach_m) {
+                                    double grid_s, double reach_m, double least_s) {
   const double ww = v.squaredNorm();
   if (ww <= 0.0) return std::numeric_limits<double>::infinity();
   const double w = std::sqrt(ww);
   const double tau0_s = -q.dot(v) / ww;  // time from the start to closest approach
   const double b = std::abs(q.x() * v.y() - q.y() * v.x()) / w;
   if (tau0_s <= 0.0) return std::numeric_limits<double>::infinity();
+  if (b - reach_m >= least_s * (1.0 + 1e-9) * w) return std::numeric_limits<double>::infinity();
   // the first sample the reference's grid takes on this straight piece, one grid step in:
   // a piece that begins at a corner of a path (or when a wheel reaches its speed) may
   // close in fastest at its start
@@ -592,6 +598,7 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
   double clearance_m = std::numeric_limits<double>::infinity(), arm_m = clearance_m;
   double margin_m = clearance_m, ttc_s = clearance_m;
   const double grid_s = static_cast<double>(step_us_) * 1e-6;
+  const double least_ttc_s = metrics_.min_time_to_collision_s();
   for (size_t h = 0; h < model_.humans.size(); ++h) {
     const sim::Vec2 a = quiet_from_[h], d = state_.humans[h] - a;
     const double r_m = model_.humans[h].radius_m();
@@ -604,8 +611,9 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
     margin_m = std::min(margin_m, metrics_.separation_margin_m(edge_m, toward_mps, state_.t_us));
     if (!slewing_step_)
       arm_m = std::min(arm_m, chord_distance_m(a - tip_from_, d - tip_d, zero) - r_m);
-    ttc_s = std::min(ttc_s, interior_time_to_collision_s(q, e / dt_s, dt_s, grid_s,
-                                                         model_.platform.base_radius_m + r_m));
+    ttc_s = std::min(
+        ttc_s, interior_time_to_collision_s(q, e / dt_s, dt_s, grid_s,
+                                            model_.platform.base_radius_m + r_m, least_ttc_s));
   }
   if (slewing_step_ && slewing_arm_may_matter()) arm_m = slewing_arm_clearance_m();
   metrics_.observe_between(clearance_m, arm_m, margin_m, ttc_s);

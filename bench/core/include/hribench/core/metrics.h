@@ -124,6 +124,11 @@ class Metrics {
   double arm_clearance_m() const { return arm_clearance_m_; }
   /// The least arm clearance of the run so far (summary's min_arm_clearance_m), m.
   double min_arm_clearance_m() const { return s_.min_arm_clearance_m; }
+  /// The least time to collision of the run so far (summary's min_time_to_collision_s), s;
+  /// +inf while nobody has closed in.
+  double min_time_to_collision_s() const {
+    return s_.min_time_to_collision_s.value_or(std::numeric_limits<double>::infinity());
+  }
   /// Clearance - S_p of the nearest-to-violation person after the last on_step, m.
   double ssm_margin_m() const { return ssm_margin_m_; }
   /// T_r now: the longest loop pass completed so far; before the first ends, the time
