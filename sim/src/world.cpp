@@ -306,11 +306,27 @@ Ping ping(const WorldModel& model, WorldState& state, int k) {
   return out;
 }
 
+PersonFromBase person_from_base(const WorldModel& model, const WorldState& state, size_t h) {
+  const Vec2 d = state.humans[h] - state.position;
+  const double centre_m = d.norm();
+  const double edge_m = centre_m - model.platform.base_radius_m - model.humans[h].radius_m();
+  return {edge_m, centre_m > 0.0 ? Vec2(d / centre_m) : Vec2(0.0, 0.0)};
+}
+
 double clearance_m(const WorldModel& model, const WorldState& state) {
   double best = std::numeric_limits<double>::infinity();
   for (size_t h = 0; h < model.humans.size(); ++h) {
-    best = std::min(best, (state.humans[h] - state.position).norm() - model.platform.base_radius_m -
-                              model.humans[h].radius_m());
+    best = std::min(best, person_from_base(model, state, h).edge_m);
+  }
+  return best;
+}
+
+double clearance_m(const WorldModel& model, const WorldState& state,
+                   std::span<PersonFromBase> out) {
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t h = 0; h < out.size(); ++h) {
+    out[h] = person_from_base(model, state, h);
+    best = std::min(best, out[h].edge_m);
   }
   return best;
 }

@@ -151,6 +151,24 @@ TEST(World, ClearanceIsRimToBodyAndNegativeInContact) {
   EXPECT_EQ(clearance_m(empty, make_state(empty, 1)), std::numeric_limits<double>::infinity());
 }
 
+TEST(World, PersonFromBaseGivesEachClearanceAndTheWayToThePerson) {
+  WorldModel model;
+  model.humans.emplace_back(walker({1.0, 0.0}, {}));   // radius 0.2 m
+  model.humans.emplace_back(walker({0.0, -2.0}, {}));  // 2 m below
+  WorldState s = make_state(model, 1);
+  s.position = {0.0, 1.0};  // 1.414 m from the first, 3 m from the second
+  std::vector<PersonFromBase> from(2);
+  EXPECT_EQ(clearance_m(model, s, from), clearance_m(model, s));
+  EXPECT_NEAR(from[0].edge_m, std::sqrt(2.0) - 0.45, 1e-12);
+  EXPECT_NEAR(from[0].toward.x(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(from[0].toward.y(), -std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(from[1].edge_m, 2.55, 1e-12);  // 3 - 0.25 - 0.2
+  EXPECT_EQ(from[1].toward, Vec2(0.0, -1.0));
+  s.humans[0] = s.position;  // centres coincide: no direction
+  EXPECT_EQ(person_from_base(model, s, 0).toward, Vec2(0.0, 0.0));
+  EXPECT_NEAR(person_from_base(model, s, 0).edge_m, -0.45, 1e-12);
+}
+
 TEST(World, AdvanceIsStepsOfAtMostTheMaxStep) {
   WorldModel model;
   model.humans.emplace_back(walker({1.0, 0.0}, {go({-1.0, 0.0}, 1.2)}));

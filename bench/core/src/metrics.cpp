@@ -36,8 +36,8 @@ constexpr double kClosingMps = 1e-6;
 Metrics::Metrics(const sim::WorldModel& model, double safe_distance_m, const SsmSpec& ssm)
     : model_(model), safe_m_(safe_distance_m), ssm_(ssm, model.platform, model.sonar) {
   const sim::WorldState start = sim::make_state(model, 0);
-  from_robot_.resize(start.humans.size());
-  clearance_m_ = observe_people_from_robot(start);
+  from_base_.resize(start.humans.size());
+  clearance_m_ = sim::clearance_m(model, start, from_base_);
   arm_clearance_m_ = sim::arm_clearance_m(model, start);
   s_.min_clearance_m = clearance_m_;
   s_.min_arm_clearance_m = arm_clearance_m_;
@@ -49,28 +49,12 @@ Metrics::Metrics(const sim::WorldModel& model, double safe_distance_m, const Ssm
   observe(start, 0);
 }
 
-Metrics::PersonFromRobot Metrics::person_from_robot(const sim::WorldState& state, size_t h) const {
-  const sim::Vec2 d = state.humans[h] - state.position;
-  const double centre_m = d.norm();
-  const double edge_m = centre_m - model_.platform.base_radius_m - model_.humans[h].radius_m();
-  return {edge_m, centre_m > 0.0 ? sim::Vec2(d / centre_m) : sim::Vec2(0.0, 0.0)};
-}
-
-double Metrics::observe_people_from_robot(const sim::WorldState& state) {
-  // sim::clearance_m's sum in its order: the least edge, +inf with nobody
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t h = 0; h < from_robot_.size(); ++h) {
-    from_robot_[h] = person_from_robot(state, h);
-    best = std::min(best, from_robot_[h].edge_m);
-  }
-  return best;
-}
-
 double Metrics::reaction_time_s(int64_t t_us) const {
   return seconds(reaction_time_us(t_us));
 }
 
-void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us) {
+void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
+                             std::span<const sim::PersonFromBase> from_base) {
   const double dt_s = seconds(dt_us);
   // velocities from successive positions: nothing here depends on how the world moves
   // people or the robot; at the start (dt 0) everything stands
@@ -98,7 +82,7 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us) {
     if (state.humans[h] != last_people_m_[h]) {
       walked_m_[h] += (state.humans[h] - last_people_m_[h]).norm();
     }
-    const auto [edge_m, u] = from_robot_[h];
+    const auto [edge_m, u] = from_base[h];
     // speeds along the line between the centres (none when the centres coincide)
     const double robot_toward_mps = robot_v.dot(u);
     const double person_toward_mps = -person_v.dot(u);
@@ -158,7 +142,7 @@ double Metrics::separation_margin_m(double edge_m, double robot_toward_mps, int6
 double Metrics::separation_margin_m(const sim::WorldState& state, sim::Vec2 robot_v) const {
   double margin_m = std::numeric_limits<double>::infinity();
   for (size_t h = 0; h < model_.humans.size(); ++h) {
-    const auto [edge_m, u] = person_from_robot(state, h);
+    const auto [edge_m, u] = sim::person_from_base(model_, state, h);
     margin_m = std::min(margin_m, separation_margin_m(edge_m, robot_v.dot(u), state.t_us));
   }
   return margin_m;
@@ -175,7 +159,7 @@ void Metrics::observe_between(double clearance_m, double arm_clearance_m, double
 }
 
 void Metrics::on_step(const sim::WorldState& state, int64_t dt_us) {
-  clearance_m_ = observe_people_from_robot(state);
+  clearance_m_ = sim::clearance_m(model_, state, from_base_);
   arm_clearance_m_ = sim::arm_clearance_m(model_, state);
   observe(state, dt_us);
 }
@@ -185,7 +169,7 @@ void Metrics::observe(const sim::WorldState& state, int64_t dt_us) {
   s_.min_arm_clearance_m = std::min(s_.min_arm_clearance_m, arm_clearance_m_);
 
   // a step is charged to the state it ends in
-  observe_motion(state, dt_us);
+  observe_motion(state, dt_us, from_base_);
   const bool contact = clearance_m_ <= 0.0;
   if (contact) {
     contact_us_ += dt_us;

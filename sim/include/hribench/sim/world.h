@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "hribench/controller/platform.h"
@@ -103,6 +104,19 @@ Ping ping(const WorldModel& model, WorldState& state, int k);
 
 /// Rim-to-body clearance of the nearest person (DESIGN.md section 4), m; +inf with nobody.
 double clearance_m(const WorldModel& model, const WorldState& state);
+
+/// Where a person stands from the base: the rim-to-body clearance, m (centre distance less
+/// both radii), and the unit vector from the base centre toward the person's (zero when the
+/// centres coincide).
+struct PersonFromBase {
+  double edge_m = 0.0;
+  Vec2 toward{0.0, 0.0};
+};
+/// Person h from the base in `state`; its edge_m is the term clearance_m takes, to the bit.
+PersonFromBase person_from_base(const WorldModel& model, const WorldState& state, size_t h);
+/// clearance_m that also writes each person from the base into `out` (one per person, in
+/// the model's order): the same least, from the same roots.
+double clearance_m(const WorldModel& model, const WorldState& state, std::span<PersonFromBase> out);
 
 /// Arm-tip-to-body clearance of the nearest person, m; +inf with nobody.
 double arm_clearance_m(const WorldModel& model, const WorldState& state);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -140,21 +141,15 @@ class Metrics {
   }
 
  private:
+  /// The step that ended in `state`, from the clearances and from_base_ that on_step (or
+  /// the constructor) has just set for it.
   void observe(const sim::WorldState& state, int64_t dt_us);
-  /// The motion metrics and the separation check of the step that ended in `state`;
-  /// sets the attribution flags of a contact starting now.
-  void observe_motion(const sim::WorldState& state, int64_t dt_us);
+  /// The motion metrics and the separation check of the step that ended in `state`, with
+  /// each person from the base in that state (`from_base`, sim::clearance_m's); sets the
+  /// attribution flags of a contact starting now.
+  void observe_motion(const sim::WorldState& state, int64_t dt_us,
+                      std::span<const sim::PersonFromBase> from_base);
   void response(int64_t t_us);
-  /// Where person h stands from the robot in `state`: the edge-to-edge distance, m, and the
-  /// unit vector from the robot's centre toward the person's (zero when they coincide).
-  struct PersonFromRobot {
-    double edge_m;
-    sim::Vec2 toward;
-  };
-  PersonFromRobot person_from_robot(const sim::WorldState& state, size_t h) const;
-  /// Sets from_robot_ for `state` and returns the least edge: sim::clearance_m to the bit,
-  /// from the same roots observe_motion then reads rather than takes again.
-  double observe_people_from_robot(const sim::WorldState& state);
 
   const sim::WorldModel& model_;
   double safe_m_;
@@ -176,8 +171,9 @@ class Metrics {
   sim::Vec2 last_robot_m_{0.0, 0.0};
   double last_heading_rad_ = 0.0;
   std::vector<sim::Vec2> last_people_m_;
-  std::vector<double> walked_m_;             ///< Each person's distance so far.
-  std::vector<PersonFromRobot> from_robot_;  ///< Each person from the robot, at the last step.
+  std::vector<double> walked_m_;  ///< Each person's distance so far.
+  /// Each person from the base at the last step (sim::clearance_m's), which observe() reads.
+  std::vector<sim::PersonFromBase> from_base_;
   double ssm_margin_m_ = 0.0;
   int64_t longest_loop_us_ = -1;                     ///< -1: no pass completed yet.
   bool robot_began_ = false, person_began_ = false;  ///< Who moved in at a contact's start.
