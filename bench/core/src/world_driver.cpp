@@ -272,7 +272,7 @@ int64_t WorldDriver::keepable_quiet_until_us() const {
 }
 
 void WorldDriver::keep_quiet_until(int64_t kept_us) {
-  // kept_us = E0, the horizon people_open_end_us found at the world's earlier time t0 (or a
+  // kept_us = E0, the horizon quiet_until_us found at the world's earlier time t0 (or a
   // bound kept on from one), and nothing the horizon reads changed since but the time and
   // the positions, as the world moved quietly to t1 = now (a board call that changes the
   // robot's motion, the people's pieces or T_r does not keep it). Each of its ends is then
@@ -389,7 +389,7 @@ int64_t WorldDriver::people_open_end_us(int64_t stop_us, const RobotMotion& robo
   // world is quiet at all does not depend on the budget, and a clearance whose half-way
   // time reaches past horizon_s cannot end the step before the pieces do (the step ends at
   // the whole microsecond below the budget): such a clearance is passed over, in squares,
-  // without its root and division. The margins keep the skip clear of rounding
+  // without its root and division. The margins keep the skip clear of rounding.
   // The stop's own budget, (stop - t) s, is left to stopped_end_us: the end floored from the
   // least of all budgets is the least of the ends floored from each, as x -> floor(x * 1e6)
   // is monotone. That is what lets an open end found with the run's end as the stop serve a
