@@ -20,10 +20,11 @@
 #    The hot libraries are compiled to fat LTO objects: GIMPLE for the programs that link with
 #    -flto, machine code for everything else. Every other executable (the tests, the tools)
 #    links with -fno-lto, so gcc's linker plugin never sees the GIMPLE there and no link but
-#    those four runs a whole-program optimisation (that was about 6 minutes per full build on
-#    two cores). For that the archives need an index of their machine code. A fat object has
-#    two symbol tables, the ELF one and the GIMPLE one, and binutils' ar and ranlib (gcc-ar or
-#    not: they load the LTO plugin from bfd-plugins by themselves) index the GIMPLE one. It
+#    those four runs a whole-program optimisation (with every test LTO-linked, relinking 92
+#    targets after a sim/ change took 6 min 24 s on two cores). For that the archives need an
+#    index of their machine code. A fat object has two symbol tables, the ELF one and the
+#    GIMPLE one, and binutils' ar and ranlib (gcc-ar or not: they load the LTO plugin from
+#    bfd-plugins by themselves) index the GIMPLE one. It
 #    also names inline and template functions the machine code does not define (inlined, or
 #    left to libstdc++.so, e.g. std::string::_M_create). A library comes twice on a link line
 #    as CMake writes them, and at its second place ld loads a member again for such a symbol
