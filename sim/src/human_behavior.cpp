@@ -14,7 +14,7 @@ namespace {
 constexpr double kNoticeRange_m = 4.0;
 
 double angle_between(double a_rad, double b_rad) {
-  return std::abs(std::remainder(a_rad - b_rad, 2.0 * 3.14159265358979323846));
+  return std::abs(wrap_angle_rad(a_rad - b_rad));
 }
 
 }  // namespace

@@ -62,8 +62,9 @@ double upright_cos(double limit_rad) {
 // First-order lag of one wheel toward its commanded speed: spin-up lag when the wheel
 // must speed up in the commanded sense, spin-down lag otherwise (slowing, stopping,
 // reversing through zero). Updates v and returns its exact mean over the step, so the
-// pose integral of a pure primitive is exact whatever the step.
-double lag(double& v, double target, double dt_s, const PlatformSpec& p) {
+// pose integral of a pure primitive is exact whatever the step. The decay is taken from
+// `memo` when it holds this dt and tau (the same bits: exp of the same argument).
+double lag(double& v, double target, double dt_s, const PlatformSpec& p, WorldState::Memo& memo) {
   const bool speeding_up =
       (target > 0.0 && v >= 0.0 && target > v) || (target < 0.0 && v <= 0.0 && target < v);
   const double tau_s = speeding_up ? p.spin_up_tau_s : p.spin_down_tau_s;
@@ -71,7 +72,12 @@ double lag(double& v, double target, double dt_s, const PlatformSpec& p) {
     v = target;
     return target;
   }
-  const double decay = std::exp(-dt_s / tau_s);
+  if (memo.lag_dt_s != dt_s || memo.lag_tau_s != tau_s) {
+    memo.lag_dt_s = dt_s;
+    memo.lag_tau_s = tau_s;
+    memo.lag_decay = std::exp(-dt_s / tau_s);
+  }
+  const double decay = memo.lag_decay;
   const double mean = target + (v - target) * tau_s * (1.0 - decay) / dt_s;
   v = target + (v - target) * decay;
   // snap once within a nanometre per second, so an idle wheel costs no exp()
@@ -124,7 +130,7 @@ void step_robot(const WorldModel& model, WorldState& s, int64_t dt_us) {
       // a locked wheel stands; a free one is set from the base's motion below
       if (s.faults.wheel[i] != ActuatorFaults::Wheel::kDriven) target = s.wheel_mps[i] = 0.0;
     }
-    if (s.wheel_mps[i] != target) mean_mps[i] = lag(s.wheel_mps[i], target, dt_s, p);
+    if (s.wheel_mps[i] != target) mean_mps[i] = lag(s.wheel_mps[i], target, dt_s, p, s.memo);
   }
   if (s.faults.any) {
     // a locked wheel's rollers still let it slide sideways, so it only holds its own
@@ -158,7 +164,7 @@ void step_robot(const WorldModel& model, WorldState& s, int64_t dt_us) {
       s.travel_m += (next - s.position).norm();
       s.position = next;
     }
-    s.heading_rad = std::remainder(s.heading_rad + twist[2] * dt_s, 2.0 * std::numbers::pi);
+    s.heading_rad = wrap_angle_rad(s.heading_rad + twist[2] * dt_s);
   } else {
     s.blocked = false;
   }

@@ -1,9 +1,13 @@
-// distance_to_box and squared_distance_to_box against their definitions.
+// distance_to_box and squared_distance_to_box against their definitions; wrap_angle_rad
+// against std::remainder.
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <numbers>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -56,6 +60,30 @@ TEST(DistanceToBox, SquaredIsTheSumOfTheSquaredOffsets) {
   EXPECT_EQ(squared_distance_to_box(box, Vec2(3.0, 0.5)), 4.0);
   EXPECT_EQ(squared_distance_to_box(box, Vec2(0.5, -4.0)), 9.0);
   EXPECT_EQ(squared_distance_to_box(box, Vec2(4.0, 6.0)), 9.0 + 16.0);
+}
+
+// wrap_angle_rad skips the libm call for angles already in [-pi, pi]: every angle, on either
+// side of the bounds by an ulp and far from them, must come out as remainder's, to the bit
+TEST(WrapAngle, IsRemaindersToTheBit) {
+  constexpr double kPi = std::numbers::pi, kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> angles = {0.0,       -0.0,   kPi, -kPi, 2.0 * kPi, -2.0 * kPi,
+                                3.0 * kPi, 1e-300, 7.5, -7.5, 1e6,       -1e6};
+  for (const double a : {kPi, -kPi, 2.0 * kPi, -2.0 * kPi}) {
+    angles.push_back(std::nextafter(a, kInf));
+    angles.push_back(std::nextafter(a, -kInf));
+  }
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-20.0, 20.0);
+  for (int i = 0; i < 10000; ++i) angles.push_back(u(rng));
+  for (const double a : angles) {
+    const double want = std::remainder(a, 2.0 * kPi);
+    EXPECT_EQ(std::bit_cast<uint64_t>(wrap_angle_rad(a)), std::bit_cast<uint64_t>(want)) << a;
+  }
+  // the bounds themselves are in range and kept; an angle just past one wraps to the other
+  EXPECT_EQ(wrap_angle_rad(kPi), kPi);
+  EXPECT_EQ(wrap_angle_rad(-kPi), -kPi);
+  EXPECT_LT(wrap_angle_rad(std::nextafter(kPi, kInf)), -kPi + 1e-15);
+  EXPECT_TRUE(std::isnan(wrap_angle_rad(std::numeric_limits<double>::quiet_NaN())));
 }
 
 }  // namespace

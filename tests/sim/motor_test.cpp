@@ -1,4 +1,5 @@
 // Motor spin-up lag against the paper's Table III, and drift-free primitives.
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -54,6 +55,36 @@ TEST(Motor, PurePrimitivesDoNotRotateAndHoldTheirHeading) {
     const double heading = std::atan2(s.position.y(), s.position.x()) * 180.0 / std::numbers::pi;
     EXPECT_NEAR(std::remainder(heading - controller::kPrimitives[i].heading_deg, 360.0), 0.0, 1e-9);
   }
+}
+
+// the memo of the lag's decay (WorldState::Memo) is keyed by the step and the lag constant:
+// steps of changing lengths, with wheels speeding up (spin-up tau) and slowing (spin-down tau)
+// in turn, reach the same bits as a state whose memo is wiped before every step
+TEST(Motor, LagDecayMemoChangesNoBit) {
+  WorldModel model;
+  model.platform.spin_down_tau_s = 0.03;
+  WorldState kept = make_state(model, 1), wiped = make_state(model, 1);
+  const int64_t dts_us[] = {1000, 337, 1000, 1000, 52, 1000, 2500, 1000};
+  const std::array<int8_t, 3> drives[] = {{100, -50, 0}, {-30, 80, 100}, {0, 0, -100}};
+  int k = 0;
+  for (const auto& drive : drives) {
+    kept.drive = wiped.drive = drive;
+    for (int i = 0; i < 40; ++i, ++k) {
+      const int64_t dt_us = dts_us[k % 8];
+      wiped.memo = WorldState::Memo{};
+      step(model, kept, dt_us);
+      step(model, wiped, dt_us);
+      for (int w = 0; w < 3; ++w) ASSERT_EQ(kept.wheel_mps[w], wiped.wheel_mps[w]) << k;
+      ASSERT_EQ(kept.position, wiped.position) << k;
+      ASSERT_EQ(kept.heading_rad, wiped.heading_rad) << k;
+    }
+  }
+  // the spin-ups and slow-downs took place (the base moved about a millimetre in these 0.12 s
+  // and turned), and the kept state's memo served them
+  EXPECT_GT(kept.position.norm(), 5e-4);
+  EXPECT_NE(kept.heading_rad, 0.0);
+  EXPECT_TRUE(kept.memo.lag_tau_s == model.platform.spin_up_tau_s ||
+              kept.memo.lag_tau_s == model.platform.spin_down_tau_s);
 }
 
 TEST(MotorModel, DeadbandThenLinearToFullSpeed) {

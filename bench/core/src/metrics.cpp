@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <numbers>
 
 namespace hribench::core {
 namespace {
@@ -67,7 +66,7 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
   const double turn_radps =
       state.heading_rad == last_heading_rad_
           ? 0.0
-          : std::remainder(state.heading_rad - last_heading_rad_, 2.0 * std::numbers::pi) * inv_dt;
+          : sim::wrap_angle_rad(state.heading_rad - last_heading_rad_) * inv_dt;
   if (moved) s_.path_length_m += (state.position - last_robot_m_).norm();
   if (dt_s > 0.0 && (!moved || robot_v.norm() < kStillMps) && std::abs(turn_radps) < kStillRadps) {
     not_moving_us_ += dt_us;

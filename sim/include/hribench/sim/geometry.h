@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <Eigen/Core>
 
@@ -55,6 +56,15 @@ inline bool disc_overlaps_box(const Box& box, const Vec2& c, double r) {
 /// Unit vector at angle a, rad.
 inline Vec2 unit(double a_rad) {
   return {std::cos(a_rad), std::sin(a_rad)};
+}
+
+/// The angle a, rad, wrapped into [-pi, pi] as std::remainder(a, 2 pi) wraps it, to the
+/// bit. An angle already in range is returned as it is, without the libm call: remainder's
+/// quotient a / 2 pi rounds to 0 there (at |a| = pi, a tie, to the even 0), so it would
+/// return a exactly.
+inline double wrap_angle_rad(double a_rad) {
+  return std::abs(a_rad) <= std::numbers::pi ? a_rad
+                                             : std::remainder(a_rad, 2.0 * std::numbers::pi);
 }
 
 /// Rotates v by a, rad.

@@ -61,6 +61,9 @@ struct WorldState {
     double servo1_deg = -1.0, servo2_deg = -1.0;
     Vec2 tip_body_m{0.0, 0.0};
     double heading_rad = NAN, cos_heading = 1.0, sin_heading = 0.0;
+    /// A lagging wheel's decay exp(-dt / tau) over a step, keyed by dt and tau, s: the
+    /// grid's steps are all of one length, so a spin-up takes one exp() instead of one a step.
+    double lag_dt_s = NAN, lag_tau_s = NAN, lag_decay = 1.0;
     /// Each sensor's beam directions (sim::ping), keyed by its bearing and half angle,
     /// rad: a standing robot's pings need no trigonometry.
     std::array<double, controller::kNumSensors> beam_bearing_rad{NAN, NAN, NAN, NAN, NAN, NAN};
