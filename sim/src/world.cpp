@@ -174,6 +174,9 @@ void step_robot(const WorldModel& model, WorldState& s, int64_t dt_us) {
 
 void slew_servos(const WorldModel& model, const WorldState& s, double& servo1_deg,
                  double& servo2_deg, int64_t dt_us) {
+  // servos at their commands (most steps) stay: slew would add +0 to each angle, which no
+  // angle here is -0 for (they start at 90 and come from whole-degree commands)
+  if (!s.faults.any && servo1_deg == s.servo1_cmd_deg && servo2_deg == s.servo2_cmd_deg) return;
   const double dt_s = static_cast<double>(dt_us) * 1e-6;
   const PlatformSpec& p = model.platform;
   const double servo_step_deg = p.servo_speed_dps * dt_s;
