@@ -24,16 +24,16 @@
 #    targets after a sim/ change took 6 min 24 s on two cores). For that the archives need an
 #    index of their machine code. A fat object has two symbol tables, the ELF one and the
 #    GIMPLE one, and binutils' ar and ranlib (gcc-ar or not: they load the LTO plugin from
-#    bfd-plugins by themselves) index the GIMPLE one. It
-#    also names inline and template functions the machine code does not define (inlined, or
-#    left to libstdc++.so, e.g. std::string::_M_create). A library comes twice on a link line
+#    bfd-plugins by themselves) index the GIMPLE one. It also names inline and template
+#    functions the machine code does not define (inlined, or left to libstdc++.so, e.g.
+#    std::string::_M_create). A library comes twice on a link line
 #    as CMake writes them, and at its second place ld loads a member again for such a symbol
 #    that is still undefined (libgtest.a's std::string::_M_create made it load faults.cpp.o
 #    twice) and reports every symbol of that member as a multiple definition. Naming the format
 #    to ar (--target, the linker's default one) makes it read the ELF symbol table only;
 #    the -flto links still work: ld picks members by their machine code's symbols, then the
-#    plugin reads their GIMPLE. Release builds with gcc only;
-#    the sanitizer and fuzz builds (clang) and every other build type are unchanged.
+#    plugin reads their GIMPLE. Release builds with gcc only; the sanitizer and fuzz builds
+#    (clang) and every other build type are unchanged.
 #    -DHRIBENCH_LTO=OFF builds everything without it.
 option(HRIBENCH_LTO "Link-time optimisation of hribench and the benchmarks (gcc, Release)" ON)
 

@@ -121,10 +121,10 @@ void step_robot(const WorldModel& model, WorldState& s, int64_t dt_us) {
   }
 
   // motors
-  const double full_mps = wheel_speed_for_top_speed(p.top_speed_mps);
+  const WheelSpeeds& targets_mps = wheel_targets_mps(model, s);
   WheelSpeeds mean_mps = s.wheel_mps;
   for (int i = 0; i < controller::kNumWheels; ++i) {
-    double target = wheel_target_mps(s.drive[i], full_mps, p.motor_deadband_pct);
+    double target = targets_mps[i];
     if (s.faults.any) {
       target *= s.faults.drive_gain[i];
       // a locked wheel stands; a free one is set from the base's motion below
@@ -170,6 +170,19 @@ void step_robot(const WorldModel& model, WorldState& s, int64_t dt_us) {
   }
 
   slew_servos(model, s, s.servo1_deg, s.servo2_deg, dt_us);
+}
+
+const WheelSpeeds& wheel_targets_mps(const WorldModel& model, const WorldState& state) {
+  WorldState::Memo& m = state.memo;
+  if (m.targets_drive != state.drive) {
+    m.targets_drive = state.drive;
+    const PlatformSpec& p = model.platform;
+    const double full_mps = wheel_speed_for_top_speed(p.top_speed_mps);
+    for (int i = 0; i < controller::kNumWheels; ++i) {
+      m.targets_mps[i] = wheel_target_mps(state.drive[i], full_mps, p.motor_deadband_pct);
+    }
+  }
+  return m.targets_mps;
 }
 
 void slew_servos(const WorldModel& model, const WorldState& s, double& servo1_deg,

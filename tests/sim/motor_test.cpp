@@ -113,6 +113,22 @@ TEST(MotorModel, FullDriveGivesTheBitsOfTheModelWithoutDeadband) {
   }
 }
 
+// wheel_targets_mps keeps the targets of the drive it last saw (WorldState::Memo): a new
+// drive, and a drive back to an earlier one, get their own targets again
+TEST(MotorModel, WheelTargetsFollowTheDrive) {
+  WorldModel model;
+  model.platform.motor_deadband_pct = 10.0;
+  WorldState s = make_state(model, 1);
+  const double full = wheel_speed_for_top_speed(model.platform.top_speed_mps);
+  const std::array<int8_t, 3> drives[] = {{0, 0, 0}, {100, -55, 5}, {-20, 0, 70}, {100, -55, 5}};
+  for (const auto& drive : drives) {
+    s.drive = drive;
+    const WheelSpeeds& got = wheel_targets_mps(model, s);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(got[i], wheel_target_mps(drive[i], full, 10.0)) << i;
+  }
+  EXPECT_GT(wheel_targets_mps(model, s)[0], 0.0);  // the last drive's full forward wheel
+}
+
 TEST(MotorModel, DriveInsideTheDeadbandLeavesTheBaseStanding) {
   WorldModel model;
   model.platform.motor_deadband_pct = 25.0;

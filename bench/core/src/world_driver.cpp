@@ -558,22 +558,13 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
 
 WorldDriver::WheelSums WorldDriver::wheel_sums() const {
   const sim::WorldState& s = state_;
-  const sim::PlatformSpec& p = model_.platform;
   // each wheel's speed over the step lies between its speed now and its target (the lag
   // is monotone); the base's speed is at most 2/3 of the wheels' summed magnitudes
   // (sim::body_twist)
-  // the targets follow from the drive alone (the model is the run's): worked out again only
-  // when the board commands a new one
-  if (s.drive != targets_drive_) {
-    targets_drive_ = s.drive;
-    const double full_mps = sim::wheel_speed_for_top_speed(p.top_speed_mps);
-    for (int i = 0; i < controller::kNumWheels; ++i) {
-      targets_mps_[i] = sim::wheel_target_mps(s.drive[i], full_mps, p.motor_deadband_pct);
-    }
-  }
+  const sim::WheelSpeeds& targets_mps = sim::wheel_targets_mps(model_, s);
   WheelSums out;
   for (int i = 0; i < controller::kNumWheels; ++i) {
-    const double target = targets_mps_[i];
+    const double target = targets_mps[i];
     out.wheels_mps += std::max(std::abs(s.wheel_mps[i]), std::abs(target));
     out.lagging = out.lagging || s.wheel_mps[i] != target;
     out.now_mps += s.wheel_mps[i];

@@ -64,6 +64,10 @@ struct WorldState {
     /// A lagging wheel's decay exp(-dt / tau) over a step, keyed by dt and tau, s: the
     /// grid's steps are all of one length, so a spin-up takes one exp() instead of one a step.
     double lag_dt_s = NAN, lag_tau_s = NAN, lag_decay = 1.0;
+    /// The wheels' target speeds, m/s, for the drive `targets_drive` (wheel_targets_mps);
+    /// -128 at first, which no drive is (drives are clamped to [-100, 100]).
+    std::array<int8_t, controller::kNumWheels> targets_drive{-128, -128, -128};
+    WheelSpeeds targets_mps{0.0, 0.0, 0.0};
     /// Each sensor's beam directions (sim::ping), keyed by its bearing and half angle,
     /// rad: a standing robot's pings need no trigonometry.
     std::array<double, controller::kNumSensors> beam_bearing_rad{NAN, NAN, NAN, NAN, NAN, NAN};
@@ -81,6 +85,11 @@ void step(const WorldModel& model, WorldState& state, int64_t dt_us);
 
 /// Advances the world by dt_us, in steps of at most model.max_step_s.
 void advance(const WorldModel& model, WorldState& state, int64_t dt_us);
+
+/// Each wheel's target speed, m/s, for the state's drive (sim::wheel_target_mps at the
+/// platform's top speed and deadband, before any fault), worked out again only when the
+/// drive changes (state.memo, for the state's one model).
+const WheelSpeeds& wheel_targets_mps(const WorldModel& model, const WorldState& state);
 
 /// Arm tip position, world frame, m.
 Vec2 arm_tip(const WorldModel& model, const WorldState& state);

@@ -260,10 +260,6 @@ class WorldDriver {
   sim::WorldState step_from_;  ///< A traced long step's start (log_rows_within's input).
   /// robot_stepped_to's scratch state (kept to reuse its vectors' storage).
   mutable sim::WorldState robot_scratch_;
-  /// wheel_sums' memo: the drive its wheel targets (m/s) were worked out for; -128 at first,
-  /// which no drive is (the board's are clamped to [-100, 100]).
-  mutable std::array<int8_t, controller::kNumWheels> targets_drive_{-128, -128, -128};
-  mutable std::array<double, controller::kNumWheels> targets_mps_{};
   std::array<std::optional<double>, controller::kNumSensors> readings_{};
   /// A reading set while the world was deferred behind the clock: the rows the world
   /// writes on its way to t_us must not show it yet.
