@@ -1,11 +1,14 @@
 // ISO/TS 15066 speed and separation monitoring (core/ssm.h): S_p worked by hand, the
 // metrics it gives a run, the `ssm:` scenario section, and the docs' table of safe
 // distances, generated here from the platform's constants and a measured loop period.
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -96,6 +99,39 @@ TEST(Ssm, TotalAloneIsTheTermsTotalToTheBit) {
   EXPECT_EQ(compared, 300);
 }
 
+TEST(Ssm, TheHeadGivesTheTermsTotalToTheBit) {
+  // total_m(head(T_r), v, r) takes S_h, and for a robot not moving toward the person the sum
+  // up to C, from the head: the bits must be at()'s for any speed (+0, -0, backing away, NaN),
+  // reaction time and range, on both sides of the near-speed switch and the 0.5 m floor
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> speed(-0.3, 0.6), period(0.0, 0.5), range(-0.2, 4.0);
+  int near = 0, walking = 0, floor = 0;
+  for (const SsmSpec& spec : {SsmSpec{}, spec_with_added_terms()}) {
+    const SsmModel m(spec, sim::PlatformSpec{}, sim::SonarSpec{});
+    for (int i = 0; i < 20'000; ++i) {
+      double v_mps = speed(rng);
+      if (i % 4 == 0) v_mps = i % 8 == 0 ? 0.0 : -0.0;
+      if (i % 1000 == 1) v_mps = std::numeric_limits<double>::quiet_NaN();
+      const double t_r_s = period(rng), range_m = range(rng);
+      const SsmTerms terms = m.at(v_mps, t_r_s, range_m);
+      const double total_m = m.total_m(m.head(t_r_s), v_mps, range_m);
+      ASSERT_EQ(std::bit_cast<uint64_t>(total_m), std::bit_cast<uint64_t>(terms.total_m))
+          << "v " << v_mps << " T_r " << t_r_s << " range " << range_m;
+      if (terms.total_m == spec.near_distance_m) {
+        ++floor;
+      } else if (terms.human_speed_mps == spec.human_speed_near_mps) {
+        ++near;
+      } else {
+        ++walking;
+      }
+    }
+  }
+  // every branch was taken
+  EXPECT_GT(near, 100);
+  EXPECT_GT(walking, 100);
+  EXPECT_GT(floor, 100);
+}
+
 TEST(Ssm, SelfConsistentSeparationIsTheFixedPoint) {
   const SsmModel m(SsmSpec{}, sim::PlatformSpec{}, sim::SonarSpec{});
   const double s = m.self_consistent_m(0.2, 0.25);
@@ -136,8 +172,19 @@ TEST(Ssm, MarginAndViolationTimeOfAStandingPerson) {
 TEST(Ssm, BeforeTheFirstLoopPassTheReactionTimeIsTheTimeSoFar) {
   sim::WorldModel model;
   model.humans.emplace_back(sim::HumanSpec{});
-  const Metrics m(model, 0.5);
+  Metrics m(model, 0.5);
   EXPECT_DOUBLE_EQ(m.reaction_time_s(150'000), 0.15);
+  // the separation margin follows T_r as it grows with the clock, then as the longest pass
+  const SsmModel ssm(SsmSpec{}, model.platform, model.sonar);
+  const auto margin_m = [&ssm](double t_r_s) { return 1.0 - ssm.at(0.1, t_r_s, 1.0).total_m; };
+  EXPECT_EQ(m.separation_margin_m(1.0, 0.1, 150'000), margin_m(0.15));
+  EXPECT_EQ(m.separation_margin_m(1.0, 0.1, 250'000), margin_m(0.25));
+  m.on_loop(180'000);
+  EXPECT_EQ(m.separation_margin_m(1.0, 0.1, 250'000), margin_m(0.18));
+  m.on_loop(120'000);
+  EXPECT_EQ(m.separation_margin_m(1.0, 0.1, 300'000), margin_m(0.18));
+  m.on_loop(210'000);
+  EXPECT_EQ(m.separation_margin_m(1.0, 0.1, 300'000), margin_m(0.21));
 }
 
 // --- the ssm: section ------------------------------------------------------------------

@@ -52,6 +52,15 @@ double Metrics::reaction_time_s(int64_t t_us) const {
   return seconds(reaction_time_us(t_us));
 }
 
+const SsmModel::Head& Metrics::ssm_head(int64_t t_us) const {
+  const int64_t t_r_us = reaction_time_us(t_us);
+  if (t_r_us != ssm_head_t_r_us_) {
+    ssm_head_ = ssm_.head(seconds(t_r_us));
+    ssm_head_t_r_us_ = t_r_us;
+  }
+  return ssm_head_;
+}
+
 void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
                              std::span<const sim::PersonFromBase> from_base) {
   const double dt_s = seconds(dt_us);
@@ -72,7 +81,7 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
     not_moving_us_ += dt_us;
   }
 
-  const double t_r_s = reaction_time_s(state.t_us);
+  const SsmModel::Head& head = ssm_head(state.t_us);
   double margin_m = std::numeric_limits<double>::infinity();
   robot_began_ = person_began_ = false;
   for (size_t h = 0; h < model_.humans.size(); ++h) {
@@ -95,7 +104,7 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
       person_began_ = person_began_ || person_toward_mps >= kContactTowardMps;
     }
     // the sonar on the rim sees the person's surface at about the clearance
-    const double s_p_m = ssm_.total_m(robot_toward_mps, t_r_s, edge_m);
+    const double s_p_m = ssm_.total_m(head, robot_toward_mps, edge_m);
     margin_m = std::min(margin_m, edge_m - s_p_m);
   }
   ssm_margin_m_ = margin_m;
@@ -135,7 +144,7 @@ double Metrics::threshold_gap_m(double edge_m, int64_t t_us, double robot_max_mp
 }
 
 double Metrics::separation_margin_m(double edge_m, double robot_toward_mps, int64_t t_us) const {
-  return edge_m - ssm_.total_m(robot_toward_mps, reaction_time_s(t_us), edge_m);
+  return edge_m - ssm_.total_m(ssm_head(t_us), robot_toward_mps, edge_m);
 }
 
 double Metrics::separation_margin_m(const sim::WorldState& state, sim::Vec2 robot_v) const {

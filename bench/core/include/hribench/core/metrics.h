@@ -150,6 +150,9 @@ class Metrics {
   void observe_motion(const sim::WorldState& state, int64_t dt_us,
                       std::span<const sim::PersonFromBase> from_base);
   void response(int64_t t_us);
+  /// The separation's head (SsmModel::head) for T_r at t_us, taken again only when T_r
+  /// changes: every person at every step asks for S_p at the same T_r.
+  const SsmModel::Head& ssm_head(int64_t t_us) const;
 
   const sim::WorldModel& model_;
   double safe_m_;
@@ -168,6 +171,8 @@ class Metrics {
 
   // motion: the previous step's poses, for velocities from successive positions
   SsmModel ssm_;
+  mutable SsmModel::Head ssm_head_;       ///< ssm_head's memo,
+  mutable int64_t ssm_head_t_r_us_ = -1;  ///< for this T_r, us (-1: none yet).
   sim::Vec2 last_robot_m_{0.0, 0.0};
   double last_heading_rad_ = 0.0;
   std::vector<sim::Vec2> last_people_m_;

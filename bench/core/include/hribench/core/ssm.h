@@ -69,22 +69,46 @@ class SsmModel {
   /// with it).
   SsmTerms at(double robot_speed_toward_mps, double loop_period_s, double range_m) const;
 
+  /// The part of S_p that the loop period alone fixes, for total_m's hot path: a run's T_r
+  /// changes only when a loop pass outlasts every one before, while S_p is asked for every
+  /// person at every step.
+  struct Head {
+    double t_r_s = 0.0;            ///< T_r: the loop period + added_reaction_time_s, s.
+    double near_s_h_m = 0.0;       ///< S_h with the near speed, m.
+    double walking_s_h_m = 0.0;    ///< S_h with the walking speed, m.
+    double near_still_m = 0.0;     ///< S_h + S_r + S_s + C with the near speed, v_r = 0, m.
+    double walking_still_m = 0.0;  ///< The same with the walking speed, m.
+  };
+  /// The head for the loop period `loop_period_s` (s).
+  Head head(double loop_period_s) const;
+
   /// at(...).total_m alone, m, with the same arithmetic in the same order (so the same
-  /// bits), without the terms: what a run asks at every step, inline.
-  double total_m(double robot_speed_toward_mps, double loop_period_s, double range_m) const {
-    const double v_r = robot_speed_toward_mps > 0.0 ? robot_speed_toward_mps : 0.0;
+  /// bits), without the terms: what a run asks at every step, inline. `head` is
+  /// head(loop_period_s).
+  double total_m(const Head& head, double robot_speed_toward_mps, double range_m) const {
     const double r = range_m > 0.0 ? range_m : 0.0;
-    const double t_r = loop_period_s + spec_.added_reaction_time_s;
-    const double t_h = t_r + stopping_time_s_;
-    // S_r + S_s + C + Z_d + Z_r after S_h, summed left to right as sum() does
-    const double s_r = v_r * t_r, s_s = v_r * stopping_time_s_;
     const double z_d = resolution_m_ + r * lateral_per_m_;
-    const double near_m = spec_.human_speed_near_mps * t_h + s_r + s_s +
-                          spec_.intrusion_distance_m + z_d + spec_.position_uncertainty_m;
-    if (near_m <= spec_.near_distance_m) return near_m;
-    const double walking_m = spec_.human_speed_mps * t_h + s_r + s_s + spec_.intrusion_distance_m +
-                             z_d + spec_.position_uncertainty_m;
+    // S_r + S_s + C + Z_d + Z_r after S_h, summed left to right as sum() does; a robot not
+    // moving toward the person (v_r = 0) takes the head's sum up to C, the same operations
+    double near_m, walking_m;
+    const double v_r = robot_speed_toward_mps;
+    if (v_r > 0.0) {
+      const double s_r = v_r * head.t_r_s, s_s = v_r * stopping_time_s_;
+      near_m = head.near_s_h_m + s_r + s_s + spec_.intrusion_distance_m + z_d +
+               spec_.position_uncertainty_m;
+      if (near_m <= spec_.near_distance_m) return near_m;
+      walking_m = head.walking_s_h_m + s_r + s_s + spec_.intrusion_distance_m + z_d +
+                  spec_.position_uncertainty_m;
+    } else {
+      near_m = head.near_still_m + z_d + spec_.position_uncertainty_m;
+      if (near_m <= spec_.near_distance_m) return near_m;
+      walking_m = head.walking_still_m + z_d + spec_.position_uncertainty_m;
+    }
     return walking_m < spec_.near_distance_m ? spec_.near_distance_m : walking_m;  // std::max
+  }
+  /// total_m for the loop period `loop_period_s` (s).
+  double total_m(double robot_speed_toward_mps, double loop_period_s, double range_m) const {
+    return total_m(head(loop_period_s), robot_speed_toward_mps, range_m);
   }
 
   /// The separation that satisfies S_p(r) = r, m: S_p when the range to the person is the
