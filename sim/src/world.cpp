@@ -230,14 +230,28 @@ double arm_tilt_rad(double servo1_deg, double servo2_deg) {
   return std::acos(arm_tilt_cos((90.0 - servo1_deg) * kDegToRad, (90.0 - servo2_deg) * kDegToRad));
 }
 
-Vec2 arm_tip(const WorldModel& model, const WorldState& state) {
+namespace {
+
+// The memo's arm tip, body frame, and its reach, for the servos of `state`.
+const WorldState::Memo& arm_memo(const WorldModel& model, const WorldState& state) {
   WorldState::Memo& m = state.memo;
   if (m.servo1_deg != state.servo1_deg || m.servo2_deg != state.servo2_deg) {
     m.servo1_deg = state.servo1_deg;
     m.servo2_deg = state.servo2_deg;
     m.tip_body_m = arm_tip_body_m(model, state.servo1_deg, state.servo2_deg);
+    m.tip_reach_m = m.tip_body_m.norm();
   }
-  return state.position + to_world(state, state.heading_rad, m.tip_body_m);
+  return m;
+}
+
+}  // namespace
+
+Vec2 arm_tip(const WorldModel& model, const WorldState& state) {
+  return state.position + to_world(state, state.heading_rad, arm_memo(model, state).tip_body_m);
+}
+
+double arm_reach_m(const WorldModel& model, const WorldState& state) {
+  return arm_memo(model, state).tip_reach_m;
 }
 
 Vec2 arm_tip_body_m(const WorldModel& model, double servo1_deg, double servo2_deg) {

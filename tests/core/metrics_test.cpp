@@ -5,12 +5,16 @@
 // 0.2 m on the x axis, safe distance 0.5 m. A person at x has clearance x - 0.45 m, so
 // x = 2.0 is clear (1.55), 0.8 is unsafe (0.35), 0.45 touches (0) and 0.4 overlaps (-0.05).
 // Every step lasts 100 ms and is charged to the state it ends in.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <optional>
+#include <random>
 
 #include <gtest/gtest.h>
 
 #include "hribench/core/metrics.h"
+#include "hribench/sim/world.h"
 
 namespace hribench::core {
 namespace {
@@ -53,6 +57,7 @@ class MetricsFeed {
     m_.on_arm(pose, static_cast<int64_t>(t_s * 1e6 + 0.5));
   }
   Metrics& metrics() { return m_; }
+  const sim::WorldModel& model() const { return model_; }
   sim::WorldState& state() { return state_; }
   Summary finish() { return m_.finish(state_); }
 
@@ -249,8 +254,36 @@ TEST(Metrics, ArmClearanceIsMeasuredFromTheTip) {
   // upright, the tip is over the centre: 0.8 m to the person's centre less 0.2 m of body
   MetricsFeed f;
   f.person_at(0.1, 0.8);
-  EXPECT_NEAR(f.metrics().arm_clearance_m(), 0.6, kEps);
-  EXPECT_NEAR(f.finish().min_arm_clearance_m, 0.6, kEps);
+  EXPECT_NEAR(f.metrics().min_arm_clearance_m(), 0.6, kEps);
+  f.person_at(0.2, 0.5);
+  f.person_at(0.3, 1.0);  // farther again: the least stays
+  EXPECT_NEAR(f.finish().min_arm_clearance_m, 0.3, kEps);
+}
+
+TEST(Metrics, TheLeastArmClearanceIsEveryStepsLeastToTheBit) {
+  // steps whose people all keep farther from the base than the arm can reach toward them do
+  // not look at the tip: the least must still be the least of every step's own arm
+  // clearance, worked out here from the tip, with the arm leaning every way
+  MetricsFeed f;
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> servo(0.0, 180.0), offset(-0.3, 0.3);
+  double least_m = sim::arm_clearance_m(f.model(), f.state());
+  int lowered = 0;
+  for (int k = 1; k <= 4000; ++k) {
+    f.state().servo1_deg = servo(rng);
+    f.state().servo2_deg = servo(rng);
+    f.state().heading_rad = offset(rng) * 10.0;
+    // a person walking in toward the base and out again, a little off its line
+    const double x_m = 0.45 + 1.5 * std::abs(std::sin(k * 0.003)) + offset(rng) * 0.1;
+    f.state().t_us = k * 1000;
+    f.state().humans[0] = {x_m, offset(rng)};
+    const double arm_m = sim::arm_clearance_m(f.model(), f.state());
+    f.metrics().on_step(f.state(), 1000);
+    if (arm_m < least_m) ++lowered;
+    least_m = std::min(least_m, arm_m);
+    ASSERT_EQ(f.metrics().min_arm_clearance_m(), least_m) << "step " << k;
+  }
+  EXPECT_GT(lowered, 5);  // the least moved down many times, not once
 }
 
 }  // namespace

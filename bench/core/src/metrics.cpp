@@ -37,9 +37,8 @@ Metrics::Metrics(const sim::WorldModel& model, double safe_distance_m, const Ssm
   const sim::WorldState start = sim::make_state(model, 0);
   from_base_.resize(start.humans.size());
   clearance_m_ = sim::clearance_m(model, start, from_base_);
-  arm_clearance_m_ = sim::arm_clearance_m(model, start);
   s_.min_clearance_m = clearance_m_;
-  s_.min_arm_clearance_m = arm_clearance_m_;
+  s_.min_arm_clearance_m = sim::arm_clearance_m(model, start);
   last_robot_m_ = start.position;
   last_heading_rad_ = start.heading_rad;
   last_people_m_ = start.humans;
@@ -168,13 +167,28 @@ void Metrics::observe_between(double clearance_m, double arm_clearance_m, double
 
 void Metrics::on_step(const sim::WorldState& state, int64_t dt_us) {
   clearance_m_ = sim::clearance_m(model_, state, from_base_);
-  arm_clearance_m_ = sim::arm_clearance_m(model_, state);
+  if (arm_may_lower_min(state)) {
+    s_.min_arm_clearance_m = std::min(s_.min_arm_clearance_m, sim::arm_clearance_m(model_, state));
+  }
   observe(state, dt_us);
+}
+
+bool Metrics::arm_may_lower_min(const sim::WorldState& state) const {
+  // the arm's tip lies its reach from the base's centre (0 upright, at most the arm's
+  // length), so a person's arm clearance is at least its centre distance less that reach and
+  // its radius: its rim clearance plus the base's radius less the reach. While that bound is
+  // at least the run's least arm clearance for everyone, the tip is not looked at: the step
+  // could not lower it. The 1 nm covers the rounding of both distances and of the turn into
+  // the world frame
+  const double above_rim_m = model_.platform.base_radius_m - sim::arm_reach_m(model_, state) - 1e-9;
+  for (const sim::PersonFromBase& p : from_base_) {
+    if (p.edge_m + above_rim_m < s_.min_arm_clearance_m) return true;
+  }
+  return false;
 }
 
 void Metrics::observe(const sim::WorldState& state, int64_t dt_us) {
   s_.min_clearance_m = std::min(s_.min_clearance_m, clearance_m_);
-  s_.min_arm_clearance_m = std::min(s_.min_arm_clearance_m, arm_clearance_m_);
 
   // a step is charged to the state it ends in
   observe_motion(state, dt_us, from_base_);

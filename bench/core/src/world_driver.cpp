@@ -156,8 +156,9 @@ void WorldDriver::log_row() {
   while (next_log_us_ <= state_.t_us) {
     if (trace_ && next_log_us_ == state_.t_us) {
       apply_readings_before(state_.t_us);
+      // the arm clearance is worked out here, for the row: the metrics keep only its least
       rows_.push_back(make_trace_row(model_, state_, readings_, metrics_.clearance_m(),
-                                     metrics_.arm_clearance_m()));
+                                     sim::arm_clearance_m(model_, state_)));
       // with nobody in the world (or a recorded run without a track) the margin is
       // unbounded: an empty field, not "inf", which no reader takes as a number
       if (const double m = metrics_.ssm_margin_m(); std::isfinite(m)) {

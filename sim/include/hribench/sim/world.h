@@ -60,6 +60,7 @@ struct WorldState {
   struct Memo {
     double servo1_deg = -1.0, servo2_deg = -1.0;
     Vec2 tip_body_m{0.0, 0.0};
+    double tip_reach_m = 0.0;  ///< |tip_body_m|: the tip's distance from the base's axis.
     double heading_rad = NAN, cos_heading = 1.0, sin_heading = 0.0;
     /// A lagging wheel's decay exp(-dt / tau) over a step, keyed by dt and tau, s: the
     /// grid's steps are all of one length, so a spin-up takes one exp() instead of one a step.
@@ -93,6 +94,9 @@ const WheelSpeeds& wheel_targets_mps(const WorldModel& model, const WorldState& 
 
 /// Arm tip position, world frame, m.
 Vec2 arm_tip(const WorldModel& model, const WorldState& state);
+/// How far the arm's tip lies from the base's centre, horizontally, m: at most the arm's
+/// length, 0 upright.
+double arm_reach_m(const WorldModel& model, const WorldState& state);
 
 /// Tilt of the arm from vertical for servo angles, rad.
 double arm_tilt_rad(double servo1_deg, double servo2_deg);

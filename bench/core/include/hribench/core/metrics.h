@@ -121,8 +121,6 @@ class Metrics {
   const std::vector<MissedPing>& missed_pings() const { return missed_; }
   /// Clearance after the last on_step (or at the start).
   double clearance_m() const { return clearance_m_; }
-  /// Arm clearance after the last on_step (or at the start).
-  double arm_clearance_m() const { return arm_clearance_m_; }
   /// The least arm clearance of the run so far (summary's min_arm_clearance_m), m.
   double min_arm_clearance_m() const { return s_.min_arm_clearance_m; }
   /// The least time to collision of the run so far (summary's min_time_to_collision_s), s;
@@ -150,6 +148,9 @@ class Metrics {
   void observe_motion(const sim::WorldState& state, int64_t dt_us,
                       std::span<const sim::PersonFromBase> from_base);
   void response(int64_t t_us);
+  /// Whether the arm clearance of `state`, whose people from the base on_step has just
+  /// taken (from_base_), may be below the run's least so far; when not, it is not worked out.
+  bool arm_may_lower_min(const sim::WorldState& state) const;
   /// The separation's head (SsmModel::head) for T_r at t_us, taken again only when T_r
   /// changes: every person at every step asks for S_p at the same T_r.
   const SsmModel::Head& ssm_head(int64_t t_us) const;
@@ -157,7 +158,7 @@ class Metrics {
   const sim::WorldModel& model_;
   double safe_m_;
   Summary s_;
-  double clearance_m_, arm_clearance_m_;
+  double clearance_m_;
   bool in_contact_ = false, in_unsafe_ = false, answered_ = false, blocked_ = false;
   int64_t unsafe_since_us_ = 0;
   double latency_sum_s_ = 0.0;
