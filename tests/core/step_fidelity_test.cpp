@@ -192,5 +192,24 @@ TEST(StepFidelity, AQuietAdvanceMovesTheClockAndTheWorldFollowsWhenRead) {
   EXPECT_EQ(world.finish(s).summary.duration_s, 10.0);
 }
 
+TEST(StepFidelity, ALongStepFindsTheArmsLeastBetweenItsEnds) {
+  // the person walks past 3 m to the side of the upright arm, whose tip stands over the
+  // base's centre: the least arm clearance, 3 - 0.2 m of body, falls at 2 s, between the
+  // ends of a quiet long step, where only the step's own chord finds it
+  sim::Leg leg;
+  leg.target = {3.0, 2.0};
+  leg.speed_mps = 1.0;
+  Scenario s = one_person("past", 4.0, {leg});
+  s.humans[0].start = {3.0, -2.0};
+  s.step_mode = StepMode::kAdaptive;
+  const sim::WorldModel model = s.world_model();
+  WorldDriver world(s, model, false);
+  world.metrics().on_loop(20000);
+  world.advance_to(4000000);
+  const Summary out = world.finish(s).summary;
+  EXPECT_NEAR(out.min_arm_clearance_m, 2.8, 1e-9);
+  EXPECT_NEAR(out.min_clearance_m, 2.8 - s.platform.base_radius_m, 1e-9);
+}
+
 }  // namespace
 }  // namespace hribench::core

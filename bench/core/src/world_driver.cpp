@@ -599,6 +599,12 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
   double margin_m = clearance_m, ttc_s = clearance_m;
   const double grid_s = static_cast<double>(step_us_) * 1e-6;
   const double least_ttc_s = metrics_.min_time_to_collision_s();
+  // the tip's chord keeps within the arm's reach of the base's (both ends of the offset are
+  // that long): a person whose chord keeps farther from the base's than the reach plus its
+  // radius plus the run's least arm clearance cannot lower that least, and is not measured
+  // to the tip. The 1 nm covers the two chords' rounding
+  const double least_arm_m = metrics_.min_arm_clearance_m();
+  const double reach_m = sim::arm_reach_m(model_, state_) + 1e-9;
   for (size_t h = 0; h < model_.humans.size(); ++h) {
     const sim::Vec2 a = quiet_from_[h], d = state_.humans[h] - a;
     const double r_m = model_.humans[h].radius_m();
@@ -609,7 +615,7 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
     clearance_m = std::min(clearance_m, edge_m);
     const double toward_mps = centre_m > 0.0 ? robot_v.dot(nearest) / centre_m : 0.0;
     margin_m = std::min(margin_m, metrics_.separation_margin_m(edge_m, toward_mps, state_.t_us));
-    if (!slewing_step_)
+    if (!slewing_step_ && centre_m - reach_m - r_m < least_arm_m)
       arm_m = std::min(arm_m, chord_distance_m(a - tip_from_, d - tip_d, zero) - r_m);
     ttc_s = std::min(
         ttc_s, interior_time_to_collision_s(q, e / dt_s, dt_s, grid_s,
