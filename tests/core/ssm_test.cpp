@@ -20,6 +20,7 @@
 #include "hribench/core/runner.h"
 #include "hribench/core/scenario_yaml.h"
 #include "hribench/core/ssm.h"
+#include "hribench/sim/world.h"
 #include "test_support.h"
 
 namespace hribench::core {
@@ -185,6 +186,46 @@ TEST(Ssm, BeforeTheFirstLoopPassTheReactionTimeIsTheTimeSoFar) {
   EXPECT_EQ(m.separation_margin_m(1.0, 0.1, 300'000), margin_m(0.18));
   m.on_loop(210'000);
   EXPECT_EQ(m.separation_margin_m(1.0, 0.1, 300'000), margin_m(0.21));
+}
+
+TEST(Ssm, TheStepsMarginIsTheLeastOverEveryPersonToTheBit) {
+  // Metrics passes over people whose clearance is too far above the nearest's for their
+  // margin to be the least: the step's margin must still be the least over all of them,
+  // worked out here person by person, with the robot standing and moving (up to 1.5 m/s, a
+  // speed that makes the pass-over band wide), people at every distance, some in contact
+  sim::WorldModel model;
+  for (int i = 0; i < 5; ++i) model.humans.emplace_back(sim::HumanSpec{});
+  sim::WorldState state = sim::make_state(model, 1);
+  Metrics m(model, 0.5);
+  m.on_loop(150'000);
+  const SsmModel ssm(SsmSpec{}, model.platform, model.sonar);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> at(-3.0, 3.0), move(-0.0015, 0.0015);
+  int passed_over = 0;
+  for (int k = 1; k <= 5000; ++k) {
+    const sim::Vec2 from = state.position;
+    if (k % 3 != 0) state.position += sim::Vec2(move(rng), move(rng));
+    for (sim::Vec2& p : state.humans)
+      p = k % 50 == 0 ? state.position : sim::Vec2(at(rng), at(rng));
+    state.t_us = k * 1000;
+    m.on_step(state, 1000);
+    // as Metrics takes them: the step's seconds as 1000 * 1e-6, the velocity times its inverse
+    const double dt_s = 1000.0 * 1e-6, t_r_s = 150'000.0 * 1e-6;
+    const sim::Vec2 robot_v = (state.position - from) * (1.0 / dt_s);
+    double least_m = std::numeric_limits<double>::infinity(), nearest_m = least_m;
+    for (size_t h = 0; h < state.humans.size(); ++h) {
+      const auto [edge_m, u] = sim::person_from_base(model, state, h);
+      least_m = std::min(least_m, edge_m - ssm.at(robot_v.dot(u), t_r_s, edge_m).total_m);
+      nearest_m = std::min(nearest_m, edge_m);
+    }
+    ASSERT_EQ(m.ssm_margin_m(), least_m) << "step " << k;
+    for (size_t h = 0; h < state.humans.size(); ++h) {
+      const double edge_m = sim::person_from_base(model, state, h).edge_m;
+      passed_over +=
+          edge_m > nearest_m + (1.5 * (0.15 + model.platform.spin_down_tau_s)) / (1.0 - kTan15);
+    }
+  }
+  EXPECT_GT(passed_over, 5000);  // most people far from the nearest were passed over
 }
 
 // --- the ssm: section ------------------------------------------------------------------

@@ -82,6 +82,19 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
 
   const SsmModel::Head& head = ssm_head(state.t_us);
   double margin_m = std::numeric_limits<double>::infinity();
+  // a margin e - S_p(v_r, e) rises with the clearance e at a slope of at least 1 - k (S_p
+  // is non-decreasing in the range, at a slope of k = tan(cone / 2) at most, across the
+  // near-speed switch and the floor too), and a speed toward a person, at most the robot's
+  // |v|, adds at most |v| (T_r + T_s) to S_p. So a person whose clearance exceeds the least
+  // by more than that rise over 1 - k has a larger margin than the nearest person's, and the
+  // least margin does not need it. The 1 nm covers the margins' rounding
+  double margin_beyond_m = std::numeric_limits<double>::infinity();
+  if (const double rise = 1.0 - ssm_.range_slope(); rise > 0.0) {
+    double least_edge_m = margin_beyond_m;
+    for (const sim::PersonFromBase& p : from_base) least_edge_m = std::min(least_edge_m, p.edge_m);
+    const double speed_mps = moved ? robot_v.norm() : 0.0;
+    margin_beyond_m = least_edge_m + (speed_mps * head.t_h_s + 1e-9) / rise;
+  }
   robot_began_ = person_began_ = false;
   for (size_t h = 0; h < model_.humans.size(); ++h) {
     const sim::Vec2 person_v = (state.humans[h] - last_people_m_[h]) * inv_dt;
@@ -103,8 +116,9 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
       person_began_ = person_began_ || person_toward_mps >= kContactTowardMps;
     }
     // the sonar on the rim sees the person's surface at about the clearance
-    const double s_p_m = ssm_.total_m(head, robot_toward_mps, edge_m);
-    margin_m = std::min(margin_m, edge_m - s_p_m);
+    if (edge_m <= margin_beyond_m) {
+      margin_m = std::min(margin_m, edge_m - ssm_.total_m(head, robot_toward_mps, edge_m));
+    }
   }
   ssm_margin_m_ = margin_m;
   s_.min_ssm_margin_m = std::min(s_.min_ssm_margin_m, margin_m);

@@ -33,9 +33,9 @@ SsmTerms SsmModel::sum(double human_speed_mps, double v_r_mps, double loop_perio
 SsmModel::Head SsmModel::head(double loop_period_s) const {
   Head h;
   h.t_r_s = loop_period_s + spec_.added_reaction_time_s;
-  const double t_h = h.t_r_s + stopping_time_s_;
-  h.near_s_h_m = spec_.human_speed_near_mps * t_h;
-  h.walking_s_h_m = spec_.human_speed_mps * t_h;
+  h.t_h_s = h.t_r_s + stopping_time_s_;
+  h.near_s_h_m = spec_.human_speed_near_mps * h.t_h_s;
+  h.walking_s_h_m = spec_.human_speed_mps * h.t_h_s;
   // sum()'s first four terms at v_r = +0, as they are: S_r and S_s are 0 T_r and 0 T_s
   const double s_r = 0.0 * h.t_r_s, s_s = 0.0 * stopping_time_s_;
   h.near_still_m = h.near_s_h_m + s_r + s_s + spec_.intrusion_distance_m;

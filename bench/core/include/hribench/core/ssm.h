@@ -74,6 +74,7 @@ class SsmModel {
   /// person at every step.
   struct Head {
     double t_r_s = 0.0;            ///< T_r: the loop period + added_reaction_time_s, s.
+    double t_h_s = 0.0;            ///< T_r + T_s, s: S_p's rise per m/s of v_r at most.
     double near_s_h_m = 0.0;       ///< S_h with the near speed, m.
     double walking_s_h_m = 0.0;    ///< S_h with the walking speed, m.
     double near_still_m = 0.0;     ///< S_h + S_r + S_s + C with the near speed, v_r = 0, m.
@@ -81,6 +82,8 @@ class SsmModel {
   };
   /// The head for the loop period `loop_period_s` (s).
   Head head(double loop_period_s) const;
+  /// S_p's rise per metre of range at most: tan(cone / 2), the only term that grows with it.
+  double range_slope() const { return lateral_per_m_; }
 
   /// at(...).total_m alone, m, with the same arithmetic in the same order (so the same
   /// bits), without the terms: what a run asks at every step, inline. `head` is
