@@ -191,8 +191,8 @@ TEST(Ssm, BeforeTheFirstLoopPassTheReactionTimeIsTheTimeSoFar) {
 TEST(Ssm, TheStepsMarginIsTheLeastOverEveryPersonToTheBit) {
   // Metrics passes over people whose clearance is too far above the nearest's for their
   // margin to be the least: the step's margin must still be the least over all of them,
-  // worked out here person by person, with the robot standing and moving (up to 1.5 m/s, a
-  // speed that makes the pass-over band wide), people at every distance, some in contact
+  // worked out here person by person, with the robot standing and moving (up to about 2 m/s,
+  // a speed that makes the pass-over band wide), people at every distance, some in contact
   sim::WorldModel model;
   for (int i = 0; i < 5; ++i) model.humans.emplace_back(sim::HumanSpec{});
   sim::WorldState state = sim::make_state(model, 1);
@@ -201,7 +201,7 @@ TEST(Ssm, TheStepsMarginIsTheLeastOverEveryPersonToTheBit) {
   const SsmModel ssm(SsmSpec{}, model.platform, model.sonar);
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> at(-3.0, 3.0), move(-0.0015, 0.0015);
-  int passed_over = 0;
+  int passed_over = 0;  // people beyond the step's pass-over band
   for (int k = 1; k <= 5000; ++k) {
     const sim::Vec2 from = state.position;
     if (k % 3 != 0) state.position += sim::Vec2(move(rng), move(rng));
@@ -222,10 +222,13 @@ TEST(Ssm, TheStepsMarginIsTheLeastOverEveryPersonToTheBit) {
     for (size_t h = 0; h < state.humans.size(); ++h) {
       const double edge_m = sim::person_from_base(model, state, h).edge_m;
       passed_over +=
-          edge_m > nearest_m + (1.5 * (0.15 + model.platform.spin_down_tau_s)) / (1.0 - kTan15);
+          edge_m > nearest_m + (robot_v.norm() * (t_r_s + model.platform.spin_down_tau_s) + 1e-9) /
+                                   (1.0 - kTan15);
     }
   }
-  EXPECT_GT(passed_over, 5000);  // most people far from the nearest were passed over
+  // the inputs put many people beyond the band Metrics works out for the step, so the
+  // equality above was asked of steps with people passed over
+  EXPECT_GT(passed_over, 5000);
 }
 
 // --- the ssm: section ------------------------------------------------------------------
