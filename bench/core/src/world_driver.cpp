@@ -91,9 +91,17 @@ double interior_time_to_collision_s(const sim::Vec2& q, const sim::Vec2& v, doub
 // and the base's (2.5 m/s^2 in a full spin-up) stays under 0.1 mm over 10 ms.
 constexpr int64_t kCurvedStepUs = 10000;
 
+// The share of its way to the nearest threshold (or body) a clearance may use in one long
+// step, at the most it can close per second. Any share below 1 keeps every threshold
+// uncrossed, as the closing speeds are bounds; what is left over is what lets a horizon kept
+// from an earlier time stand (keep_quiet_until): a later one ends at least (1 - share) of
+// the time since later. 0.5 until 2026-12-17: 0.9 takes 17 % fewer horizons and 7 % fewer
+// steps with 6 social-force people walking through the robot (docs/performance.md).
+constexpr double kBudgetShare = 0.9;
+
 // The least closing speed, m/s, of a clearance budget a kept quiet horizon may rest on
-// (keep_quiet_until): the budget's rounding, some 1e-14 m of distance over twice this, is
-// then under 0.1 us, well within the half microsecond a later horizon gains
+// (keep_quiet_until): the budget's rounding, some 1e-14 m of distance at this speed, is
+// then about 0.01 us, a tenth of the 0.1 us a later horizon gains at the least
 constexpr double kKeepClosingMps = 1e-6;
 
 // Calls f(end_us, dt_us) for each step the reference grid takes from t0_us to t1_us: a step
@@ -279,11 +287,12 @@ void WorldDriver::keep_quiet_until(int64_t kept_us) {
   // robot's motion, the people's pieces or T_r does not keep it). Each of its ends is then
   // no earlier from t1: the pieces' ends are fixed instants (a scripted path's clock runs
   // with the world's); a held person stands, in the same bits, against bodies that do, for
-  // the same hold; a clearance budget, half the way to a threshold at a closing speed c, is
-  // at most (t1 - t0) / 2 shorter, as each clearance moved at most c (t1 - t0) toward its
-  // threshold (the separation margin moves with the edge at a slope of at most 1), so it
-  // ends at least (t1 - t0) / 2 later, >= 0.5 us: whole microseconds floored keep it no
-  // earlier while the budget's rounding stays under 0.5 us (kKeepClosingMps). One end is
+  // the same hold; a clearance budget, the share s (kBudgetShare) of the way to a threshold
+  // at a closing speed c, is at most s (t1 - t0) shorter, as each clearance moved at most
+  // c (t1 - t0) toward its threshold (the separation margin moves with the edge at a slope
+  // of at most 1), so it ends at least (1 - s) (t1 - t0) later, >= 0.1 us: whole
+  // microseconds floored keep it no earlier while the budget's rounding stays under 0.1 us
+  // (kKeepClosingMps). One end is
   // not monotone: the budget starts at the run's end, stop - t, which the round trip
   // through seconds floors to stop or stop - 1 us by the bits of t, so a horizon of stop at
   // t0 can be the grid point below it at t1. Capping a kept horizon there makes it a lower
@@ -386,11 +395,12 @@ int64_t WorldDriver::people_open_end_us(int64_t stop_us, const RobotMotion& robo
   if (need_us > s.t_us && end_us <= need_us) return 0;
   const double need_s =
       need_us > s.t_us ? static_cast<double>(need_us + 1 - s.t_us) * 1e-6 * (1.0 - 1e-9) : 0.0;
-  // each clearance may use at most half its way to the nearest threshold. Whether the
-  // world is quiet at all does not depend on the budget, and a clearance whose half-way
-  // time reaches past horizon_s cannot end the step before the pieces do (the step ends at
-  // the whole microsecond below the budget): such a clearance is passed over, in squares,
-  // without its root and division. The margins keep the skip clear of rounding.
+  // each clearance may use at most the share kBudgetShare of its way to the nearest
+  // threshold. Whether the world is quiet at all does not depend on the budget, and a
+  // clearance whose budget reaches past horizon_s cannot end the step before the pieces do
+  // (the step ends at the whole microsecond below the budget): such a clearance is passed
+  // over, in squares, without its root and division. The margins keep the skip clear of
+  // rounding.
   // The stop's own budget, (stop - t) s, is left to stopped_end_us: the end floored from the
   // least of all budgets is the least of the ends floored from each, as x -> floor(x * 1e6)
   // is monotone. That is what lets an open end found with the run's end as the stop serve a
@@ -399,12 +409,14 @@ int64_t WorldDriver::people_open_end_us(int64_t stop_us, const RobotMotion& robo
   double budget_s = robot_budget_s(robot, std::numeric_limits<double>::infinity());
   if (budget_s <= 0.0 || budget_s < need_s) return 0;
   const double horizon_s = static_cast<double>(end_us - s.t_us) * 1e-6 * (1.0 + 1e-9) + 2e-6;
+  // a gap farther than closing speed times this cannot cut the horizon
+  const double reach_s = horizon_s / kBudgetShare;
   bool keepable = true;
   const auto within = [&budget_s, &keepable, need_s](double gap_m, double closing_mps) {
     if (closing_mps <= 0.0) return true;
     if (gap_m <= 0.0) return false;
     keepable = keepable && closing_mps >= kKeepClosingMps;
-    budget_s = std::min(budget_s, 0.5 * gap_m / closing_mps);
+    budget_s = std::min(budget_s, kBudgetShare * gap_m / closing_mps);
     return budget_s >= need_s;
   };
   for (size_t h = 0; h < n; ++h) {
@@ -426,16 +438,16 @@ int64_t WorldDriver::people_open_end_us(int64_t stop_us, const RobotMotion& robo
     for (size_t j = h + 1; j < n; ++j) {
       const double closing_mps = speed_mps + piece_speed_mps_[j];
       const double rr_m = r_m + model_.humans[j].radius_m();
-      const double far_m = 2.0 * horizon_s * closing_mps + rr_m + 1e-9;
+      const double far_m = reach_s * closing_mps + rr_m + 1e-9;
       if ((s.humans[h] - s.humans[j]).squaredNorm() > far_m * far_m) continue;
       const double pair_m = (s.humans[h] - s.humans[j]).norm() - rr_m;
       if (!within(pair_m, closing_mps)) return 0;
     }
-    // a person who stands sets no box's budget; for one who walks, a box beyond twice its
-    // walk over the horizon is passed over in squares, as the pairs are (its squared
-    // distance, without the root)
+    // a person who stands sets no box's budget; for one who walks, a box beyond its walk over
+    // reach_s is passed over in squares, as the pairs are (its squared distance, without the
+    // root)
     if (speed_mps <= 0.0 || model_.obstacles.empty()) continue;
-    const double box_far_m = 2.0 * horizon_s * speed_mps + r_m + 1e-9;
+    const double box_far_m = reach_s * speed_mps + r_m + 1e-9;
     const sim::Vec2& c = s.humans[h];
     for (const sim::Box& box : model_.obstacles) {
       if (sim::squared_distance_to_box(box, c) > box_far_m * box_far_m) continue;
@@ -576,11 +588,12 @@ WorldDriver::WheelSums WorldDriver::wheel_sums() const {
 
 double WorldDriver::robot_budget_s(const RobotMotion& robot, double budget_s) const {
   if (robot.speed_mps <= 0.0) return budget_s;
-  // the base may use at most half its way to any box (the people's own rule)
+  // the base may use at most the share kBudgetShare of its way to any box (the people's own
+  // rule)
   for (const sim::Box& box : model_.obstacles) {
     const double gap_m = sim::distance_to_box(box, state_.position) - model_.platform.base_radius_m;
     if (gap_m <= 0.0) return 0.0;
-    budget_s = std::min(budget_s, 0.5 * gap_m / robot.speed_mps);
+    budget_s = std::min(budget_s, kBudgetShare * gap_m / robot.speed_mps);
   }
   return budget_s;
 }

@@ -204,8 +204,9 @@ class WorldDriver {
   /// held person) and so stands exactly where it is (sim::held_against_disc_s) gets a piece
   /// speed of 0 in piece_speed_mps_; returns end_us cut to the time every hold lasts.
   int64_t held_people_end_us(int64_t end_us, const RobotMotion& robot);
-  /// `budget_s` cut to what the robot's own clearances allow: half the base's way to the
-  /// nearest box at robot.speed_mps (0 when it touches one).
+  /// `budget_s` cut to what the robot's own clearances allow: nine tenths of the base's way
+  /// to the nearest box at robot.speed_mps (kBudgetShare in world_driver.cpp; 0 when it
+  /// touches one).
   double robot_budget_s(const RobotMotion& robot, double budget_s) const;
   /// After a quiet step from the positions in quiet_from_, robot_from_ and tip_from_: the
   /// step's own least clearances, from the chords of the people relative to the base and
