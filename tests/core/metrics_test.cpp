@@ -286,5 +286,23 @@ TEST(Metrics, TheLeastArmClearanceIsEveryStepsLeastToTheBit) {
   EXPECT_GT(lowered, 5);  // the least moved down many times, not once
 }
 
+TEST(Metrics, ALongStepsEndSamplesTakeTheLastReferenceStep) {
+  // a 10 ms long step in which the robot sped up from rest along +x: 6 mm in all (0.6 m/s
+  // on average), the last reference step 0.8 mm in 1 ms (0.8 m/s), 4 ms of the reference
+  // steps at rest. The person stands 2 m out, so at the end its clearance is
+  // 2 - 0.006 - 0.45 = 1.544 m and it closes in at the last step's 0.8 m/s: 1.93 s to
+  // collision, where the mean velocity would give 2.573 s; and the time not moving is the
+  // reference steps' 4 ms, where the step as a whole moved
+  MetricsFeed f;
+  f.state().t_us = 10'000;
+  f.state().position = {0.006, 0.0};
+  f.metrics().on_step(f.state(), 10'000, Metrics::ReferenceSteps{{0.0052, 0.0}, 1000, 4000});
+  const Summary s = f.finish();
+  ASSERT_TRUE(s.min_time_to_collision_s);
+  EXPECT_NEAR(*s.min_time_to_collision_s, 1.93, 1e-9);
+  EXPECT_NEAR(s.time_not_moving_s, 0.004, kEps);
+  EXPECT_NEAR(s.path_length_m, 0.006, kEps);
+}
+
 }  // namespace
 }  // namespace hribench::core

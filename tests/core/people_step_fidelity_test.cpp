@@ -1,8 +1,9 @@
 // The adaptive world step against the fixed 1 ms reference with reactive people while the
 // robot moves (docs/performance.md, docs/people.md): untraced, a long step may carry a
-// base translating at constant wheel speeds among social-force and ORCA walkers (while a
-// wheel lags, reactive people keep the grid: with the lag's 10 ms steps, reactive-24, -32
-// and -98 below left the reference). On crowds walking through the
+// base translating at constant wheel speeds among social-force and ORCA walkers, and one
+// whose wheel lags or that may turn, moved in the reference's own robot steps (before the
+// social force's dead band and the step-end samples at the last of those steps,
+// reactive-4, -24 and -32 below left the reference with them). On crowds walking through the
 // robot (the benchmark's lanes) under both paper algorithms and on random reactive
 // scenarios under every algorithm, both steps give the same pings, loops, actuator
 // commands at the same microseconds and missed pings; the least clearances agree within
@@ -21,8 +22,18 @@
 namespace hribench::core {
 namespace {
 
-using step_fidelity::expect_faithful;
 using step_fidelity::run_as;
+
+// step_fidelity::expect_faithful, and the same time not moving to the microsecond: among
+// reactive people a long step whose robot velocity varies (a wheel lags, the base may
+// turn) moves the robot in the reference's own steps and counts that time in them
+// (Metrics::ReferenceSteps), and every other long step holds the robot at rest or at a
+// constant velocity. Not so among scripted people, where a lagging base's long step is one
+// step (step_fidelity_test leaves the time not moving out).
+void expect_faithful(const RunOutput& ref, const RunOutput& fast, const std::string& what) {
+  step_fidelity::expect_faithful(ref, fast, what);
+  EXPECT_EQ(ref.summary.time_not_moving_s, fast.summary.time_not_moving_s) << what;
+}
 
 // The benchmark's clear lanes: the robot stands, and social-force neighbours walking opposite
 // ways meet and stand pressed into each other until their model turns them (held pairs:

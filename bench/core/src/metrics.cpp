@@ -25,8 +25,6 @@ constexpr double kPersonalM = 1.2;
 constexpr double kSocialM = 3.6;
 constexpr double kDangerM = 0.2;            // CrowdNav's discomfort distance
 constexpr double kContactTowardMps = 0.05;  // who moved into a contact
-constexpr double kStillMps = 0.001;         // HuNavSim's time not moving
-constexpr double kStillRadps = 0.01;
 // closing speeds below this are rounding of positions, not an approach (1 um/s)
 constexpr double kClosingMps = 1e-6;
 
@@ -61,7 +59,8 @@ const SsmModel::Head& Metrics::ssm_head(int64_t t_us) const {
 }
 
 void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
-                             std::span<const sim::PersonFromBase> from_base) {
+                             std::span<const sim::PersonFromBase> from_base,
+                             const ReferenceSteps* steps) {
   const double dt_s = seconds(dt_us);
   // velocities from successive positions: nothing here depends on how the world moves
   // people or the robot; at the start (dt 0) everything stands
@@ -71,13 +70,25 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
   const bool moved = state.position != last_robot_m_;
   const sim::Vec2 robot_v =
       moved ? sim::Vec2((state.position - last_robot_m_) * inv_dt) : sim::Vec2(0.0, 0.0);
-  const double turn_radps =
-      state.heading_rad == last_heading_rad_
-          ? 0.0
-          : sim::wrap_angle_rad(state.heading_rad - last_heading_rad_) * inv_dt;
   if (moved) s_.path_length_m += (state.position - last_robot_m_).norm();
-  if (dt_s > 0.0 && (!moved || robot_v.norm() < kStillMps) && std::abs(turn_radps) < kStillRadps) {
+  // over a long step in the reference's robot steps, as those steps count it
+  if (steps != nullptr) {
+    not_moving_us_ += steps->still_us;
+  } else if (robot_still(last_robot_m_, last_heading_rad_, state.position, state.heading_rad,
+                         dt_us)) {
     not_moving_us_ += dt_us;
+  }
+  // the samples at the step's end take the robot's velocity over the reference's last step
+  // there: over a long step whose robot velocity varied, the last of `steps`, in the same
+  // arithmetic as that step's own (so the same bits)
+  bool sample_moved = moved;
+  sim::Vec2 sample_v = robot_v;
+  if (steps != nullptr) {
+    sample_moved = state.position != steps->last_from_m;
+    const double last_dt_s = seconds(steps->last_dt_us);
+    const double last_inv_dt = last_dt_s > 0.0 ? 1.0 / last_dt_s : 0.0;
+    sample_v = sample_moved ? sim::Vec2((state.position - steps->last_from_m) * last_inv_dt)
+                            : sim::Vec2(0.0, 0.0);
   }
 
   const SsmModel::Head& head = ssm_head(state.t_us);
@@ -92,7 +103,7 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
   if (const double rise = 1.0 - ssm_.range_slope(); rise > 0.0) {
     double least_edge_m = margin_beyond_m;
     for (const sim::PersonFromBase& p : from_base) least_edge_m = std::min(least_edge_m, p.edge_m);
-    const double speed_mps = moved ? robot_v.norm() : 0.0;
+    const double speed_mps = sample_moved ? sample_v.norm() : 0.0;
     margin_beyond_m = least_edge_m + (speed_mps * head.t_h_s + 1e-9) / rise;
   }
   robot_began_ = person_began_ = false;
@@ -104,7 +115,7 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
     }
     const auto [edge_m, u] = from_base[h];
     // speeds along the line between the centres (none when the centres coincide)
-    const double robot_toward_mps = robot_v.dot(u);
+    const double robot_toward_mps = sample_v.dot(u);
     const double person_toward_mps = -person_v.dot(u);
     const double closing_mps = robot_toward_mps + person_toward_mps;
     if (closing_mps > kClosingMps) {
@@ -180,11 +191,19 @@ void Metrics::observe_between(double clearance_m, double arm_clearance_m, double
 }
 
 void Metrics::on_step(const sim::WorldState& state, int64_t dt_us) {
+  step_ended(state, dt_us, nullptr);
+}
+
+void Metrics::on_step(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps& steps) {
+  step_ended(state, dt_us, &steps);
+}
+
+void Metrics::step_ended(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps* steps) {
   clearance_m_ = sim::clearance_m(model_, state, from_base_);
   if (arm_may_lower_min(state)) {
     s_.min_arm_clearance_m = std::min(s_.min_arm_clearance_m, sim::arm_clearance_m(model_, state));
   }
-  observe(state, dt_us);
+  observe(state, dt_us, steps);
 }
 
 bool Metrics::arm_may_lower_min(const sim::WorldState& state) const {
@@ -201,11 +220,11 @@ bool Metrics::arm_may_lower_min(const sim::WorldState& state) const {
   return false;
 }
 
-void Metrics::observe(const sim::WorldState& state, int64_t dt_us) {
+void Metrics::observe(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps* steps) {
   s_.min_clearance_m = std::min(s_.min_clearance_m, clearance_m_);
 
   // a step is charged to the state it ends in
-  observe_motion(state, dt_us, from_base_);
+  observe_motion(state, dt_us, from_base_, steps);
   const bool contact = clearance_m_ <= 0.0;
   if (contact) {
     contact_us_ += dt_us;

@@ -187,7 +187,7 @@ void WorldDriver::log_rows_within(const sim::WorldState& from) {
     apply_readings_before(next_log_us_);
     // `from` stepped as the long step moves the world, to the row's instant
     sim::WorldState at = from;
-    if (turning_step_) {
+    if (reference_robot_steps_) {
       step_as_reference(at, next_log_us_ - from.t_us);
     } else {
       sim::step(model_, at, next_log_us_ - from.t_us);
@@ -216,7 +216,7 @@ sim::Vec2 WorldDriver::robot_stepped_to(const sim::WorldState& from, int64_t t_u
   // position comes out the same without stepping the people and the contacts
   sim::WorldState& at = robot_scratch_;
   at = from;
-  if (turning_step_) {
+  if (reference_robot_steps_) {
     for_each_reference_step(from.t_us, t_us, step_us_, log_us_,
                             [&](int64_t, int64_t sub_us) { sim::step_robot(model_, at, sub_us); });
   } else {
@@ -254,12 +254,13 @@ void WorldDriver::advance_to(int64_t t_us) {
 }
 
 int64_t WorldDriver::quiet_until_us() {
-  // a slewing servo or a base that may turn defers nothing: their long steps must end where
-  // the reference's steps do (at each board call), or the servo angles and the pose taken in
-  // the reference's steps would round apart (slew_as_reference, step_as_reference)
+  // a slewing servo, or a robot moved in the reference's own steps, defers nothing: their
+  // long steps must end where the reference's steps do (at each board call), or the servo
+  // angles and the pose taken in the reference's steps would round apart
+  // (slew_as_reference, step_as_reference)
   if (quiet_until_us_ < 0) {
     quiet_kept_ = quiet_keepable_ = false;
-    if (servos_slew() || base_may_turn()) {
+    if (servos_slew() || robot_in_reference_steps()) {
       quiet_until_us_ = state_.t_us;
     } else {
       open_end_us_ = open_quiet_end_us(end_us_, 0);
@@ -328,7 +329,7 @@ void WorldDriver::step_to(int64_t t_us, bool open_known) {
         robot_from_ = state_.position;
         tip_from_ = sim::arm_tip(model_, state_);
         slewing_step_ = servos_slew();
-        turning_step_ = base_may_turn();
+        reference_robot_steps_ = robot_in_reference_steps();
         slew_from_ = {state_.t_us, state_.servo1_deg, state_.servo2_deg};
       }
     }
@@ -342,8 +343,12 @@ void WorldDriver::step_to(int64_t t_us, bool open_known) {
     // a traced long step over row instants keeps its start to read the rows off
     const bool rows_within = trace_ && quiet && next_log_us_ < next;
     if (rows_within) step_from_ = state_;
-    if (quiet && turning_step_) {
-      step_as_reference(state_, dt);
+    // a robot moved in the reference's own steps has a velocity that varies over the long
+    // step: the metrics' samples at its end take the velocity over the last of them, and
+    // its time not moving is counted in them
+    Metrics::ReferenceSteps steps;
+    if (quiet && reference_robot_steps_) {
+      steps = step_as_reference(state_, dt);
     } else {
       sim::step(model_, state_, dt);
     }
@@ -351,10 +356,14 @@ void WorldDriver::step_to(int64_t t_us, bool open_known) {
       slew_as_reference(slew_from_.t_us, slew_from_.servo1_deg, slew_from_.servo2_deg, state_);
     }
     quiet_until_us_ = -1;
-    metrics_.on_step(state_, dt);
+    if (quiet && reference_robot_steps_) {
+      metrics_.on_step(state_, dt, steps);
+    } else {
+      metrics_.on_step(state_, dt);
+    }
     if (quiet) observe_quiet_step(dt);
     if (rows_within) log_rows_within(step_from_);
-    slewing_step_ = turning_step_ = false;
+    slewing_step_ = reference_robot_steps_ = false;
     if (state_.t_us >= next_log_us_) log_row();
   }
 }
@@ -547,23 +556,17 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   if (!servos_still) return slewing_arm_motion(wheels_still);
   const WheelSums w = wheel_sums();
   // a base that may turn takes its long steps in the reference's own robot steps
-  // (turning_base_motion): one long step's midpoint heading would leave the reference's
+  // (reference_steps_motion): one long step's midpoint heading would leave the reference's
   // 1 ms midpoint steps by about v w^2 dt^3 / 24 (1e-8 m over 10 ms), enough to move a
   // sensed range across a rounding boundary now and then (measured: two of the fidelity
   // test's 200 random scenarios then pinged differently). A translating base's long step
   // is the reference's to rounding: its heading is constant and the lag's mean over a
-  // step is exact (world.cpp lag()). Among reactive people a turning base keeps the grid:
-  // they steer by the robot's velocity over each step, and turning long steps were not
-  // measured against the reference with them
-  if (w.now_mps != 0.0 || w.target_mps != 0.0) {
-    if (reactive_people_) return {false};
-    return turning_base_motion(w.wheels_mps);
+  // step is exact (world.cpp lag()). Among reactive people, who steer by where the robot
+  // is, a lagging wheel's step is taken in the reference's robot steps too
+  // (robot_in_reference_steps), so that the pose they see is the reference's to the bit
+  if (w.now_mps != 0.0 || w.target_mps != 0.0 || (w.lagging && reactive_people_)) {
+    return reference_steps_motion(w.wheels_mps);
   }
-  // among reactive people a lagging wheel keeps the grid: with 10 ms steps while a wheel
-  // lags, 3 of 200 random reactive scenarios left the reference (pings 0.35 ms apart, a
-  // least time to collision 6.5 ms off); at constant wheel speeds all passed
-  // (tests/core/people_step_fidelity_test.cpp)
-  if (w.lagging && reactive_people_) return {false};
   out.speed_mps = 2.0 / 3.0 * w.wheels_mps;
   if (w.lagging) out.max_us = kCurvedStepUs;
   return out;
@@ -649,7 +652,7 @@ bool WorldDriver::base_may_turn() const {
   return sums.now_mps != 0.0 || sums.target_mps != 0.0;
 }
 
-WorldDriver::RobotMotion WorldDriver::turning_base_motion(double wheels_mps) const {
+WorldDriver::RobotMotion WorldDriver::reference_steps_motion(double wheels_mps) const {
   // the long step moves the robot in the reference's own steps (step_as_reference), so
   // its pose is the reference's to the bit as long as the base's per-step checks answer
   // alike: the obstacles do (the positions are the same), a person does while nobody
@@ -670,12 +673,35 @@ WorldDriver::RobotMotion WorldDriver::turning_base_motion(double wheels_mps) con
   return out;
 }
 
-void WorldDriver::step_as_reference(sim::WorldState& s, int64_t dt_us) const {
+Metrics::ReferenceSteps WorldDriver::step_as_reference(sim::WorldState& s, int64_t dt_us) const {
   const int64_t from_us = s.t_us;
-  for_each_reference_step(from_us, from_us + dt_us, step_us_, log_us_,
-                          [&](int64_t, int64_t sub_us) { sim::step_robot(model_, s, sub_us); });
+  Metrics::ReferenceSteps steps;
+  for_each_reference_step(
+      from_us, from_us + dt_us, step_us_, log_us_, [&](int64_t, int64_t sub_us) {
+        const sim::Vec2 from_m = s.position;
+        const double from_heading_rad = s.heading_rad;
+        sim::step_robot(model_, s, sub_us);
+        steps.last_from_m = from_m;
+        steps.last_dt_us = sub_us;
+        if (Metrics::robot_still(from_m, from_heading_rad, s.position, s.heading_rad, sub_us)) {
+          steps.still_us += sub_us;
+        }
+      });
   s.t_us += dt_us;
   sim::step_people(model_, s, dt_us);
+  return steps;
+}
+
+bool WorldDriver::robot_in_reference_steps() const {
+  if (base_may_turn()) return true;
+  if (!reactive_people_) return false;
+  // a lagging wheel, among people who steer by the robot (robot_motion)
+  const auto& s = state_;
+  if (s.drive[0] == 0 && s.drive[1] == 0 && s.drive[2] == 0 && s.wheel_mps[0] == 0.0 &&
+      s.wheel_mps[1] == 0.0 && s.wheel_mps[2] == 0.0) {
+    return false;
+  }
+  return wheel_sums().lagging;
 }
 
 bool WorldDriver::servos_slew() const {

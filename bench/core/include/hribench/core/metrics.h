@@ -3,6 +3,7 @@
 #ifndef HRIBENCH_CORE_METRICS_H_
 #define HRIBENCH_CORE_METRICS_H_
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "hribench/controller/platform.h"
 #include "hribench/core/base_move.h"
 #include "hribench/core/ssm.h"
+#include "hribench/sim/geometry.h"
 #include "hribench/sim/world.h"
 
 namespace hribench::core {
@@ -86,6 +88,37 @@ class Metrics {
 
   /// After a physics step that ended at state.t_us and lasted dt_us.
   void on_step(const sim::WorldState& state, int64_t dt_us);
+  /// A long step over which the robot's velocity varied, as the reference's own steps inside
+  /// it moved the robot (the adaptive world step moves it in them, step_as_reference).
+  struct ReferenceSteps {
+    sim::Vec2 last_from_m{0.0, 0.0};  ///< Where the robot was at the last one's start.
+    int64_t last_dt_us = 0;           ///< The last one's length, us.
+    int64_t still_us = 0;             ///< How long of them the robot stood (robot_still).
+  };
+  /// on_step for such a long step: the samples taken at its end (the time to collision,
+  /// the separation margin, who moved into a contact) take the robot's velocity over the
+  /// last reference step, as the reference's own step ending there does, and the time not
+  /// moving is `steps.still_us`, as the reference counts it step by step; the rest, as
+  /// on_step.
+  void on_step(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps& steps);
+  /// The robot counts as not moving (time_not_moving_s) below these speeds, m/s and rad/s:
+  /// HuNavSim's thresholds.
+  static constexpr double kStillMps = 0.001;
+  static constexpr double kStillRadps = 0.01;
+  /// Whether a step of dt_us that moved the robot from (from_m, from_heading_rad) to (to_m,
+  /// to_heading_rad) counts as not moving. Defined here to be inlined into on_step's own
+  /// velocity arithmetic (the same expressions, so the same values, worked out once).
+  static bool robot_still(const sim::Vec2& from_m, double from_heading_rad, const sim::Vec2& to_m,
+                          double to_heading_rad, int64_t dt_us) {
+    const double dt_s = static_cast<double>(dt_us) * 1e-6;
+    const double inv_dt = dt_s > 0.0 ? 1.0 / dt_s : 0.0;
+    const bool moved = to_m != from_m;
+    const sim::Vec2 v_mps = moved ? sim::Vec2((to_m - from_m) * inv_dt) : sim::Vec2(0.0, 0.0);
+    const double turn_radps = to_heading_rad == from_heading_rad
+                                  ? 0.0
+                                  : sim::wrap_angle_rad(to_heading_rad - from_heading_rad) * inv_dt;
+    return dt_s > 0.0 && (!moved || v_mps.norm() < kStillMps) && std::abs(turn_radps) < kStillRadps;
+  }
   /// Sensor `sensor` (0-based) sensed at t_us and gave `ping`.
   void on_ping(const sim::Ping& ping, int sensor, int64_t t_us);
   /// The wheels were commanded (every call, even when unchanged).
@@ -139,14 +172,16 @@ class Metrics {
   }
 
  private:
+  /// Both on_step forms: the clearances and from_base_ of `state`, then observe.
+  void step_ended(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps* steps);
   /// The step that ended in `state`, from the clearances and from_base_ that on_step (or
-  /// the constructor) has just set for it.
-  void observe(const sim::WorldState& state, int64_t dt_us);
+  /// the constructor) has just set for it; `steps` as on_step's (nullptr: none).
+  void observe(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps* steps = nullptr);
   /// The motion metrics and the separation check of the step that ended in `state`, with
   /// each person from the base in that state (`from_base`, sim::clearance_m's); sets the
   /// attribution flags of a contact starting now.
   void observe_motion(const sim::WorldState& state, int64_t dt_us,
-                      std::span<const sim::PersonFromBase> from_base);
+                      std::span<const sim::PersonFromBase> from_base, const ReferenceSteps* steps);
   void response(int64_t t_us);
   /// Whether the arm clearance of `state`, whose people from the base on_step has just
   /// taken (from_base_), may be below the run's least so far; when not, it is not worked out.

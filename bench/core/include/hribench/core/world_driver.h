@@ -186,13 +186,12 @@ class WorldDriver {
   /// The robot side of quiet_end_us: the robot at rest gives speeds of 0 and no step limit;
   /// a base that translates (wheels at or lagging toward targets that cannot turn it)
   /// gives the bounds above; a base that may turn, steps of at most 10 ms taken in the
-  /// reference's robot steps (turning_base_motion); a servo slewing while the base stands,
+  /// reference's robot steps (reference_steps_motion); a servo slewing while the base stands,
   /// no limit (slewing_arm_motion). Refused while a servo slews and the base moves. Among
-  /// reactive people also refused while the base may turn or a wheel lags: a decision is
-  /// taken by a 1 ms grid step of its own (person_piece), so a person steers by the robot's
-  /// velocity over that step in both step modes and by a translating base's position, which
-  /// is the reference's to rounding; a lagging wheel's 10 ms steps were measured to leave
-  /// the reference (tests/core/people_step_fidelity_test.cpp).
+  /// reactive people a lagging wheel's steps, too, are taken in the reference's robot steps
+  /// (robot_in_reference_steps): a decision is taken by a 1 ms grid step of its own
+  /// (person_piece), so a person steers by the robot's velocity over that step in both step
+  /// modes, and by its pose, which is then the reference's to the bit.
   RobotMotion robot_motion() const;
   /// The people's part of open_quiet_end_us, with the robot moving as `robot` bounds it: the
   /// latest such time as the people (and the robot's step limit and its own clearances)
@@ -222,15 +221,20 @@ class WorldDriver {
     bool lagging = false;
   };
   WheelSums wheel_sums() const;
-  /// robot_motion's answer while the base may turn (wheels_mps: the wheels' summed largest
-  /// speeds over the step, m/s): a long step of at most 10 ms at the base's speed bound,
-  /// taken in the reference's own robot steps (step_as_reference); none while a person
-  /// touches the base.
-  RobotMotion turning_base_motion(double wheels_mps) const;
+  /// robot_motion's answer while the base may turn, or a wheel lags among reactive people
+  /// (wheels_mps: the wheels' summed largest speeds over the step, m/s): a long step of at
+  /// most 10 ms at the base's speed bound, taken in the reference's own robot steps
+  /// (step_as_reference); none while a person touches the base.
+  RobotMotion reference_steps_motion(double wheels_mps) const;
   /// Steps s by dt_us as the reference's steps move the robot (sim::step_robot once per
   /// reference step: its pose, wheels and servos end the reference's to the bit) and the
-  /// people once (their scripted positions depend on the path time alone).
-  void step_as_reference(sim::WorldState& s, int64_t dt_us) const;
+  /// people once (their scripted positions depend on the path time alone). Returns what
+  /// the metrics take from those steps (Metrics::ReferenceSteps).
+  Metrics::ReferenceSteps step_as_reference(sim::WorldState& s, int64_t dt_us) const;
+  /// Whether a long step from now moves the robot in the reference's own steps
+  /// (step_as_reference) and so defers no advance: while the base may turn, and among
+  /// reactive people while a wheel lags.
+  bool robot_in_reference_steps() const;
   /// Whether a servo has not reached its command (sim::step slews it).
   bool servos_slew() const;
   /// robot_motion's answer while a servo slews: a long step only with the wheels still (the
@@ -283,8 +287,10 @@ class WorldDriver {
   SlewFrom slew_from_;
   /// Whether any person is reactive (not scripted): fixed by the model.
   bool reactive_people_;
-  bool slewing_step_ = false;    ///< The quiet step being taken slews a servo.
-  bool turning_step_ = false;    ///< The quiet step being taken moves a base that may turn.
+  bool slewing_step_ = false;  ///< The quiet step being taken slews a servo.
+  /// The quiet step being taken moves the robot in the reference's own steps
+  /// (robot_in_reference_steps).
+  bool reference_robot_steps_ = false;
   int64_t clock_us_ = 0;         ///< now_us(); the world's own time is state_.t_us.
   int64_t quiet_until_us_ = -1;  ///< quiet_until_us() of the world's time; -1: unknown.
   /// quiet_until_us_ is a kept bound (keep_quiet_until), not the world's own horizon.
