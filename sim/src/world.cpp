@@ -315,6 +315,10 @@ Ping ping(const WorldModel& model, WorldState& state, int k) {
   }
   out.true_range_m = out.human_range_m;
   for (const Box& box : model.obstacles) {
+    // every point of the box, and so its range in the cone, is at least its distance from
+    // the sensor: a box farther than the nearest echo so far is passed over unclipped (the
+    // 1 nm keeps the skip clear of the clipping's rounding)
+    if (out.true_range_m && distance_to_box(box, beam.origin) > *out.true_range_m + 1e-9) continue;
     const auto r = range_to_box(beam, dirs, box);
     if (r && (!out.true_range_m || *r < *out.true_range_m)) out.true_range_m = r;
   }

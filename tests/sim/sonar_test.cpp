@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -172,6 +174,51 @@ TEST_F(SonarWorld, DropoutOneHearsNothingAndNoiseIsSeeded) {
     spread += std::abs(ra - *ping(model, c, 0).range_m);
   }
   EXPECT_GT(spread, 0.1);
+}
+
+TEST(Sonar, APingsNearestTargetIsTheLeastOverEveryPersonAndBoxToTheBit) {
+  // a ping passes over a box farther from the sensor than the nearest echo it has: its true
+  // range must still be the least of every person's and every box's range in the cone,
+  // worked out here one by one, with the robot anywhere among people and boxes
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int passed_over = 0, from_a_box = 0;
+  for (int i = 0; i < 500; ++i) {
+    WorldModel model;
+    const int people = static_cast<int>(rng() % 4), boxes = 1 + static_cast<int>(rng() % 4);
+    for (int k = 0; k < people; ++k) {
+      HumanSpec h;
+      h.start = {-3.0 + 6.0 * u(rng), -3.0 + 6.0 * u(rng)};
+      model.humans.emplace_back(h);
+    }
+    for (int k = 0; k < boxes; ++k) {
+      const Vec2 lo(-4.0 + 7.0 * u(rng), -4.0 + 7.0 * u(rng));
+      model.obstacles.push_back({lo, lo + Vec2(0.1 + 1.5 * u(rng), 0.1 + 1.5 * u(rng))});
+    }
+    WorldState s = make_state(model, 1);
+    s.heading_rad = 2.0 * std::numbers::pi * u(rng);
+    for (int k = 0; k < 6; ++k) {
+      const Beam beam = sensor_beam(model, s, k);
+      std::optional<double> least;
+      const auto take = [&least](std::optional<double> r) {
+        if (r && (!least || *r < *least)) least = r;
+      };
+      for (size_t h = 0; h < model.humans.size(); ++h) {
+        take(range_to_disc(beam, s.humans[h], model.humans[h].radius_m()));
+      }
+      const std::optional<double> people_least = least;
+      for (const Box& box : model.obstacles) {
+        if (people_least && distance_to_box(box, beam.origin) > *people_least) ++passed_over;
+        take(range_to_box(beam, box));
+      }
+      if (least != people_least) ++from_a_box;
+      const Ping p = ping(model, s, k);
+      ASSERT_EQ(p.true_range_m.has_value(), least.has_value()) << i << " sensor " << k;
+      if (least) EXPECT_EQ(*p.true_range_m, *least) << i << " sensor " << k;
+    }
+  }
+  EXPECT_GT(passed_over, 100);  // many boxes lay behind a nearer person
+  EXPECT_GT(from_a_box, 100);   // and many echoes came from a box
 }
 
 }  // namespace

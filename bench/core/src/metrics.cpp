@@ -59,7 +59,6 @@ const SsmModel::Head& Metrics::ssm_head(int64_t t_us) const {
 }
 
 void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
-                             std::span<const sim::PersonFromBase> from_base,
                              const ReferenceSteps* steps) {
   const double dt_s = seconds(dt_us);
   // velocities from successive positions: nothing here depends on how the world moves
@@ -101,10 +100,9 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
   // least margin does not need it. The 1 nm covers the margins' rounding
   double margin_beyond_m = std::numeric_limits<double>::infinity();
   if (const double rise = 1.0 - ssm_.range_slope(); rise > 0.0) {
-    double least_edge_m = margin_beyond_m;
-    for (const sim::PersonFromBase& p : from_base) least_edge_m = std::min(least_edge_m, p.edge_m);
+    // clearance_m_ is the least of from_base_'s edges (sim::clearance_m set both)
     const double speed_mps = sample_moved ? sample_v.norm() : 0.0;
-    margin_beyond_m = least_edge_m + (speed_mps * head.t_h_s + 1e-9) / rise;
+    margin_beyond_m = clearance_m_ + (speed_mps * head.t_h_s + 1e-9) / rise;
   }
   robot_began_ = person_began_ = false;
   for (size_t h = 0; h < model_.humans.size(); ++h) {
@@ -113,7 +111,7 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
     if (state.humans[h] != last_people_m_[h]) {
       walked_m_[h] += (state.humans[h] - last_people_m_[h]).norm();
     }
-    const auto [edge_m, u] = from_base[h];
+    const auto [edge_m, u] = from_base_[h];
     // speeds along the line between the centres (none when the centres coincide)
     const double robot_toward_mps = sample_v.dot(u);
     const double person_toward_mps = -person_v.dot(u);
@@ -212,19 +210,18 @@ bool Metrics::arm_may_lower_min(const sim::WorldState& state) const {
   // its radius: its rim clearance plus the base's radius less the reach. While that bound is
   // at least the run's least arm clearance for everyone, the tip is not looked at: the step
   // could not lower it. The 1 nm covers the rounding of both distances and of the turn into
-  // the world frame
+  // the world frame. The least rim clearance (clearance_m_, the least of from_base_'s) is
+  // the one to ask: a sum rounds monotonically, so some person's bound is below the least
+  // arm clearance exactly when the nearest person's is
   const double above_rim_m = model_.platform.base_radius_m - sim::arm_reach_m(model_, state) - 1e-9;
-  for (const sim::PersonFromBase& p : from_base_) {
-    if (p.edge_m + above_rim_m < s_.min_arm_clearance_m) return true;
-  }
-  return false;
+  return clearance_m_ + above_rim_m < s_.min_arm_clearance_m;
 }
 
 void Metrics::observe(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps* steps) {
   s_.min_clearance_m = std::min(s_.min_clearance_m, clearance_m_);
 
   // a step is charged to the state it ends in
-  observe_motion(state, dt_us, from_base_, steps);
+  observe_motion(state, dt_us, steps);
   const bool contact = clearance_m_ <= 0.0;
   if (contact) {
     contact_us_ += dt_us;

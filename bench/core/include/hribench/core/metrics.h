@@ -178,13 +178,14 @@ class Metrics {
   /// the constructor) has just set for it; `steps` as on_step's (nullptr: none).
   void observe(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps* steps = nullptr);
   /// The motion metrics and the separation check of the step that ended in `state`, with
-  /// each person from the base in that state (`from_base`, sim::clearance_m's); sets the
-  /// attribution flags of a contact starting now.
-  void observe_motion(const sim::WorldState& state, int64_t dt_us,
-                      std::span<const sim::PersonFromBase> from_base, const ReferenceSteps* steps);
+  /// each person from the base in that state (from_base_ and its least edge clearance_m_,
+  /// as on_step or the constructor set them); sets the attribution flags of a contact
+  /// starting now.
+  void observe_motion(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps* steps);
   void response(int64_t t_us);
   /// Whether the arm clearance of `state`, whose people from the base on_step has just
-  /// taken (from_base_), may be below the run's least so far; when not, it is not worked out.
+  /// taken (from_base_, clearance_m_), may be below the run's least so far; when not, it is
+  /// not worked out.
   bool arm_may_lower_min(const sim::WorldState& state) const;
   /// The separation's head (SsmModel::head) for T_r at t_us, taken again only when T_r
   /// changes: every person at every step asks for S_p at the same T_r.
