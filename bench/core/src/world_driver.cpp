@@ -480,9 +480,11 @@ int64_t WorldDriver::held_people_end_us(int64_t end_us, const RobotMotion& robot
   bool any = false;
   for (size_t h = 0; h < n; ++h) {
     const sim::PersonState& p = s.people[h];
+    // a piece that starts now is the rare case: asked first
+    if (p.piece_from_us != s.t_us) continue;
     held_[h] = piece_speed_mps_[h] > 0.0 &&
                model_.humans[h].spec().model != sim::HumanModelKind::kScripted &&
-               p.piece_from_us == s.t_us && p.piece_from_m == s.humans[h] && p.free_m == 0.0;
+               p.piece_from_m == s.humans[h] && p.free_m == 0.0;
     any = any || held_[h];
   }
   if (!any) return end_us;
