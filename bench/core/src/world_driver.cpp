@@ -95,7 +95,7 @@ constexpr int64_t kCurvedStepUs = 10000;
 // step, at the most it can close per second. Any share below 1 keeps every threshold
 // uncrossed, as the closing speeds are bounds; what is left over is what lets a horizon kept
 // from an earlier time stand (keep_quiet_until): a later one ends at least (1 - share) of
-// the time since later. 0.5 until 2026-12-17: 0.9 takes 17 % fewer horizons and 7 % fewer
+// the time since later. 0.5 until 2026-12-17: 0.9 takes 21 % fewer horizons and 7 % fewer
 // steps with 6 social-force people walking through the robot (docs/performance.md).
 constexpr double kBudgetShare = 0.9;
 
