@@ -296,7 +296,8 @@ TEST(Metrics, ALongStepsEndSamplesTakeTheLastReferenceStep) {
   MetricsFeed f;
   f.state().t_us = 10'000;
   f.state().position = {0.006, 0.0};
-  f.metrics().on_step(f.state(), 10'000, Metrics::ReferenceSteps{{0.0052, 0.0}, 1000, 4000});
+  const Metrics::ReferenceSteps steps{{0.0052, 0.0}, 1000, 4000};
+  f.metrics().on_step(f.state(), 10'000, &steps);
   const Summary s = f.finish();
   ASSERT_TRUE(s.min_time_to_collision_s);
   EXPECT_NEAR(*s.min_time_to_collision_s, 1.93, 1e-9);

@@ -30,7 +30,8 @@ using step_fidelity::run_as;
 // (Metrics::ReferenceSteps), and every other long step holds the robot at rest or at a
 // constant velocity. Not so among scripted people, where a lagging base's long step is one
 // step (step_fidelity_test leaves the time not moving out).
-void expect_faithful(const RunOutput& ref, const RunOutput& fast, const std::string& what) {
+void expect_faithful_among_reactive(const RunOutput& ref, const RunOutput& fast,
+                                    const std::string& what) {
   step_fidelity::expect_faithful(ref, fast, what);
   EXPECT_EQ(ref.summary.time_not_moving_s, fast.summary.time_not_moving_s) << what;
 }
@@ -42,7 +43,7 @@ TEST(PeopleStepFidelity, CrowdsInClearLanes) {
   for (const auto model : {sim::HumanModelKind::kSocialForce, sim::HumanModelKind::kOrca}) {
     for (const int n : {6, 20}) {
       const Scenario s = crowd_scenario(n, model, true);
-      expect_faithful(
+      expect_faithful_among_reactive(
           run_as(s, StepMode::kReference), run_as(s, StepMode::kAdaptive),
           std::to_string(n) + (model == sim::HumanModelKind::kOrca ? " orca" : " sf") + " clear");
     }
@@ -55,10 +56,10 @@ TEST(PeopleStepFidelity, CrowdsThroughTheMovingRobot) {
          {controller::AlgorithmId::kBaseFirst, controller::AlgorithmId::kArmFirst}) {
       for (const int n : {1, 6}) {
         const Scenario s = crowd_scenario(n, model, false, id);
-        expect_faithful(run_as(s, StepMode::kReference), run_as(s, StepMode::kAdaptive),
-                        std::to_string(n) +
-                            (model == sim::HumanModelKind::kOrca ? " orca " : " sf ") +
-                            controller::algorithm_name(id));
+        expect_faithful_among_reactive(
+            run_as(s, StepMode::kReference), run_as(s, StepMode::kAdaptive),
+            std::to_string(n) + (model == sim::HumanModelKind::kOrca ? " orca " : " sf ") +
+                controller::algorithm_name(id));
       }
     }
   }
@@ -110,7 +111,8 @@ TEST(PeopleStepFidelity, TwoHundredRandomReactiveScenarios) {
   std::mt19937_64 rng(9);
   for (int i = 0; i < 200; ++i) {
     const Scenario s = random_reactive(rng, i);
-    expect_faithful(run_as(s, StepMode::kReference), run_as(s, StepMode::kAdaptive), s.name);
+    expect_faithful_among_reactive(run_as(s, StepMode::kReference), run_as(s, StepMode::kAdaptive),
+                                   s.name);
   }
 }
 

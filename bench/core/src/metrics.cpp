@@ -67,8 +67,7 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
   // a robot at rest (most steps) skips the root and the remainder: both would give +0
   // exactly, so the sums below are unchanged to the bit
   const bool moved = state.position != last_robot_m_;
-  const sim::Vec2 robot_v =
-      moved ? sim::Vec2((state.position - last_robot_m_) * inv_dt) : sim::Vec2(0.0, 0.0);
+  const sim::Vec2 robot_v = step_velocity_mps(last_robot_m_, state.position, dt_us);
   if (moved) s_.path_length_m += (state.position - last_robot_m_).norm();
   // over a long step in the reference's robot steps, as those steps count it
   if (steps != nullptr) {
@@ -80,15 +79,10 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
   // the samples at the step's end take the robot's velocity over the reference's last step
   // there: over a long step whose robot velocity varied, the last of `steps`, in the same
   // arithmetic as that step's own (so the same bits)
-  bool sample_moved = moved;
-  sim::Vec2 sample_v = robot_v;
-  if (steps != nullptr) {
-    sample_moved = state.position != steps->last_from_m;
-    const double last_dt_s = seconds(steps->last_dt_us);
-    const double last_inv_dt = last_dt_s > 0.0 ? 1.0 / last_dt_s : 0.0;
-    sample_v = sample_moved ? sim::Vec2((state.position - steps->last_from_m) * last_inv_dt)
-                            : sim::Vec2(0.0, 0.0);
-  }
+  const bool sample_moved = steps != nullptr ? state.position != steps->last_from_m : moved;
+  const sim::Vec2 sample_v =
+      steps != nullptr ? step_velocity_mps(steps->last_from_m, state.position, steps->last_dt_us)
+                       : robot_v;
 
   const SsmModel::Head& head = ssm_head(state.t_us);
   double margin_m = std::numeric_limits<double>::infinity();
@@ -188,15 +182,7 @@ void Metrics::observe_between(double clearance_m, double arm_clearance_m, double
   }
 }
 
-void Metrics::on_step(const sim::WorldState& state, int64_t dt_us) {
-  step_ended(state, dt_us, nullptr);
-}
-
-void Metrics::on_step(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps& steps) {
-  step_ended(state, dt_us, &steps);
-}
-
-void Metrics::step_ended(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps* steps) {
+void Metrics::on_step(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps* steps) {
   clearance_m_ = sim::clearance_m(model_, state, from_base_);
   if (arm_may_lower_min(state)) {
     s_.min_arm_clearance_m = std::min(s_.min_arm_clearance_m, sim::arm_clearance_m(model_, state));

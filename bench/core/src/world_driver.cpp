@@ -274,11 +274,8 @@ int64_t WorldDriver::quiet_until_us() {
 int64_t WorldDriver::keepable_quiet_until_us() const {
   // the robot at rest only: its pose is then the same bits at every time, and a person held
   // against the base stays held (held_people_end_us)
-  const sim::WorldState& s = state_;
-  const bool at_rest = s.drive[0] == 0 && s.drive[1] == 0 && s.drive[2] == 0 &&
-                       s.wheel_mps[0] == 0.0 && s.wheel_mps[1] == 0.0 && s.wheel_mps[2] == 0.0 &&
-                       !servos_slew();
-  return at_rest && quiet_keepable_ && quiet_until_us_ > s.t_us ? quiet_until_us_ : -1;
+  const bool at_rest = wheels_still() && !servos_slew();
+  return at_rest && quiet_keepable_ && quiet_until_us_ > state_.t_us ? quiet_until_us_ : -1;
 }
 
 void WorldDriver::keep_quiet_until(int64_t kept_us) {
@@ -356,11 +353,7 @@ void WorldDriver::step_to(int64_t t_us, bool open_known) {
       slew_as_reference(slew_from_.t_us, slew_from_.servo1_deg, slew_from_.servo2_deg, state_);
     }
     quiet_until_us_ = -1;
-    if (quiet && reference_robot_steps_) {
-      metrics_.on_step(state_, dt, steps);
-    } else {
-      metrics_.on_step(state_, dt);
-    }
+    metrics_.on_step(state_, dt, quiet && reference_robot_steps_ ? &steps : nullptr);
     if (quiet) observe_quiet_step(dt);
     if (rows_within) log_rows_within(step_from_);
     slewing_step_ = reference_robot_steps_ = false;
@@ -545,17 +538,12 @@ WorldDriver::PersonPiece WorldDriver::person_piece(size_t h) const {
 }
 
 WorldDriver::RobotMotion WorldDriver::robot_motion() const {
-  const sim::WorldState& s = state_;
   RobotMotion out;
-  bool wheels_still = true;
-  for (int i = 0; i < controller::kNumWheels; ++i) {
-    wheels_still = wheels_still && s.drive[i] == 0 && s.wheel_mps[i] == 0.0;
-  }
-  const bool servos_still = s.servo1_deg == s.servo1_cmd_deg && s.servo2_deg == s.servo2_cmd_deg;
-  if (wheels_still && servos_still) return out;
+  const bool still = wheels_still(), servos_still = !servos_slew();
+  if (still && servos_still) return out;
   // a slewing arm: its tip is on no chord (slewing_arm_motion). With the base standing a
   // reactive person steers by a robot at rest in both step modes
-  if (!servos_still) return slewing_arm_motion(wheels_still);
+  if (!servos_still) return slewing_arm_motion(still);
   const WheelSums w = wheel_sums();
   // a base that may turn takes its long steps in the reference's own robot steps
   // (reference_steps_motion): one long step's midpoint heading would leave the reference's
@@ -565,10 +553,8 @@ WorldDriver::RobotMotion WorldDriver::robot_motion() const {
   // is the reference's to rounding: its heading is constant and the lag's mean over a
   // step is exact (world.cpp lag()). Among reactive people, who steer by where the robot
   // is, a lagging wheel's step is taken in the reference's robot steps too
-  // (robot_in_reference_steps), so that the pose they see is the reference's to the bit
-  if (w.now_mps != 0.0 || w.target_mps != 0.0 || (w.lagging && reactive_people_)) {
-    return reference_steps_motion(w.wheels_mps);
-  }
+  // (in_reference_steps), so that the pose they see is the reference's to the bit
+  if (in_reference_steps(w)) return reference_steps_motion(w.wheels_mps);
   out.speed_mps = 2.0 / 3.0 * w.wheels_mps;
   if (w.lagging) out.max_us = kCurvedStepUs;
   return out;
@@ -643,15 +629,14 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
   metrics_.observe_between(clearance_m, arm_m, margin_m, ttc_s);
 }
 
-bool WorldDriver::base_may_turn() const {
-  // undriven wheels have targets of 0: only their speeds can sum to non-zero (the common
-  // case, asked at every advance, without the targets' arithmetic)
-  const auto& w = state_.wheel_mps;
-  if (state_.drive[0] == 0 && state_.drive[1] == 0 && state_.drive[2] == 0) {
-    return w[0] + w[1] + w[2] != 0.0;
-  }
-  const WheelSums sums = wheel_sums();
-  return sums.now_mps != 0.0 || sums.target_mps != 0.0;
+bool WorldDriver::wheels_still() const {
+  const sim::WorldState& s = state_;
+  return s.drive[0] == 0 && s.drive[1] == 0 && s.drive[2] == 0 && s.wheel_mps[0] == 0.0 &&
+         s.wheel_mps[1] == 0.0 && s.wheel_mps[2] == 0.0;
+}
+
+bool WorldDriver::in_reference_steps(const WheelSums& w) const {
+  return w.now_mps != 0.0 || w.target_mps != 0.0 || (reactive_people_ && w.lagging);
 }
 
 WorldDriver::RobotMotion WorldDriver::reference_steps_motion(double wheels_mps) const {
@@ -695,15 +680,9 @@ Metrics::ReferenceSteps WorldDriver::step_as_reference(sim::WorldState& s, int64
 }
 
 bool WorldDriver::robot_in_reference_steps() const {
-  if (base_may_turn()) return true;
-  if (!reactive_people_) return false;
-  // a lagging wheel, among people who steer by the robot (robot_motion)
-  const auto& s = state_;
-  if (s.drive[0] == 0 && s.drive[1] == 0 && s.drive[2] == 0 && s.wheel_mps[0] == 0.0 &&
-      s.wheel_mps[1] == 0.0 && s.wheel_mps[2] == 0.0) {
-    return false;
-  }
-  return wheel_sums().lagging;
+  // still wheels neither turn the base nor lag (the common case, asked at every advance,
+  // without the targets' arithmetic)
+  return !wheels_still() && in_reference_steps(wheel_sums());
 }
 
 bool WorldDriver::servos_slew() const {

@@ -86,8 +86,6 @@ class Metrics {
   /// `ssm` sets the terms of the separation check (defaults: SsmSpec's).
   Metrics(const sim::WorldModel& model, double safe_distance_m, const SsmSpec& ssm = {});
 
-  /// After a physics step that ended at state.t_us and lasted dt_us.
-  void on_step(const sim::WorldState& state, int64_t dt_us);
   /// A long step over which the robot's velocity varied, as the reference's own steps inside
   /// it moved the robot (the adaptive world step moves it in them, step_as_reference).
   struct ReferenceSteps {
@@ -95,16 +93,25 @@ class Metrics {
     int64_t last_dt_us = 0;           ///< The last one's length, us.
     int64_t still_us = 0;             ///< How long of them the robot stood (robot_still).
   };
-  /// on_step for such a long step: the samples taken at its end (the time to collision,
-  /// the separation margin, who moved into a contact) take the robot's velocity over the
-  /// last reference step, as the reference's own step ending there does, and the time not
-  /// moving is `steps.still_us`, as the reference counts it step by step; the rest, as
-  /// on_step.
-  void on_step(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps& steps);
+  /// After a physics step that ended at state.t_us and lasted dt_us. For a long step with
+  /// `steps` (nullptr: none), the samples taken at its end (the time to collision, the
+  /// separation margin, who moved into a contact) take the robot's velocity over the last
+  /// reference step, as the reference's own step ending there does, and the time not moving
+  /// is `steps->still_us`, as the reference counts it step by step.
+  void on_step(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps* steps = nullptr);
   /// The robot counts as not moving (time_not_moving_s) below these speeds, m/s and rad/s:
   /// HuNavSim's thresholds.
   static constexpr double kStillMps = 0.001;
   static constexpr double kStillRadps = 0.01;
+  /// The mean velocity, m/s, of a step of dt_us from from_m to to_m: exactly 0 when the point
+  /// did not move (or dt_us is 0), without the division then. Here, as robot_still, to be
+  /// inlined into on_step's own arithmetic.
+  static sim::Vec2 step_velocity_mps(const sim::Vec2& from_m, const sim::Vec2& to_m,
+                                     int64_t dt_us) {
+    const double dt_s = static_cast<double>(dt_us) * 1e-6;
+    const double inv_dt = dt_s > 0.0 ? 1.0 / dt_s : 0.0;
+    return to_m != from_m ? sim::Vec2((to_m - from_m) * inv_dt) : sim::Vec2(0.0, 0.0);
+  }
   /// Whether a step of dt_us that moved the robot from (from_m, from_heading_rad) to (to_m,
   /// to_heading_rad) counts as not moving. Defined here to be inlined into on_step's own
   /// velocity arithmetic (the same expressions, so the same values, worked out once).
@@ -113,7 +120,7 @@ class Metrics {
     const double dt_s = static_cast<double>(dt_us) * 1e-6;
     const double inv_dt = dt_s > 0.0 ? 1.0 / dt_s : 0.0;
     const bool moved = to_m != from_m;
-    const sim::Vec2 v_mps = moved ? sim::Vec2((to_m - from_m) * inv_dt) : sim::Vec2(0.0, 0.0);
+    const sim::Vec2 v_mps = step_velocity_mps(from_m, to_m, dt_us);
     const double turn_radps = to_heading_rad == from_heading_rad
                                   ? 0.0
                                   : sim::wrap_angle_rad(to_heading_rad - from_heading_rad) * inv_dt;
@@ -172,8 +179,6 @@ class Metrics {
   }
 
  private:
-  /// Both on_step forms: the clearances and from_base_ of `state`, then observe.
-  void step_ended(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps* steps);
   /// The step that ended in `state`, from the clearances and from_base_ that on_step (or
   /// the constructor) has just set for it; `steps` as on_step's (nullptr: none).
   void observe(const sim::WorldState& state, int64_t dt_us, const ReferenceSteps* steps = nullptr);

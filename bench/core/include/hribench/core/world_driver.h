@@ -211,9 +211,9 @@ class WorldDriver {
   /// step's own least clearances, from the chords of the people relative to the base and
   /// to the tip.
   void observe_quiet_step(int64_t dt_us);
-  /// Whether the base may turn: its wheel speeds or their targets sum to non-zero.
-  bool base_may_turn() const;
-  /// The wheels' sums robot_motion and base_may_turn read, m/s: of each wheel's larger
+  /// Whether every wheel is undriven and at rest.
+  bool wheels_still() const;
+  /// The wheels' sums robot_motion and in_reference_steps read, m/s: of each wheel's larger
   /// magnitude of its speed now and its target, of the speeds now and of the targets; and
   /// whether a wheel lags (its speed is not its target).
   struct WheelSums {
@@ -221,6 +221,10 @@ class WorldDriver {
     bool lagging = false;
   };
   WheelSums wheel_sums() const;
+  /// Whether wheels with sums `w` move the robot in the reference's own steps: while the
+  /// base may turn (the speeds or their targets sum to non-zero), and among reactive people
+  /// while a wheel lags.
+  bool in_reference_steps(const WheelSums& w) const;
   /// robot_motion's answer while the base may turn, or a wheel lags among reactive people
   /// (wheels_mps: the wheels' summed largest speeds over the step, m/s): a long step of at
   /// most 10 ms at the base's speed bound, taken in the reference's own robot steps
@@ -232,8 +236,7 @@ class WorldDriver {
   /// the metrics take from those steps (Metrics::ReferenceSteps).
   Metrics::ReferenceSteps step_as_reference(sim::WorldState& s, int64_t dt_us) const;
   /// Whether a long step from now moves the robot in the reference's own steps
-  /// (step_as_reference) and so defers no advance: while the base may turn, and among
-  /// reactive people while a wheel lags.
+  /// (step_as_reference) and so defers no advance: in_reference_steps of the wheels now.
   bool robot_in_reference_steps() const;
   /// Whether a servo has not reached its command (sim::step slews it).
   bool servos_slew() const;
