@@ -286,6 +286,36 @@ TEST(Metrics, TheLeastArmClearanceIsEveryStepsLeastToTheBit) {
   EXPECT_GT(lowered, 5);  // the least moved down many times, not once
 }
 
+TEST(Metrics, TheThresholdGapIsExactBelowWhatTheCallerNeeds) {
+  // threshold_gap_m with a need `enough_m` must give the full call's gap to the bit where
+  // that is below the need, and something at least the need elsewhere (it then leaves out
+  // the margin at speed when the one at rest is the need below 0). Loop passes from 50 ms
+  // to 3 s make the margins of either sign, edges run from overlap to 5 m
+  MetricsFeed f;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> edge(-0.1, 5.0), speed(0.0, 0.5), need(0.0, 0.3);
+  std::uniform_int_distribution<int64_t> pass_us(50'000, 3'000'000);
+  int exact = 0, short_cut = 0;
+  for (int k = 0; k < 20'000; ++k) {
+    if (k % 1000 == 0) f.metrics().on_loop(pass_us(rng));  // T_r only grows
+    const double edge_m = edge(rng), v_mps = k % 4 == 0 ? 0.0 : speed(rng);
+    const double enough_m = need(rng);
+    const int64_t t_us = 10'000'000 + k;
+    const double full_m = f.metrics().threshold_gap_m(edge_m, t_us, v_mps);
+    const double gap_m = f.metrics().threshold_gap_m(edge_m, t_us, v_mps, enough_m);
+    if (full_m < enough_m) {
+      ASSERT_EQ(gap_m, full_m) << "case " << k;
+      ++exact;
+    } else {
+      ASSERT_GE(gap_m, enough_m) << "case " << k;
+      if (gap_m < full_m) ++short_cut;
+    }
+  }
+  // both sides were exercised, the short cut many times
+  EXPECT_GT(exact, 1000);
+  EXPECT_GT(short_cut, 1000);
+}
+
 TEST(Metrics, ALongStepsEndSamplesTakeTheLastReferenceStep) {
   // a 10 ms long step in which the robot sped up from rest along +x: 6 mm in all (0.6 m/s
   // on average), the last reference step 0.8 mm in 1 ms (0.8 m/s), 4 ms of the reference

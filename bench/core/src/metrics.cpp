@@ -142,7 +142,8 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
   std::copy(state.humans.begin(), state.humans.end(), last_people_m_.begin());
 }
 
-double Metrics::threshold_gap_m(double edge_m, int64_t t_us, double robot_max_mps) const {
+double Metrics::threshold_gap_m(double edge_m, int64_t t_us, double robot_max_mps,
+                                double enough_m) const {
   if (longest_loop_us_ < 0) return 0.0;
   double gap_m = std::abs(edge_m);  // contact
   for (const double limit_m : {kDangerM, kIntimateM, kPersonalM, kSocialM, safe_m_}) {
@@ -151,10 +152,14 @@ double Metrics::threshold_gap_m(double edge_m, int64_t t_us, double robot_max_mp
   // margin = edge - S_p(edge), S_p rising with edge at a slope below 1: the margin moves by at most
   // what the edge moves, so |margin| bounds the edge's way to its sign change. S_p rises with the
   // robot's speed toward the person, so over speeds in [0, robot_max_mps] the margin lies between
-  // its values at the two ends: both must have one sign
-  const double margin_m = separation_margin_m(edge_m, 0.0, t_us);
+  // its values at the two ends: both must have one sign. The one at rest is the larger: when
+  // it is enough_m or more below 0 already (most steps of a run whose loop passes are long),
+  // so is the other, and its way to 0 is not needed
+  const SsmModel::Head& head = ssm_head(t_us);
+  const double margin_m = edge_m - ssm_.total_m(head, 0.0, edge_m);
   if (robot_max_mps <= 0.0) return std::min(gap_m, std::abs(margin_m));
-  const double fast_m = separation_margin_m(edge_m, robot_max_mps, t_us);
+  if (margin_m <= -enough_m) return std::min(gap_m, enough_m);
+  const double fast_m = edge_m - ssm_.total_m(head, robot_max_mps, edge_m);
   if ((margin_m < 0.0) != (fast_m < 0.0)) return 0.0;
   return std::min({gap_m, std::abs(margin_m), std::abs(fast_m)});
 }

@@ -434,9 +434,15 @@ int64_t WorldDriver::people_open_end_us(int64_t stop_us, const RobotMotion& robo
     // at a point of the step its length decides. Without it a robot translating into a
     // person in contact left the reference (people_step_fidelity_test's reactive-144: one
     // 535 us step stopped the base where the reference's 274 + 43 us steps moved it 55 um)
-    const double gap_m = std::min(metrics_.threshold_gap_m(edge_m, s.t_us, robot.speed_mps),
-                                  std::abs(edge_m + sim::kContactDepth_m));
-    if (gap_m <= 0.0 || !within(gap_m, speed_mps + robot.speed_mps)) return 0;
+    // a way of reach_s times the closing speed or more cannot cut the horizon, so the
+    // thresholds' gap is needed only below it (the separation margins are then passed over
+    // where a bound puts them beyond); the 1 nm keeps it above 0 for a closing speed of 0
+    const double closing_mps = speed_mps + robot.speed_mps;
+    const double enough_m = reach_s * std::max(0.0, closing_mps) + 1e-9;
+    const double gap_m =
+        std::min(metrics_.threshold_gap_m(edge_m, s.t_us, robot.speed_mps, enough_m),
+                 std::abs(edge_m + sim::kContactDepth_m));
+    if (gap_m <= 0.0 || !within(gap_m, closing_mps)) return 0;
     for (size_t j = h + 1; j < n; ++j) {
       const double closing_mps = speed_mps + piece_speed_mps_[j];
       const double rr_m = r_m + model_.humans[j].radius_m();

@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -139,8 +138,12 @@ class Metrics {
   /// separation margin for any robot speed toward the person in [0, robot_max_mps]) is
   /// crossed; 0 while the reaction time T_r still grows (no loop pass ended yet) and when
   /// the margin's sign is not the same over that speed range. The adaptive world step
-  /// stays inside it. robot_max_mps defaults to 0: the robot at rest.
-  double threshold_gap_m(double edge_m, int64_t t_us, double robot_max_mps = 0.0) const;
+  /// stays inside it. robot_max_mps defaults to 0: the robot at rest. A caller that needs
+  /// the way only below `enough_m` (m, default +inf) gets it exactly there and otherwise
+  /// some value at least enough_m (the margin at speed is not worked out where the one at
+  /// rest is enough_m below 0 already).
+  double threshold_gap_m(double edge_m, int64_t t_us, double robot_max_mps = 0.0,
+                         double enough_m = std::numeric_limits<double>::infinity()) const;
   /// The separation margin, m, of a person at rim-to-body clearance `edge_m` from a robot
   /// moving toward it at `robot_toward_mps`, at time t_us: edge - S_p (as the steps charge).
   double separation_margin_m(double edge_m, double robot_toward_mps, int64_t t_us) const;
