@@ -324,7 +324,7 @@ void WorldDriver::step_to(int64_t t_us, bool open_known) {
         quiet = true;
         std::copy(state_.humans.begin(), state_.humans.end(), quiet_from_.begin());
         robot_from_ = state_.position;
-        tip_from_ = sim::arm_tip(model_, state_);
+        heading_from_ = state_.heading_rad;
         slewing_step_ = servos_slew();
         reference_robot_steps_ = robot_in_reference_steps();
         slew_from_ = {state_.t_us, state_.servo1_deg, state_.servo2_deg};
@@ -600,8 +600,7 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
   // from robot_from_ and the tip's from tip_from_ (within what robot_motion allows): the
   // least distance over the step is the least distance of the chord of the person's
   // position relative to each, which moves linearly
-  const sim::Vec2 tip = sim::arm_tip(model_, state_);
-  const sim::Vec2 base_d = state_.position - robot_from_, tip_d = tip - tip_from_;
+  const sim::Vec2 base_d = state_.position - robot_from_;
   const double dt_s = static_cast<double>(dt_us) * 1e-6;
   const sim::Vec2 robot_v = base_d / dt_s;
   const sim::Vec2 zero(0.0, 0.0);
@@ -615,6 +614,11 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
   // to the tip. The 1 nm covers the two chords' rounding
   const double least_arm_m = metrics_.min_arm_clearance_m();
   const double reach_m = sim::arm_reach_m(model_, state_) + 1e-9;
+  // the tip's ends, for the first person who needs them (most steps: nobody). Its servos
+  // stand over a step that does not slew, so it starts at the same offset in the body,
+  // turned by the heading then: what sim::arm_tip would have given, to the bit
+  bool tip_known = false;
+  sim::Vec2 tip_from(0.0, 0.0), tip_d(0.0, 0.0);
   for (size_t h = 0; h < model_.humans.size(); ++h) {
     const sim::Vec2 a = quiet_from_[h], d = state_.humans[h] - a;
     const double r_m = model_.humans[h].radius_m();
@@ -625,8 +629,15 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
     clearance_m = std::min(clearance_m, edge_m);
     const double toward_mps = centre_m > 0.0 ? robot_v.dot(nearest) / centre_m : 0.0;
     margin_m = std::min(margin_m, metrics_.separation_margin_m(edge_m, toward_mps, state_.t_us));
-    if (!slewing_step_ && centre_m - reach_m - r_m < least_arm_m)
-      arm_m = std::min(arm_m, chord_distance_m(a - tip_from_, d - tip_d, zero) - r_m);
+    if (!slewing_step_ && centre_m - reach_m - r_m < least_arm_m) {
+      if (!tip_known) {
+        const sim::Vec2 body_m = sim::arm_tip_body_m(model_, state_.servo1_deg, state_.servo2_deg);
+        tip_from = robot_from_ + sim::to_world(state_, heading_from_, body_m);
+        tip_d = sim::arm_tip(model_, state_) - tip_from;
+        tip_known = true;
+      }
+      arm_m = std::min(arm_m, chord_distance_m(a - tip_from, d - tip_d, zero) - r_m);
+    }
     ttc_s = std::min(
         ttc_s, interior_time_to_collision_s(q, e / dt_s, dt_s, grid_s,
                                             model_.platform.base_radius_m + r_m, least_ttc_s));

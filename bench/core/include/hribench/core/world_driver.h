@@ -207,9 +207,9 @@ class WorldDriver {
   /// to the nearest box at robot.speed_mps (kBudgetShare in world_driver.cpp; 0 when it
   /// touches one).
   double robot_budget_s(const RobotMotion& robot, double budget_s) const;
-  /// After a quiet step from the positions in quiet_from_, robot_from_ and tip_from_: the
-  /// step's own least clearances, from the chords of the people relative to the base and
-  /// to the tip.
+  /// After a quiet step from the positions in quiet_from_ and the base's pose in robot_from_
+  /// and heading_from_: the step's own least clearances, from the chords of the people
+  /// relative to the base and to the tip.
   void observe_quiet_step(int64_t dt_us);
   /// Whether every wheel is undriven and at rest.
   bool wheels_still() const;
@@ -281,7 +281,7 @@ class WorldDriver {
   bool adaptive_;                      ///< StepMode::kAdaptive and no faults.
   std::vector<sim::Vec2> quiet_from_;  ///< People's positions at the start of a quiet step.
   sim::Vec2 robot_from_{0.0, 0.0};     ///< The base centre at the start of a quiet step.
-  sim::Vec2 tip_from_{0.0, 0.0};       ///< The arm tip at the start of a quiet step.
+  double heading_from_ = 0.0;          ///< The base's heading then, rad.
   /// The start of a quiet step over which a servo slews: its time and servo angles, deg.
   struct SlewFrom {
     int64_t t_us = 0;
