@@ -147,6 +147,52 @@ TEST(StepFidelity, ReactivePeopleAreWhereTheReferencePutsThemToTheBit) {
   }
 }
 
+TEST(StepFidelity, ReactivePeopleMeetAWallWhereTheReferenceMeetsIt) {
+  // walkers heading for points behind a wall, 2.5 to 3.1 m from it: scripted ones, who
+  // wait at the contact while their path leads on into it, and social-force ones running
+  // at 3 m/s, whose goal force (12 m/s^2) beats the wall's (10 at contact). They are
+  // stopped at the solid-body depth. A long step must end before a person could reach
+  // the wall (the box's budget in the quiet horizon), or the contact would cut the move at
+  // another point than the 1 ms steps do: every position in the trace is the reference's
+  // within 1e-12 m (with scripted people among them a social-force walker's position can
+  // round an ulp apart, 2e-16 m, before anyone nears the wall: seen, not taken apart). With
+  // the box's budget left out the two part by 3e-11 m, then more
+  Scenario s;
+  s.name = "wall";
+  s.duration_s = 12.0;
+  s.obstacles.push_back({{-6.0, 1.5}, {6.0, 1.7}});
+  for (int k = 0; k < 4; ++k) {
+    sim::HumanSpec h;
+    h.start = {-3.0 + 2.0 * k, -1.2 - 0.2 * k};
+    h.model = k % 2 == 0 ? sim::HumanModelKind::kScripted : sim::HumanModelKind::kSocialForce;
+    h.desired_speed_mps = 3.0;
+    sim::Leg behind, back;
+    behind.target = {h.start.x() + 1.0, 3.0};
+    behind.speed_mps = k % 2 == 0 ? 0.6 + 0.2 * k : 0.0;
+    back.target = h.start;
+    h.path = {behind, back, behind};
+    s.humans.push_back(h);
+  }
+  const RunOutput ref = run_as(s, StepMode::kReference, true);
+  const RunOutput fast = run_as(s, StepMode::kAdaptive, true);
+  ASSERT_EQ(ref.trace.size(), fast.trace.size());
+  double nearest_wall_m = 1.0;
+  for (size_t i = 0; i < ref.trace.size(); ++i) {
+    ASSERT_EQ(ref.trace[i].t_us, fast.trace[i].t_us);
+    for (size_t h = 0; h < ref.trace[i].people_m.size(); ++h) {
+      ASSERT_LT((ref.trace[i].people_m[h] - fast.trace[i].people_m[h]).norm(), 1e-12)
+          << "person " << h << " at " << ref.trace[i].t_us;
+    }
+    for (const sim::Vec2& p : ref.trace[i].people_m) {
+      nearest_wall_m = std::min(nearest_wall_m, 1.5 - p.y() - 0.2);
+    }
+  }
+  // they did reach the wall, to the solid-body rule's depth
+  EXPECT_LT(nearest_wall_m, 1e-3);
+  EXPECT_GT(nearest_wall_m, -sim::kContactDepth_m - 1e-9);
+  expect_faithful(ref, fast, "wall");
+}
+
 // A scenario of `duration_s` with one person (radius 0.2 m) starting 3 m ahead of the
 // robot and walking `path` (standing there when it is empty).
 Scenario one_person(const std::string& name, double duration_s, std::vector<sim::Leg> path) {

@@ -384,6 +384,8 @@ int64_t WorldDriver::people_open_end_us(int64_t stop_us, const RobotMotion& robo
   // over the step is its path, and its speed is the piece's (zero while it waits)
   int64_t end_us = robot.max_us < stop_us - s.t_us ? s.t_us + robot.max_us : stop_us;
   piece_speed_mps_.resize(n);
+  box_anchor_m_.resize(n, sim::Vec2(0.0, 0.0));
+  box_anchor_dist_m_.resize(n, 0.0);
   for (size_t h = 0; h < n; ++h) {
     const PersonPiece piece = person_piece(h);
     if (piece.end_us <= s.t_us) return 0;
@@ -457,10 +459,19 @@ int64_t WorldDriver::people_open_end_us(int64_t stop_us, const RobotMotion& robo
     if (speed_mps <= 0.0 || model_.obstacles.empty()) continue;
     const double box_far_m = reach_s * speed_mps + r_m + 1e-9;
     const sim::Vec2& c = s.humans[h];
+    // a person still near enough to its anchor has every box beyond box_far_m (the triangle
+    // inequality; the 1 nm covers the roots' rounding) and is passed over without one
+    const double spare_m = box_anchor_dist_m_[h] - box_far_m - 1e-9;
+    if (spare_m > 0.0 && (c - box_anchor_m_[h]).squaredNorm() < spare_m * spare_m) continue;
+    double least_sq_m2 = std::numeric_limits<double>::infinity();
     for (const sim::Box& box : model_.obstacles) {
-      if (sim::squared_distance_to_box(box, c) > box_far_m * box_far_m) continue;
+      const double d_sq_m2 = sim::squared_distance_to_box(box, c);
+      least_sq_m2 = std::min(least_sq_m2, d_sq_m2);
+      if (d_sq_m2 > box_far_m * box_far_m) continue;
       if (!within(sim::distance_to_box(box, c) - r_m, speed_mps)) return 0;
     }
+    box_anchor_m_[h] = c;
+    box_anchor_dist_m_[h] = std::sqrt(least_sq_m2);
   }
   // a budget that reaches the end as it stands cannot cut it (nor overflow the cast)
   if (budget_s * 1e6 < static_cast<double>(end_us - s.t_us)) {

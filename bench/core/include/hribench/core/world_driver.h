@@ -312,6 +312,11 @@ class WorldDriver {
   /// held_people_end_us's scratch: whether each person is held, and for how long, s.
   std::vector<char> held_;
   std::vector<double> hold_s_;
+  /// people_open_end_us's memo of each person's nearest box: a point where the person
+  /// stood and that point's distance to the nearest box, m (0: none yet). Boxes stand, so
+  /// a person within d of the point is at least the distance less d from every box.
+  std::vector<sim::Vec2> box_anchor_m_;
+  std::vector<double> box_anchor_dist_m_;
 };
 
 }  // namespace hribench::core
