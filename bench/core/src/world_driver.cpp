@@ -437,14 +437,15 @@ int64_t WorldDriver::people_open_end_us(int64_t stop_us, const RobotMotion& robo
     // person in contact left the reference (people_step_fidelity_test's reactive-144: one
     // 535 us step stopped the base where the reference's 274 + 43 us steps moved it 55 um)
     // a way of reach_s times the closing speed or more cannot cut the horizon, so the
-    // thresholds' gap is needed only below it (the separation margins are then passed over
-    // where a bound puts them beyond); the 1 nm keeps it above 0 for a closing speed of 0
-    const double closing_mps = speed_mps + robot.speed_mps;
-    const double enough_m = reach_s * std::max(0.0, closing_mps) + 1e-9;
+    // thresholds' gap is needed only below it (threshold_gap_m then leaves out the margin at
+    // speed where the one at rest settles it); the 1 nm keeps it above 0 for a closing
+    // speed of 0
+    const double base_closing_mps = speed_mps + robot.speed_mps;
+    const double enough_m = reach_s * std::max(0.0, base_closing_mps) + 1e-9;
     const double gap_m =
         std::min(metrics_.threshold_gap_m(edge_m, s.t_us, robot.speed_mps, enough_m),
                  std::abs(edge_m + sim::kContactDepth_m));
-    if (gap_m <= 0.0 || !within(gap_m, closing_mps)) return 0;
+    if (gap_m <= 0.0 || !within(gap_m, base_closing_mps)) return 0;
     for (size_t j = h + 1; j < n; ++j) {
       const double closing_mps = speed_mps + piece_speed_mps_[j];
       const double rr_m = r_m + model_.humans[j].radius_m();
@@ -608,9 +609,9 @@ double WorldDriver::robot_budget_s(const RobotMotion& robot, double budget_s) co
 
 void WorldDriver::observe_quiet_step(int64_t dt_us) {
   // each person's chord from quiet_from_ is its path over the step, and so is the base's
-  // from robot_from_ and the tip's from tip_from_ (within what robot_motion allows): the
-  // least distance over the step is the least distance of the chord of the person's
-  // position relative to each, which moves linearly
+  // from robot_from_ and the tip's from where it was then (within what robot_motion
+  // allows): the least distance over the step is the least distance of the chord of the
+  // person's position relative to each, which moves linearly
   const sim::Vec2 base_d = state_.position - robot_from_;
   const double dt_s = static_cast<double>(dt_us) * 1e-6;
   const sim::Vec2 robot_v = base_d / dt_s;
