@@ -174,7 +174,11 @@ void step_robot(const WorldModel& model, WorldState& s, int64_t dt_us) {
 
 const WheelSpeeds& wheel_targets_mps(const WorldModel& model, const WorldState& state) {
   WorldState::Memo& m = state.memo;
-  if (m.targets_drive != state.drive) {
+  // three bytes compared one by one: std::array's != is a call to memcmp here
+  static_assert(controller::kNumWheels == 3);
+  const auto& drive = state.drive;
+  if (m.targets_drive[0] != drive[0] || m.targets_drive[1] != drive[1] ||
+      m.targets_drive[2] != drive[2]) {
     m.targets_drive = state.drive;
     const PlatformSpec& p = model.platform;
     const double full_mps = wheel_speed_for_top_speed(p.top_speed_mps);
