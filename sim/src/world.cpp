@@ -251,7 +251,12 @@ const WorldState::Memo& arm_memo(const WorldModel& model, const WorldState& stat
 }  // namespace
 
 Vec2 arm_tip(const WorldModel& model, const WorldState& state) {
-  return state.position + to_world(state, state.heading_rad, arm_memo(model, state).tip_body_m);
+  return arm_tip(model, state, state.position, state.heading_rad);
+}
+
+Vec2 arm_tip(const WorldModel& model, const WorldState& state, const Vec2& position_m,
+             double heading_rad) {
+  return position_m + to_world(state, heading_rad, arm_memo(model, state).tip_body_m);
 }
 
 double arm_reach_m(const WorldModel& model, const WorldState& state) {

@@ -120,7 +120,7 @@ void Metrics::observe_motion(const sim::WorldState& state, int64_t dt_us,
     }
     // the sonar on the rim sees the person's surface at about the clearance
     if (edge_m <= margin_beyond_m) {
-      margin_m = std::min(margin_m, edge_m - ssm_.total_m(head, robot_toward_mps, edge_m));
+      margin_m = std::min(margin_m, margin_at(head, edge_m, robot_toward_mps));
     }
   }
   ssm_margin_m_ = margin_m;
@@ -156,16 +156,16 @@ double Metrics::threshold_gap_m(double edge_m, int64_t t_us, double robot_max_mp
   // it is enough_m or more below 0 already (most steps of a run whose loop passes are long),
   // so is the other, and its way to 0 is not needed
   const SsmModel::Head& head = ssm_head(t_us);
-  const double margin_m = edge_m - ssm_.total_m(head, 0.0, edge_m);
+  const double margin_m = margin_at(head, edge_m, 0.0);
   if (robot_max_mps <= 0.0) return std::min(gap_m, std::abs(margin_m));
   if (margin_m <= -enough_m) return std::min(gap_m, enough_m);
-  const double fast_m = edge_m - ssm_.total_m(head, robot_max_mps, edge_m);
+  const double fast_m = margin_at(head, edge_m, robot_max_mps);
   if ((margin_m < 0.0) != (fast_m < 0.0)) return 0.0;
   return std::min({gap_m, std::abs(margin_m), std::abs(fast_m)});
 }
 
 double Metrics::separation_margin_m(double edge_m, double robot_toward_mps, int64_t t_us) const {
-  return edge_m - ssm_.total_m(ssm_head(t_us), robot_toward_mps, edge_m);
+  return margin_at(ssm_head(t_us), edge_m, robot_toward_mps);
 }
 
 double Metrics::separation_margin_m(const sim::WorldState& state, sim::Vec2 robot_v) const {

@@ -130,10 +130,12 @@ WorldDriver::WorldDriver(const Scenario& scenario, const sim::WorldModel& model,
       next_log_us_(0),
       adaptive_(scenario.step_mode == StepMode::kAdaptive && scenario.faults.empty()),
       quiet_from_(model.humans.size()),
-      reactive_people_(
-          std::any_of(model.humans.begin(), model.humans.end(), [](const sim::HumanTrack& track) {
-            return track.spec().model != sim::HumanModelKind::kScripted;
-          })) {
+      reactive_people_(std::any_of(model.humans.begin(), model.humans.end(),
+                                   [](const sim::HumanTrack& track) {
+                                     return track.spec().model != sim::HumanModelKind::kScripted;
+                                   })),
+      box_anchor_m_(model.humans.size(), sim::Vec2(0.0, 0.0)),
+      box_anchor_dist_m_(model.humans.size(), 0.0) {
   log_row();
 }
 
@@ -384,8 +386,6 @@ int64_t WorldDriver::people_open_end_us(int64_t stop_us, const RobotMotion& robo
   // over the step is its path, and its speed is the piece's (zero while it waits)
   int64_t end_us = robot.max_us < stop_us - s.t_us ? s.t_us + robot.max_us : stop_us;
   piece_speed_mps_.resize(n);
-  box_anchor_m_.resize(n, sim::Vec2(0.0, 0.0));
-  box_anchor_dist_m_.resize(n, 0.0);
   for (size_t h = 0; h < n; ++h) {
     const PersonPiece piece = person_piece(h);
     if (piece.end_us <= s.t_us) return 0;
@@ -441,7 +441,7 @@ int64_t WorldDriver::people_open_end_us(int64_t stop_us, const RobotMotion& robo
     // speed where the one at rest settles it); the 1 nm keeps it above 0 for a closing
     // speed of 0
     const double base_closing_mps = speed_mps + robot.speed_mps;
-    const double enough_m = reach_s * std::max(0.0, base_closing_mps) + 1e-9;
+    const double enough_m = reach_s * base_closing_mps + 1e-9;
     const double gap_m =
         std::min(metrics_.threshold_gap_m(edge_m, s.t_us, robot.speed_mps, enough_m),
                  std::abs(edge_m + sim::kContactDepth_m));
@@ -627,8 +627,8 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
   const double least_arm_m = metrics_.min_arm_clearance_m();
   const double reach_m = sim::arm_reach_m(model_, state_) + 1e-9;
   // the tip's ends, for the first person who needs them (most steps: nobody). Its servos
-  // stand over a step that does not slew, so it starts at the same offset in the body,
-  // turned by the heading then: what sim::arm_tip would have given, to the bit
+  // stand over a step that does not slew, so it started where they put it on the base's
+  // pose then: what sim::arm_tip gave at the start, to the bit
   bool tip_known = false;
   sim::Vec2 tip_from(0.0, 0.0), tip_d(0.0, 0.0);
   for (size_t h = 0; h < model_.humans.size(); ++h) {
@@ -643,8 +643,7 @@ void WorldDriver::observe_quiet_step(int64_t dt_us) {
     margin_m = std::min(margin_m, metrics_.separation_margin_m(edge_m, toward_mps, state_.t_us));
     if (!slewing_step_ && centre_m - reach_m - r_m < least_arm_m) {
       if (!tip_known) {
-        const sim::Vec2 body_m = sim::arm_tip_body_m(model_, state_.servo1_deg, state_.servo2_deg);
-        tip_from = robot_from_ + sim::to_world(state_, heading_from_, body_m);
+        tip_from = sim::arm_tip(model_, state_, robot_from_, heading_from_);
         tip_d = sim::arm_tip(model_, state_) - tip_from;
         tip_known = true;
       }

@@ -94,6 +94,10 @@ const WheelSpeeds& wheel_targets_mps(const WorldModel& model, const WorldState& 
 
 /// Arm tip position, world frame, m.
 Vec2 arm_tip(const WorldModel& model, const WorldState& state);
+/// The arm tip, world frame, m, with the state's servo angles on a base at `position_m`
+/// facing `heading_rad`: where the tip was at an earlier pose the servos held over.
+Vec2 arm_tip(const WorldModel& model, const WorldState& state, const Vec2& position_m,
+             double heading_rad);
 /// How far the arm's tip lies from the base's centre, horizontally, m: at most the arm's
 /// length, 0 upright.
 double arm_reach_m(const WorldModel& model, const WorldState& state);

@@ -198,6 +198,11 @@ class Metrics {
   /// The separation's head (SsmModel::head) for T_r at t_us, taken again only when T_r
   /// changes: every person at every step asks for S_p at the same T_r.
   const SsmModel::Head& ssm_head(int64_t t_us) const;
+  /// The separation margin, m, edge - S_p, with the head of the step's T_r: the one
+  /// expression separation_margin_m and the passes that share a head lookup use.
+  double margin_at(const SsmModel::Head& head, double edge_m, double robot_toward_mps) const {
+    return edge_m - ssm_.total_m(head, robot_toward_mps, edge_m);
+  }
 
   const sim::WorldModel& model_;
   double safe_m_;
